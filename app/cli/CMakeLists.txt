@@ -1,0 +1,1 @@
+# owned by the app/cli work; placeholder until it lands

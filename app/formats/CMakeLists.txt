@@ -1,0 +1,1 @@
+# owned by the app/formats work; placeholder until it lands

@@ -1,0 +1,33 @@
+// TOML configs for a triaxial test: parse with validation (which key, which value, what
+// range), apply --set KEY=VALUE overrides, and write a config back as TOML.
+// Units at this edge follow the key names (test.sigma3_kpa is kPa); TriaxConfig is SI.
+#pragma once
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/triaxial_config.hpp"
+
+namespace triax {
+
+// A bad config: the message names the key, the value and the accepted range, and suggests
+// the nearest valid key for an unknown one. The CLI maps it to exit code 2.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Parses TOML text (`origin` names the file in messages) over the defaults, then applies
+// overrides of the form "section.key=value". Validates the result. Throws ConfigError.
+TriaxConfig parse_config(const std::string& toml_text, const std::string& origin,
+                         const std::vector<std::string>& overrides = {});
+TriaxConfig load_config_file(const std::string& path,
+                             const std::vector<std::string>& overrides = {});
+// Checks ranges (kn > 0, 0.3 < porosity < 0.6, r_min < r_max, ...). Throws ConfigError.
+void validate_config(const TriaxConfig& cfg);
+// Every valid key, "section.key", in a stable order (for --help and suggestions).
+std::vector<std::string> config_keys();
+// The config as TOML, every key present; parse_config(to_toml(c)) == c.
+std::string to_toml(const TriaxConfig& cfg);
+
+}  // namespace triax

@@ -1,0 +1,1 @@
+# owned by the app/studio work; placeholder until it lands

@@ -1,0 +1,47 @@
+// Everything that defines one drained triaxial test. A run is a plain function of this
+// config (and the seed in it). SI units inside; kPa conversions happen at the edges.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "engine/material.hpp"
+#include "engine/vec.hpp"
+
+namespace triax {
+
+struct SampleConfig {
+  int64_t count = 10648;
+  double porosity = 0.40;      // target porosity after radius expansion
+  double r_min = 0.043;        // m
+  double r_max = 0.175;        // m
+  double weibull_shape = 3.0;  // k of the truncated Weibull radius distribution
+  double weibull_scale = 0.09; // lambda (m)
+  uint64_t seed = 1;
+  Vec3 size = Vec3(2.0, 4.0, 2.0);  // prism (m), axial direction along y
+  std::string packing_file;         // if set, start from this packing instead
+};
+
+struct TestConfig {
+  double sigma3 = 100e3;            // confining pressure (Pa)
+  double axial_strain_max = 0.15;   // stop of the shear stage
+  double inertial_number = 1e-3;    // sets the axial strain rate
+  double strain_rate = 0;           // 1/s; if > 0 it overrides the inertial number
+  double record_interval = 1e-3;    // axial strain between curve points
+  double snapshot_interval = 0.01;  // axial strain between stored full snapshots (0: none)
+  double small_strain = 0.005;      // E and nu fit range
+  double stress_tolerance = 0.01;   // isotropic stage: |sigma - sigma3| / sigma3
+  double unbalanced_tolerance = 0.01;
+  double dt_safety = 0.5;           // dt = dt_safety * critical time step
+  double servo_gain = 0.5;          // fraction of the stress error corrected per step
+  int64_t max_isotropic_steps = 400000;
+  int threads = 0;                  // 0: OpenMP default
+};
+
+struct TriaxConfig {
+  Material material;
+  WallMaterial wall;
+  SampleConfig sample;
+  TestConfig test;
+};
+
+}  // namespace triax

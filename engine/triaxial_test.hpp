@@ -1,0 +1,116 @@
+// The drained triaxial test driver: explicit stages over one World.
+//   generation (radius expansion to the target porosity) -> isotropic (six servo walls to
+//   sigma3) -> shear (top/bottom walls at constant speed, lateral servo at sigma3) -> done.
+// The caller drives it in chunks with advance(); between chunks it may take snapshots,
+// read the curve or change live parameters. Nothing here does I/O.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/curve.hpp"
+#include "engine/fabric.hpp"
+#include "engine/macro.hpp"
+#include "engine/snapshot.hpp"
+#include "engine/triaxial_config.hpp"
+
+namespace triax {
+
+class World;
+
+enum class Stage { Generation, Isotropic, Shear, Done, Failed };
+const char* stage_name(Stage s);
+
+struct Progress {
+  Stage stage = Stage::Generation;
+  double stage_fraction = 0;  // 0..1 within the stage (estimate)
+  int64_t step = 0;           // steps since the start of the test
+  double axial_strain = 0;
+  std::string message;        // what the stage is waiting for, or the failure
+};
+
+struct TestSummary {
+  double sigma3 = 0;            // Pa
+  MacroParameters macro;
+  double initial_porosity = 0;  // at the start of shear
+  int64_t particles = 0;
+  int64_t steps = 0;
+  double wall_seconds = 0;
+  std::string status;           // "completed", or why it stopped
+};
+
+// Events the driver raises inside advance(), at step boundaries.
+struct TestEvents {
+  std::function<void(const CurvePoint&)> on_record;         // a new curve point
+  std::function<void(Stage from, Stage to)> on_stage;       // a stage ended
+  std::function<void()> on_snapshot_due;                    // shear strain passed a snapshot mark
+};
+
+class TriaxialTest {
+ public:
+  // Builds the sample from cfg.sample (generated, or read from cfg.sample.packing_file).
+  explicit TriaxialTest(const TriaxConfig& cfg);
+  // Starts from an already prepared world (shared sample of a series): skips generation.
+  TriaxialTest(const TriaxConfig& cfg, const World& prepared);
+  ~TriaxialTest();
+  TriaxialTest(const TriaxialTest&) = delete;
+  TriaxialTest& operator=(const TriaxialTest&) = delete;
+
+  // Runs up to max_steps steps (or to the end of the test). Returns false once the test
+  // is Done or Failed. Throws SimulationError on a blow-up (the curve is kept).
+  bool advance(int64_t max_steps);
+  // Runs only until the generation stage has ended (series: prepare once, then copy).
+  void run_generation();
+
+  Stage stage() const { return stage_; }
+  Progress progress() const;
+  const std::vector<CurvePoint>& curve() const { return curve_; }
+  const TriaxConfig& config() const { return cfg_; }
+  Snapshot snapshot() const;
+  Fabric fabric() const { return compute_fabric(snapshot()); }
+  TestSummary summary() const;
+  const World& world() const { return *world_; }
+  World& world() { return *world_; }
+  void set_events(TestEvents ev) { events_ = std::move(ev); }
+
+  // Parameters that are safe to change mid-run (applied from the next step on).
+  void set_friction_deg(double mu_deg);
+  void set_rolling(double beta, double eta);
+  void set_damping(double damping);
+  void set_strain_rate(double rate);  // 1/s; shear stage
+  double strain_rate() const { return strain_rate_; }
+  void request_stop(const std::string& why);
+
+ private:
+  void begin_isotropic();
+  void begin_shear();
+  void step_generation();
+  void step_isotropic();
+  void step_shear();
+  void servo_wall(int w, double target_stress);
+  CurvePoint measure() const;
+  void set_stage(Stage s);
+
+  TriaxConfig cfg_;
+  std::unique_ptr<World> world_;
+  Stage stage_ = Stage::Generation;
+  std::vector<CurvePoint> curve_;
+  TestEvents events_;
+  std::string message_;
+  double strain_rate_ = 0;
+  int64_t step0_ = 0;
+  // generation state
+  double growth_target_scale_ = 1.0;
+  int generation_phase_ = 0;
+  int64_t phase_steps_ = 0;
+  // shear reference state
+  double h0_ = 0, lx0_ = 0, lz0_ = 0, v0_ = 0;
+  double next_record_ = 0, next_snapshot_ = 0;
+  double initial_porosity_ = 0;
+  double wall_seconds_ = 0;
+  int64_t isotropic_steps_ = 0;
+};
+
+}  // namespace triax

@@ -1,0 +1,1 @@
+# owned by the render work; placeholder until it lands
