@@ -1,0 +1,183 @@
+// Macro parameters of a drained triaxial test (paper §5, Fig. 6), compression positive.
+//
+// Definitions (the curve starts at the beginning of shear, eps1 increasing from ~0):
+// - young_modulus: least-squares slope (with intercept) of q vs eps1 over the points with
+//   eps1 <= small_strain; with fewer than 3 such points, the first 3 points with eps1 > 0;
+//   NaN when even those are missing.
+// - poisson_ratio: nu = (1 - s) / 2, s the least-squares slope of epsv vs eps1 over the same
+//   points (drained elasticity: d(epsv)/d(eps1) = 1 - 2 nu).
+// - secant_modulus_1pct: q at eps1 = 1 % (linear interpolation) / 0.01; NaN if the curve
+//   never reaches 1 %.
+// - peak_deviator / axial_strain_at_peak: the point of largest q (first one on ties).
+// - peak_friction_deg: asin((s1 - s3) / (s1 + s3)) at the point where that ratio is largest
+//   (points with s1 + s3 <= 0 are skipped); with a constant sigma3 this is the q peak.
+// - characteristic_strain / _epsv: the point of minimum volume, i.e. largest epsv.
+// - dilatancy_deg: d = the most negative least-squares slope d(epsv)/d(eps1) over sliding
+//   windows that start at or after the characteristic state; a window spans at least 1 %
+//   axial strain and at least 5 points, so single noisy increments cannot dominate. If the
+//   remaining curve is shorter than one window but has >= 5 points, it is fitted as one
+//   window. sin(psi) = -d / (2 - d). NaN means "no dilatant regime": no window fits, or
+//   the steepest slope is >= 0 (the sample contracts or stays at constant volume).
+#include "engine/macro.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+
+namespace triax {
+namespace {
+
+constexpr double kNaN = MacroParameters::nan;
+constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kDilatancyWindowStrain = 0.01;
+constexpr std::size_t kDilatancyWindowPoints = 5;
+
+// Least-squares slope (with intercept) of y(point) vs eps1 over the listed indices.
+// Two-pass (centred) sums: eps1 spans are small, so raw sums would cancel badly.
+template <class Y>
+double ls_slope(const std::vector<CurvePoint>& c, const std::vector<std::size_t>& idx, Y y) {
+  if (idx.size() < 2) return kNaN;
+  double mx = 0, my = 0;
+  for (std::size_t i : idx) {
+    mx += c[i].eps1;
+    my += y(c[i]);
+  }
+  mx /= double(idx.size());
+  my /= double(idx.size());
+  double sxx = 0, sxy = 0;
+  for (std::size_t i : idx) {
+    const double dx = c[i].eps1 - mx;
+    sxx += dx * dx;
+    sxy += dx * (y(c[i]) - my);
+  }
+  return sxx > 0 ? sxy / sxx : kNaN;
+}
+
+// Same over the contiguous range [i0, i1] (inclusive).
+template <class Y>
+double ls_slope_range(const std::vector<CurvePoint>& c, std::size_t i0, std::size_t i1, Y y) {
+  const double n = double(i1 - i0 + 1);
+  double mx = 0, my = 0;
+  for (std::size_t i = i0; i <= i1; ++i) {
+    mx += c[i].eps1;
+    my += y(c[i]);
+  }
+  mx /= n;
+  my /= n;
+  double sxx = 0, sxy = 0;
+  for (std::size_t i = i0; i <= i1; ++i) {
+    const double dx = c[i].eps1 - mx;
+    sxx += dx * dx;
+    sxy += dx * (y(c[i]) - my);
+  }
+  return sxx > 0 ? sxy / sxx : kNaN;
+}
+
+std::vector<std::size_t> elastic_points(const std::vector<CurvePoint>& c, double small_strain) {
+  std::vector<std::size_t> idx;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (c[i].eps1 <= small_strain) idx.push_back(i);
+  if (idx.size() >= 3) return idx;
+  // Coarse recording: too few points in the small-strain range, use the first three.
+  idx.clear();
+  for (std::size_t i = 0; i < c.size() && idx.size() < 3; ++i)
+    if (c[i].eps1 > 0) idx.push_back(i);
+  if (idx.size() < 3) idx.clear();
+  return idx;
+}
+
+double secant_at(const std::vector<CurvePoint>& c, double strain) {
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (c[i].eps1 < strain) continue;
+    if (c[i].eps1 == strain) return c[i].q / strain;
+    if (i == 0) return kNaN;  // curve starts beyond the strain: nothing to interpolate from
+    const double e0 = c[i - 1].eps1, e1 = c[i].eps1;
+    const double t = (strain - e0) / (e1 - e0);
+    return ((1 - t) * c[i - 1].q + t * c[i].q) / strain;
+  }
+  return kNaN;  // never reached
+}
+
+double steepest_dilatant_slope(const std::vector<CurvePoint>& c, std::size_t ic) {
+  const auto epsv = [](const CurvePoint& p) { return p.epsv; };
+  const std::size_t n = c.size();
+  // Relative slack so a window of exactly 1 % on a float grid still counts as full.
+  const double width = kDilatancyWindowStrain * (1 - 1e-9);
+  double best = kNaN;
+  std::size_t j = ic;
+  for (std::size_t i = ic; i < n; ++i) {
+    j = std::max(j, i + kDilatancyWindowPoints - 1);
+    while (j < n && c[j].eps1 - c[i].eps1 < width) ++j;
+    if (j >= n) break;  // no full window from here on
+    const double s = ls_slope_range(c, i, j, epsv);
+    if (std::isfinite(s) && !(s >= best)) best = s;
+  }
+  if (std::isnan(best) && n >= ic + kDilatancyWindowPoints)
+    best = ls_slope_range(c, ic, n - 1, epsv);
+  return best;
+}
+
+}  // namespace
+
+MacroParameters extract_macro(const std::vector<CurvePoint>& curve, double small_strain) {
+  MacroParameters m;
+  if (curve.empty()) return m;
+
+  const auto idx = elastic_points(curve, small_strain);
+  if (!idx.empty()) {
+    m.young_modulus = ls_slope(curve, idx, [](const CurvePoint& p) { return p.q; });
+    const double s = ls_slope(curve, idx, [](const CurvePoint& p) { return p.epsv; });
+    m.poisson_ratio = (1 - s) / 2;
+  }
+  m.secant_modulus_1pct = secant_at(curve, 0.01);
+
+  std::size_t ipk = 0, ich = 0;
+  for (std::size_t i = 1; i < curve.size(); ++i) {
+    if (curve[i].q > curve[ipk].q) ipk = i;
+    if (curve[i].epsv > curve[ich].epsv) ich = i;
+  }
+  m.peak_deviator = curve[ipk].q;
+  m.axial_strain_at_peak = curve[ipk].eps1;
+  m.characteristic_strain = curve[ich].eps1;
+  m.characteristic_epsv = curve[ich].epsv;
+
+  double best_ratio = kNaN;
+  for (const auto& p : curve) {
+    const double sum = p.sigma1 + p.sigma3;
+    if (!(sum > 0)) continue;
+    const double r = (p.sigma1 - p.sigma3) / sum;
+    if (!(r <= best_ratio)) best_ratio = r;
+  }
+  if (std::isfinite(best_ratio))
+    m.peak_friction_deg = std::asin(std::clamp(best_ratio, -1.0, 1.0)) * kDeg;
+
+  const double d = steepest_dilatant_slope(curve, ich);
+  if (d < 0) m.dilatancy_deg = std::asin(-d / (2 - d)) * kDeg;
+  return m;
+}
+
+// Line through the origin tau = sigma tan(phi) is tangent to a circle (centre c, radius R)
+// when R = c sin(phi); least squares of R_i - c_i sin(phi) is linear in sin(phi).
+CoulombEnvelope fit_envelope(const std::vector<MohrCircle>& circles) {
+  CoulombEnvelope e;
+  double rc = 0, cc = 0;
+  for (const auto& m : circles) {
+    const double c = (m.sigma1 + m.sigma3) / 2, r = (m.sigma1 - m.sigma3) / 2;
+    rc += r * c;
+    cc += c * c;
+  }
+  if (!(cc > 0)) return e;
+  // Clamp: only circles reaching into tension (sigma3 < 0) can push |sin| past 1.
+  const double s = std::clamp(rc / cc, -1.0, 1.0);
+  double ss = 0;
+  for (const auto& m : circles) {
+    const double c = (m.sigma1 + m.sigma3) / 2, r = (m.sigma1 - m.sigma3) / 2;
+    ss += (r - c * s) * (r - c * s);
+  }
+  e.friction_angle_deg = std::asin(s) * kDeg;
+  e.rms_misfit = std::sqrt(ss / double(circles.size()));
+  return e;
+}
+
+}  // namespace triax

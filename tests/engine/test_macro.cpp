@@ -1,0 +1,338 @@
+// Macro-parameter extraction on synthetic drained triaxial curves with known E, nu, phi, psi.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "engine/macro.hpp"
+
+using triax::CurvePoint;
+using triax::extract_macro;
+using triax::fit_envelope;
+using triax::MohrCircle;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = 180.0 / kPi;
+
+// Portable deterministic noise: std::normal_distribution differs between standard
+// libraries, so Box-Muller on raw mt19937 output.
+struct Noise {
+  std::mt19937 rng;
+  explicit Noise(uint32_t seed) : rng(seed) {}
+  double uniform() { return (double(rng()) + 0.5) / 4294967296.0; }
+  double gauss(double sd) {
+    const double u1 = uniform(), u2 = uniform();
+    return sd * std::sqrt(-2 * std::log(u1)) * std::cos(2 * kPi * u2);
+  }
+};
+
+// Known parameters of the synthetic test.
+struct Synthetic {
+  double E = 100e6;       // Pa, q linear up to e_el
+  double nu = 0.25;       // epsv = (1 - 2 nu) eps1 up to e_el
+  double sigma3 = 300e3;  // Pa
+  double phi_deg = 36.0;  // peak friction angle -> q_peak
+  double d = -0.6;        // constant dilatant slope on [e_dil0, e_dil1]
+  double e_el = 0.006, e_peak = 0.03;
+  double e_dil0 = 0.028, e_dil1 = 0.06, e_crit = 0.10, e_max = 0.15;
+  double de = 1e-4;  // recording interval
+
+  double q_peak() const {
+    const double s = std::sin(phi_deg / kDeg);
+    return 2 * sigma3 * s / (1 - s);  // from sin(phi) = q / (q + 2 sigma3)
+  }
+  double psi_deg() const { return std::asin(-d / (2 - d)) * kDeg; }
+  // Strain where the slope d(epsv)/d(eps1), ramping linearly from 1-2nu to d, is zero.
+  double e_char() const {
+    const double a = 1 - 2 * nu;
+    return e_el + (e_dil0 - e_el) * a / (a - d);
+  }
+  double epsv_char() const {
+    const double a = 1 - 2 * nu;
+    return a * e_el + 0.5 * a * (e_char() - e_el);
+  }
+
+  double q(double e) const {
+    const double qe = E * e_el, qp = q_peak(), qr = 0.7 * qp;
+    if (e <= e_el) return E * e;
+    if (e <= e_peak) {
+      const double t = (e - e_el) / (e_peak - e_el);
+      return qe + (qp - qe) * (1 - (1 - t) * (1 - t));
+    }
+    return qr + (qp - qr) * std::exp(-(e - e_peak) / 0.03);
+  }
+  // Slope of epsv: contractant plateau, ramp to d, dilatant plateau, ramp to 0 (critical).
+  double slope(double e) const {
+    const double a = 1 - 2 * nu;
+    if (e <= e_el) return a;
+    if (e <= e_dil0) return a + (d - a) * (e - e_el) / (e_dil0 - e_el);
+    if (e <= e_dil1) return d;
+    if (e <= e_crit) return d * (1 - (e - e_dil1) / (e_crit - e_dil1));
+    return 0;
+  }
+
+  std::vector<CurvePoint> curve() const {
+    std::vector<CurvePoint> c;
+    const int n = int(std::lround(e_max / de));
+    double epsv = 0;
+    for (int i = 0; i <= n; ++i) {
+      const double e = i * de;
+      // Trapezoid integration is exact here: the slope is piecewise linear with its
+      // breakpoints on the recording grid.
+      if (i > 0) epsv += 0.5 * (slope(e - de) + slope(e)) * de;
+      CurvePoint p;
+      p.step = i;
+      p.eps1 = e;
+      p.epsv = epsv;
+      p.eps3 = (epsv - e) / 2;
+      p.sigma3 = sigma3;
+      p.q = q(e);
+      p.sigma1 = sigma3 + p.q;
+      p.p = (p.sigma1 + 2 * p.sigma3) / 3;
+      c.push_back(p);
+    }
+    return c;
+  }
+};
+
+TEST(Macro, RecoversKnownParametersOfSyntheticCurve) {
+  const Synthetic s;
+  const auto m = extract_macro(s.curve());
+  EXPECT_NEAR(m.young_modulus, s.E, 0.02 * s.E);
+  EXPECT_NEAR(m.young_modulus, s.E, 1e-6 * s.E);  // linear range: exact up to rounding
+  EXPECT_NEAR(m.poisson_ratio, s.nu, 0.01);
+  EXPECT_NEAR(m.poisson_ratio, s.nu, 1e-9);
+  EXPECT_NEAR(m.peak_deviator, s.q_peak(), 1e-6 * s.q_peak());
+  EXPECT_NEAR(m.axial_strain_at_peak, s.e_peak, 1e-9);
+  EXPECT_NEAR(m.peak_friction_deg, s.phi_deg, 0.1);
+  EXPECT_NEAR(m.peak_friction_deg, s.phi_deg, 1e-9);
+  EXPECT_NEAR(m.dilatancy_deg, s.psi_deg(), 0.3);
+  EXPECT_NEAR(m.dilatancy_deg, s.psi_deg(), 1e-6);
+  EXPECT_NEAR(m.characteristic_strain, s.e_char(), 1e-4);  // nearest grid point
+  EXPECT_NEAR(m.characteristic_epsv, s.epsv_char(), 1e-7);
+  EXPECT_NEAR(m.secant_modulus_1pct, s.q(0.01) / 0.01, 1e-3 * s.q(0.01) / 0.01);
+}
+
+TEST(Macro, RecoversParametersForOtherValues) {
+  Synthetic s;
+  s.E = 60e6;
+  s.nu = 0.32;
+  s.sigma3 = 500e3;
+  s.phi_deg = 41.0;
+  s.d = -0.35;
+  const auto m = extract_macro(s.curve());
+  EXPECT_NEAR(m.young_modulus, s.E, 0.02 * s.E);
+  EXPECT_NEAR(m.poisson_ratio, s.nu, 0.01);
+  EXPECT_NEAR(m.peak_friction_deg, s.phi_deg, 0.1);
+  EXPECT_NEAR(m.dilatancy_deg, s.psi_deg(), 0.3);
+  // psi values well apart from the first test, so the test can tell them apart.
+  EXPECT_GT(std::abs(s.psi_deg() - Synthetic{}.psi_deg()), 3.0);
+}
+
+TEST(Macro, RobustToNoise) {
+  const Synthetic s;
+  auto c = s.curve();
+  Noise noise(12345);
+  for (auto& p : c) {
+    // Servo ripple on sigma3, force noise on sigma1, small epsv noise from wall jitter.
+    p.sigma3 += noise.gauss(0.5e3);
+    p.sigma1 = s.sigma3 + s.q(p.eps1) + noise.gauss(2e3);
+    p.q = p.sigma1 - p.sigma3;
+    p.epsv += noise.gauss(2e-5);
+  }
+  const auto m = extract_macro(c);
+  EXPECT_NEAR(m.young_modulus, s.E, 0.02 * s.E);
+  EXPECT_NEAR(m.poisson_ratio, s.nu, 0.01);
+  EXPECT_NEAR(m.peak_friction_deg, s.phi_deg, 0.3);
+  EXPECT_NEAR(m.peak_deviator, s.q_peak(), 0.02 * s.q_peak());
+  EXPECT_NEAR(m.axial_strain_at_peak, s.e_peak, 0.01);
+  EXPECT_NEAR(m.dilatancy_deg, s.psi_deg(), 0.3);
+  EXPECT_NEAR(m.characteristic_strain, s.e_char(), 0.004);
+  EXPECT_NEAR(m.characteristic_epsv, s.epsv_char(), 1e-4);
+}
+
+TEST(Macro, WindowedSlopeIgnoresASingleSpike) {
+  // One point-to-point jump would give a huge local slope; the 1 % window must not see it.
+  const Synthetic s;
+  auto c = s.curve();
+  c[800].epsv -= 5e-4;  // eps1 = 8 %, after the dilatant plateau
+  const auto m = extract_macro(c);
+  EXPECT_NEAR(m.dilatancy_deg, s.psi_deg(), 0.3);
+}
+
+TEST(Macro, HyperbolicCurveSecantAndInitialModulus) {
+  // q = E0 e / (1 + E0 e / qa): initial slope E0, asymptote qa.
+  const double E0 = 100e6, qa = 400e3, s3 = 100e3, de = 1e-5;
+  std::vector<CurvePoint> c;
+  for (int i = 0; i <= 5000; ++i) {
+    CurvePoint p;
+    p.eps1 = i * de;
+    p.q = E0 * p.eps1 / (1 + E0 * p.eps1 / qa);
+    p.sigma3 = s3;
+    p.sigma1 = s3 + p.q;
+    p.epsv = 0.45 * p.eps1;  // nu = 0.275, contracting throughout
+    c.push_back(p);
+  }
+  const double q1 = E0 * 0.01 / (1 + E0 * 0.01 / qa);
+  // Fit over a range small against qa / E0 = 0.4 %: the LS slope is E0 (1 - E0 h / qa).
+  const auto m = extract_macro(c, 5e-5);
+  EXPECT_NEAR(m.young_modulus, E0, 0.02 * E0);
+  EXPECT_LT(m.young_modulus, E0);  // concave curve: the chord fit lies below the tangent
+  EXPECT_NEAR(m.secant_modulus_1pct, q1 / 0.01, 1e-6 * q1 / 0.01);
+  EXPECT_NEAR(m.poisson_ratio, 0.275, 1e-9);
+  // With the default 0.5 % range the fit sees the curvature: E well below E0.
+  const auto m2 = extract_macro(c);
+  EXPECT_LT(m2.young_modulus, 0.6 * E0);
+  // Monotonic hardening: the peak is the last point; never dilates.
+  EXPECT_DOUBLE_EQ(m.axial_strain_at_peak, c.back().eps1);
+  EXPECT_NEAR(m.peak_friction_deg, std::asin(c.back().q / (c.back().q + 2 * s3)) * kDeg, 1e-9);
+  EXPECT_TRUE(std::isnan(m.dilatancy_deg));
+  EXPECT_DOUBLE_EQ(m.characteristic_strain, c.back().eps1);
+}
+
+TEST(Macro, FrictionFromStressRatioNotDeviator) {
+  // sigma3 drifts: the largest q is not the largest (s1 - s3) / (s1 + s3).
+  std::vector<CurvePoint> c(3);
+  const double s1[] = {300e3, 500e3, 560e3}, s3[] = {100e3, 100e3, 140e3};
+  for (int i = 0; i < 3; ++i) {
+    c[i].eps1 = 0.001 * (i + 1);
+    c[i].sigma1 = s1[i];
+    c[i].sigma3 = s3[i];
+    c[i].q = s1[i] - s3[i];
+  }
+  const auto m = extract_macro(c);
+  EXPECT_DOUBLE_EQ(m.peak_deviator, 420e3);
+  EXPECT_DOUBLE_EQ(m.axial_strain_at_peak, 0.003);
+  EXPECT_NEAR(m.peak_friction_deg, std::asin(400.0 / 600.0) * kDeg, 1e-12);
+}
+
+TEST(Macro, CoarseRecordingFallsBackToFirstThreePoints) {
+  // Recording every 0.4 %: only eps1 = 0 and 0.4 % lie in the 0.5 % range.
+  std::vector<CurvePoint> c;
+  for (int i = 0; i <= 10; ++i) {
+    CurvePoint p;
+    p.eps1 = 0.004 * i;
+    p.q = 50e6 * p.eps1 + 1e3;  // offset: the fit has an intercept
+    p.epsv = 0.4 * p.eps1;
+    c.push_back(p);
+  }
+  const auto m = extract_macro(c);
+  EXPECT_NEAR(m.young_modulus, 50e6, 1e-6 * 50e6);
+  EXPECT_NEAR(m.poisson_ratio, 0.3, 1e-9);
+  // 1 % lies between grid points 0.8 % and 1.2 %: linear interpolation.
+  EXPECT_NEAR(m.secant_modulus_1pct, (50e6 * 0.01 + 1e3) / 0.01, 1e-9 * 50e6);
+}
+
+TEST(Macro, DegenerateCurves) {
+  const auto empty = extract_macro({});
+  EXPECT_TRUE(std::isnan(empty.young_modulus));
+  EXPECT_TRUE(std::isnan(empty.poisson_ratio));
+  EXPECT_TRUE(std::isnan(empty.secant_modulus_1pct));
+  EXPECT_TRUE(std::isnan(empty.peak_friction_deg));
+  EXPECT_TRUE(std::isnan(empty.dilatancy_deg));
+  EXPECT_TRUE(std::isnan(empty.peak_deviator));
+  EXPECT_TRUE(std::isnan(empty.characteristic_strain));
+
+  // Two points: too few for a modulus fit; short of 1 %.
+  std::vector<CurvePoint> two(2);
+  two[1].eps1 = 0.001;
+  two[1].q = 1e5;
+  two[1].sigma1 = 2e5;
+  two[1].sigma3 = 1e5;
+  const auto m = extract_macro(two);
+  EXPECT_TRUE(std::isnan(m.young_modulus));
+  EXPECT_TRUE(std::isnan(m.poisson_ratio));
+  EXPECT_TRUE(std::isnan(m.secant_modulus_1pct));
+  EXPECT_TRUE(std::isnan(m.dilatancy_deg));
+  EXPECT_DOUBLE_EQ(m.peak_deviator, 1e5);
+  EXPECT_NEAR(m.peak_friction_deg, std::asin(1.0 / 3.0) * kDeg, 1e-12);
+}
+
+TEST(Macro, DenseSampleDilatingFromTheStart) {
+  // Characteristic state at the first point; constant dilatant slope afterwards.
+  std::vector<CurvePoint> c;
+  const double d = -0.8;
+  for (int i = 0; i <= 500; ++i) {
+    CurvePoint p;
+    p.eps1 = 1e-4 * i;
+    p.epsv = d * p.eps1;
+    p.q = 1e5;
+    p.sigma3 = 1e5;
+    p.sigma1 = 2e5;
+    c.push_back(p);
+  }
+  const auto m = extract_macro(c);
+  EXPECT_DOUBLE_EQ(m.characteristic_strain, 0.0);
+  EXPECT_NEAR(m.dilatancy_deg, std::asin(0.8 / 2.8) * kDeg, 1e-9);
+}
+
+TEST(Macro, ShortDilatantTailIsFittedAsOneWindow) {
+  // The curve ends 0.6 % after the characteristic state: less than a window, >= 5 points.
+  std::vector<CurvePoint> c;
+  for (int i = 0; i <= 100; ++i) {
+    CurvePoint p;
+    p.eps1 = 1e-4 * i;
+    p.epsv = p.eps1 <= 0.004 ? 0.5 * p.eps1 : 0.002 - 0.5 * (p.eps1 - 0.004);
+    c.push_back(p);
+  }
+  const auto m = extract_macro(c);
+  EXPECT_NEAR(m.characteristic_strain, 0.004, 1e-12);
+  EXPECT_NEAR(m.dilatancy_deg, std::asin(0.5 / 2.5) * kDeg, 1e-9);
+}
+
+TEST(Envelope, RecoversExactFrictionAngle) {
+  const double phi = 35.7 / kDeg, s = std::sin(phi);
+  std::vector<MohrCircle> circles;
+  for (double s3 : {100e3, 200e3, 300e3})
+    circles.push_back({s3 * (1 + s) / (1 - s), s3});  // sigma1 at failure on the envelope
+  const auto e = fit_envelope(circles);
+  EXPECT_NEAR(e.friction_angle_deg, 35.7, 1e-9);
+  EXPECT_NEAR(e.rms_misfit, 0.0, 1e-6);
+}
+
+TEST(Envelope, LeastSquaresOfCirclesWithDifferentAngles) {
+  const double phis[] = {33.0, 36.0, 38.0}, s3s[] = {100e3, 200e3, 300e3};
+  std::vector<MohrCircle> circles;
+  for (int i = 0; i < 3; ++i) {
+    const double s = std::sin(phis[i] / kDeg);
+    circles.push_back({s3s[i] * (1 + s) / (1 - s), s3s[i]});
+  }
+  // Independent check: minimise sum (R - c sin phi)^2 by golden-section search over phi.
+  const auto cost = [&](double ph) {
+    double j = 0;
+    for (const auto& m : circles) {
+      const double c = (m.sigma1 + m.sigma3) / 2, r = (m.sigma1 - m.sigma3) / 2;
+      j += (r - c * std::sin(ph)) * (r - c * std::sin(ph));
+    }
+    return j;
+  };
+  double a = 0, b = kPi / 2;
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  for (int it = 0; it < 200; ++it) {
+    const double x1 = b - g * (b - a), x2 = a + g * (b - a);
+    if (cost(x1) < cost(x2))
+      b = x2;
+    else
+      a = x1;
+  }
+  const double best = 0.5 * (a + b);
+  const auto e = fit_envelope(circles);
+  EXPECT_NEAR(e.friction_angle_deg, best * kDeg, 1e-6);
+  EXPECT_GT(e.friction_angle_deg, 36.0);  // weighted towards the large (high sigma3) circles
+  EXPECT_LT(e.friction_angle_deg, 38.0);
+  EXPECT_NEAR(e.rms_misfit, std::sqrt(cost(best) / 3), 1e-6 * std::sqrt(cost(best) / 3));
+  EXPECT_GT(e.rms_misfit, 1e3);  // clearly non-zero: circles do not share one tangent
+}
+
+TEST(Envelope, EmptyListIsNaN) {
+  const auto e = fit_envelope({});
+  EXPECT_TRUE(std::isnan(e.friction_angle_deg));
+  EXPECT_TRUE(std::isnan(e.rms_misfit));
+}
+
+}  // namespace
