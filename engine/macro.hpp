@@ -9,14 +9,14 @@ namespace triax {
 
 struct MacroParameters {
   static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  double young_modulus = nan;         // Pa, least-squares slope of q-eps1 for eps1 <= small
-  double secant_modulus_1pct = nan;   // Pa, q(1 %) / 1 %
-  double poisson_ratio = nan;         // from d(epsv)/d(eps1) = 1 - 2 nu over the same range
-  double peak_friction_deg = nan;     // sin(phi) = (s1 - s3) / (s1 + s3) at peak
-  double dilatancy_deg = nan;         // sin(psi) = -d / (2 - d), d the steepest dilatant slope
-  double peak_deviator = nan;         // Pa
+  double young_modulus = nan;        // Pa, least-squares slope of q-eps1 for eps1 <= small
+  double secant_modulus_1pct = nan;  // Pa, q(1 %) / 1 %
+  double poisson_ratio = nan;        // from d(epsv)/d(eps1) = 1 - 2 nu over the same range
+  double peak_friction_deg = nan;    // sin(phi) = (s1 - s3) / (s1 + s3) at peak
+  double dilatancy_deg = nan;        // sin(psi) = -d / (2 - d), d the steepest dilatant slope
+  double peak_deviator = nan;        // Pa
   double axial_strain_at_peak = nan;
-  double characteristic_strain = nan; // eps1 at minimum volume (largest epsv)
+  double characteristic_strain = nan;  // eps1 at minimum volume (largest epsv)
   double characteristic_epsv = nan;
 };
 
@@ -29,7 +29,7 @@ struct MohrCircle {
 
 struct CoulombEnvelope {
   double friction_angle_deg = MacroParameters::nan;  // tau = sigma tan(phi), through the origin
-  double rms_misfit = MacroParameters::nan;           // Pa, of circle radius vs tangent distance
+  double rms_misfit = MacroParameters::nan;          // Pa, of circle radius vs tangent distance
 };
 
 // Least-squares line through the origin tangent to the circles.

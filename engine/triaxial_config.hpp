@@ -11,11 +11,13 @@ namespace triax {
 
 struct SampleConfig {
   int64_t count = 10648;
-  double porosity = 0.40;      // target porosity after radius expansion
-  double r_min = 0.043;        // m
-  double r_max = 0.175;        // m
-  double weibull_shape = 3.0;  // k of the truncated Weibull radius distribution
-  double weibull_scale = 0.09; // lambda (m)
+  double porosity = 0.40;  // target porosity after radius expansion
+  double r_min = 0.043;    // m
+  double r_max = 0.175;    // m
+  // Truncated Weibull radius distribution; the defaults fit (maximum likelihood) the radii of
+  // the shared 10,648-sphere packing (many small grains, a tail up to r_max).
+  double weibull_shape = 1.0;    // k
+  double weibull_scale = 0.014;  // lambda (m)
   uint64_t seed = 1;
   Vec3 size = Vec3(2.0, 4.0, 2.0);  // prism (m), axial direction along y
   std::string packing_file;         // if set, start from this packing instead
@@ -31,10 +33,10 @@ struct TestConfig {
   double small_strain = 0.005;      // E and nu fit range
   double stress_tolerance = 0.01;   // isotropic stage: |sigma - sigma3| / sigma3
   double unbalanced_tolerance = 0.01;
-  double dt_safety = 0.5;           // dt = dt_safety * critical time step
-  double servo_gain = 0.5;          // fraction of the stress error corrected per step
+  double dt_safety = 0.5;   // dt = dt_safety * critical time step
+  double servo_gain = 0.5;  // fraction of the stress error corrected per step
   int64_t max_isotropic_steps = 400000;
-  int threads = 0;                  // 0: OpenMP default
+  int threads = 0;  // 0: OpenMP default
 };
 
 struct TriaxConfig {

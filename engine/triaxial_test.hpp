@@ -28,24 +28,24 @@ struct Progress {
   double stage_fraction = 0;  // 0..1 within the stage (estimate)
   int64_t step = 0;           // steps since the start of the test
   double axial_strain = 0;
-  std::string message;        // what the stage is waiting for, or the failure
+  std::string message;  // what the stage is waiting for, or the failure
 };
 
 struct TestSummary {
-  double sigma3 = 0;            // Pa
+  double sigma3 = 0;  // Pa
   MacroParameters macro;
   double initial_porosity = 0;  // at the start of shear
   int64_t particles = 0;
   int64_t steps = 0;
   double wall_seconds = 0;
-  std::string status;           // "completed", or why it stopped
+  std::string status;  // "completed", or why it stopped
 };
 
 // Events the driver raises inside advance(), at step boundaries.
 struct TestEvents {
-  std::function<void(const CurvePoint&)> on_record;         // a new curve point
-  std::function<void(Stage from, Stage to)> on_stage;       // a stage ended
-  std::function<void()> on_snapshot_due;                    // shear strain passed a snapshot mark
+  std::function<void(const CurvePoint&)> on_record;    // a new curve point
+  std::function<void(Stage from, Stage to)> on_stage;  // a stage ended
+  std::function<void()> on_snapshot_due;               // shear strain passed a snapshot mark
 };
 
 class TriaxialTest {
@@ -89,7 +89,7 @@ class TriaxialTest {
   void step_generation();
   void step_isotropic();
   void step_shear();
-  void servo_wall(int w, double target_stress);
+  void servo_wall(int w, double target_stress, double v_max);
   CurvePoint measure() const;
   void set_stage(Stage s);
 
@@ -102,9 +102,11 @@ class TriaxialTest {
   double strain_rate_ = 0;
   int64_t step0_ = 0;
   // generation state
-  double growth_target_scale_ = 1.0;
-  int generation_phase_ = 0;
-  int64_t phase_steps_ = 0;
+  double growth_target_scale_ = 1.0;  // radius factor still to apply at the start
+  double current_scale_ = 1.0;
+  int64_t phase_steps_ = 0, relax_steps_ = 0, growth_cycles_ = 0;
+  double iso_error_ = 1.0;
+  int64_t shear_step0_ = 0;
   // shear reference state
   double h0_ = 0, lx0_ = 0, lz0_ = 0, v0_ = 0;
   double next_record_ = 0, next_snapshot_ = 0;

@@ -1,0 +1,47 @@
+// Candidate pairs of the Verlet list with their contact history and per-step results,
+// as parallel arrays indexed by pair. Pairs are sorted by (i, j), i < j (slots).
+// Detection (neighbor_list) fills i, j; force evaluation (World) fills the rest.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "engine/contact_law.hpp"
+#include "engine/vec.hpp"
+
+namespace triax {
+
+enum ContactFlags : uint8_t {
+  kTouching = 1,
+  kSliding = 2,
+  kRollingPlastic = 4,
+};
+
+struct ContactStore {
+  std::vector<uint32_t> i, j;  // slots of the pair, i < j
+  // history, carried across steps and rebuilds while the pair touches
+  std::vector<Vec3> ft;     // shear force on i (N)
+  std::vector<Vec3> theta;  // rolling rotation (rad)
+  // results of the last step
+  std::vector<Vec3> force_i;  // total force on i (j gets the opposite)
+  std::vector<Vec3> torque_i, torque_j;
+  std::vector<double> fn;      // normal force magnitude (N)
+  std::vector<uint8_t> flags;  // ContactFlags
+  // per-particle adjacency (CSR): entries of slot s are adj[adj_start[s] .. adj_start[s+1]),
+  // each 2 * pair + (0 if s is the pair's i, 1 if its j); fixed order for determinism
+  std::vector<uint32_t> adj_start, adj;
+
+  size_t size() const { return i.size(); }
+  void resize(size_t n);
+  void build_adjacency(size_t particles);
+};
+
+// Contacts of one wall with the particles near it (candidates within the skin).
+struct WallContacts {
+  std::vector<uint32_t> slot;
+  std::vector<Vec3> ft, theta;
+  std::vector<double> fn;
+  std::vector<uint8_t> flags;
+  void resize(size_t n);
+};
+
+}  // namespace triax

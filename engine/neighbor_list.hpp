@@ -1,0 +1,31 @@
+// Broad phase: a uniform cell grid (cell >= 2 r_max + skin) that sorts particles by cell and
+// lists every pair closer than r_i + r_j + skin. Rebuilt only when some particle moved
+// more than half the skin, so detection stays apart from force evaluation.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "engine/particles.hpp"
+
+namespace triax {
+
+class ThreadPool;
+
+class CellGrid {
+ public:
+  // Slot order that sorts particles by cell (stable, so deterministic).
+  std::vector<uint32_t> sort_order(const Particles& p, double skin);
+  // Candidate pairs (i < j, sorted) for particles already in cell order.
+  void find_pairs(const Particles& p, double skin, ThreadPool& pool, std::vector<uint32_t>& pi,
+                  std::vector<uint32_t>& pj);
+
+ private:
+  void setup(const Particles& p, double skin);
+  Vec3 lo_;
+  double cell_ = 1;
+  int nx_ = 1, ny_ = 1, nz_ = 1;
+  std::vector<uint32_t> cell_of_;     // per slot
+  std::vector<uint32_t> cell_start_;  // per cell, into slot order
+};
+
+}  // namespace triax

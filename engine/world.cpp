@@ -1,0 +1,573 @@
+#include "engine/world.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <thread>
+
+#include "engine/error.hpp"
+#include "engine/thread_pool.hpp"
+
+namespace triax {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double sphere_mass(double density, double r) {
+  return density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
+
+// Cundall's local non-viscous damping: each component of the resultant is reduced by
+// damping * |F| against the direction of motion.
+inline Vec3 damped(const Vec3& f, const Vec3& v, double damping) {
+  Vec3 out;
+  for (int k = 0; k < 3; ++k) {
+    const double s = v[k] > 0 ? 1.0 : (v[k] < 0 ? -1.0 : 0.0);
+    out[k] = f[k] - damping * std::abs(f[k]) * s;
+  }
+  return out;
+}
+
+uint64_t pair_key(uint32_t a, uint32_t b) {
+  return a < b ? (uint64_t(a) << 32) | b : (uint64_t(b) << 32) | a;
+}
+
+}  // namespace
+
+World::World(const Material& material, const WallMaterial& wall_material)
+    : material_(material), wall_material_(wall_material) {
+  law_ = LawParameters::from(material_);
+  wall_law_ = LawParameters::for_walls(material_, wall_material_);
+  for (auto& w : walls_.w) w.active = false;
+}
+
+int World::threads() const {
+  if (threads_ > 0) return threads_;
+  return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 64u));
+}
+
+uint32_t World::add_particle(const Vec3& x, double radius) {
+  const size_t s = p_.size();
+  p_.resize(s + 1);
+  const double m = sphere_mass(material_.density, radius);
+  p_.x[s] = x;
+  p_.x_rebuild[s] = x;
+  p_.r[s] = radius;
+  p_.inv_m[s] = 1.0 / m;
+  p_.inv_i[s] = 1.0 / (0.4 * m * radius * radius);
+  p_.kn[s] = material_.kn;
+  p_.ks[s] = material_.alpha * material_.kn;
+  const uint32_t id = static_cast<uint32_t>(slot_of_id_.size());
+  p_.id[s] = id;
+  slot_of_id_.push_back(static_cast<uint32_t>(s));
+  need_rebuild_ = true;
+  return id;
+}
+
+void World::set_skin(double skin) {
+  skin_ = skin;
+  need_rebuild_ = true;
+}
+
+void World::set_material(const Material& m) {
+  const bool masses = m.density != material_.density;
+  material_ = m;
+  law_ = LawParameters::from(material_);
+  wall_law_ = LawParameters::for_walls(material_, wall_material_);
+  for (size_t s = 0; s < p_.size(); ++s) {
+    p_.kn[s] = m.kn;
+    p_.ks[s] = m.alpha * m.kn;
+    if (masses) {
+      const double mass = sphere_mass(m.density, p_.r[s]);
+      p_.inv_m[s] = 1.0 / mass;
+      p_.inv_i[s] = 1.0 / (0.4 * mass * p_.r[s] * p_.r[s]);
+    }
+  }
+}
+
+void World::scale_radii(double factor) {
+  const double f3 = factor * factor * factor;
+  for (size_t s = 0; s < p_.size(); ++s) {
+    p_.r[s] *= factor;
+    p_.inv_m[s] /= f3;
+    p_.inv_i[s] /= f3 * factor * factor;
+  }
+  need_rebuild_ = true;
+}
+
+void World::set_radius(uint32_t id, double r) {
+  const uint32_t s = slot_of_id_.at(id);
+  const double m = sphere_mass(material_.density, r);
+  p_.r[s] = r;
+  p_.inv_m[s] = 1.0 / m;
+  p_.inv_i[s] = 1.0 / (0.4 * m * r * r);
+  need_rebuild_ = true;
+}
+
+void World::set_stiffness(uint32_t id, double kn, double ks) {
+  const uint32_t s = slot_of_id_.at(id);
+  p_.kn[s] = kn;
+  p_.ks[s] = ks;
+}
+
+void World::set_velocity(uint32_t id, const Vec3& v, const Vec3& w) {
+  const uint32_t s = slot_of_id_.at(id);
+  p_.v[s] = v;
+  p_.w[s] = w;
+}
+
+void World::set_position(uint32_t id, const Vec3& x) {
+  p_.x[slot_of_id_.at(id)] = x;
+  need_rebuild_ = true;
+}
+
+void World::rebuild() {
+  const auto t0 = Clock::now();
+  const int nt = threads();
+  if (skin_ < 0) {
+    double rmin = std::numeric_limits<double>::max();
+    for (double r : p_.r) rmin = std::min(rmin, r);
+    skin_ = p_.size() ? 0.1 * rmin : 0.0;
+  }
+  // 1. Keep the history of touching pairs, keyed by stable ids, oriented from the
+  //    smaller id to the larger.
+  struct Kept {
+    uint64_t key;
+    Vec3 ft, theta;
+  };
+  std::vector<Kept> kept;
+  for (size_t k = 0; k < c_.size(); ++k) {
+    if (!(c_.flags[k] & kTouching)) continue;
+    const uint32_t a = p_.id[c_.i[k]], b = p_.id[c_.j[k]];
+    const double sign = a < b ? 1.0 : -1.0;
+    kept.push_back({pair_key(a, b), sign * c_.ft[k], sign * c_.theta[k]});
+  }
+  std::sort(kept.begin(), kept.end(), [](const Kept& l, const Kept& r) { return l.key < r.key; });
+  std::array<std::vector<std::pair<uint32_t, std::pair<Vec3, Vec3>>>, 6> kept_wall;
+  for (int w = 0; w < 6; ++w) {
+    for (size_t e = 0; e < wc_[w].slot.size(); ++e)
+      if (wc_[w].flags[e] & kTouching)
+        kept_wall[w].push_back({p_.id[wc_[w].slot[e]], {wc_[w].ft[e], wc_[w].theta[e]}});
+    std::sort(kept_wall[w].begin(), kept_wall[w].end(),
+              [](const auto& l, const auto& r) { return l.first < r.first; });
+  }
+
+  // 2. Reorder slots by cell for locality.
+  const std::vector<uint32_t> order = grid_.sort_order(p_, skin_);
+  p_.permute(order);
+  for (size_t s = 0; s < p_.size(); ++s) slot_of_id_[p_.id[s]] = static_cast<uint32_t>(s);
+
+  // 3. New candidate pairs, history carried over by id.
+  std::vector<uint32_t> pi, pj;
+  ThreadPool& pool = pool_.get(nt);
+  grid_.find_pairs(p_, skin_, pool, pi, pj);
+  c_.resize(pi.size());
+  c_.i.swap(pi);
+  c_.j.swap(pj);
+  const int64_t np = static_cast<int64_t>(c_.size());
+  pool.for_range(np, [&](int64_t k0, int64_t k1) {
+    for (int64_t k = k0; k < k1; ++k) {
+      const uint32_t a = p_.id[c_.i[k]], b = p_.id[c_.j[k]];
+      const uint64_t key = pair_key(a, b);
+      auto it = std::lower_bound(kept.begin(), kept.end(), key,
+                                 [](const Kept& e, uint64_t kk) { return e.key < kk; });
+      if (it != kept.end() && it->key == key) {
+        const double sign = a < b ? 1.0 : -1.0;
+        c_.ft[k] = sign * it->ft;
+        c_.theta[k] = sign * it->theta;
+        c_.flags[k] = kTouching;
+      }
+    }
+  });
+  c_.build_adjacency(p_.size());
+
+  // 4. Wall candidates: particles within the skin of each active wall.
+  for (int w = 0; w < 6; ++w) {
+    const Wall& wall = walls_[w];
+    WallContacts& wc = wc_[w];
+    std::vector<uint32_t> slots;
+    if (wall.active)
+      for (size_t s = 0; s < p_.size(); ++s) {
+        const double d = wall.inward() * (p_.x[s][wall.axis] - wall.position);
+        if (d - p_.r[s] < skin_) slots.push_back(static_cast<uint32_t>(s));
+      }
+    wc.resize(slots.size());
+    wc.slot = slots;
+    for (size_t e = 0; e < slots.size(); ++e) {
+      const uint32_t id = p_.id[slots[e]];
+      auto it = std::lower_bound(kept_wall[w].begin(), kept_wall[w].end(), id,
+                                 [](const auto& l, uint32_t v) { return l.first < v; });
+      if (it != kept_wall[w].end() && it->first == id) {
+        wc.ft[e] = it->second.first;
+        wc.theta[e] = it->second.second;
+        wc.flags[e] = kTouching;
+      }
+    }
+    wall_pos_rebuild_[w] = wall.position;
+  }
+  p_.x_rebuild = p_.x;
+  max_disp2_ = 0;
+  need_rebuild_ = false;
+  ++timings_.rebuilds;
+  timings_.detection += seconds_since(t0);
+}
+
+void World::compute_contact_forces() {
+  const int64_t np = static_cast<int64_t>(c_.size());
+  const double dt = dt_;
+  const LawParameters law = law_;
+  const Vec3* x = p_.x.data();
+  const Vec3* v = p_.v.data();
+  const Vec3* w = p_.w.data();
+  const double* r = p_.r.data();
+  const double* kn = p_.kn.data();
+  const double* ks = p_.ks.data();
+  pool_.get(threads()).for_range(np, [&](int64_t k0, int64_t k1) {
+    for (int64_t k = k0; k < k1; ++k) {
+      const uint32_t i = c_.i[k], j = c_.j[k];
+      const Vec3 d = x[j] - x[i];
+      const double dist2 = d.squaredNorm();
+      const double rsum = r[i] + r[j];
+      if (dist2 >= rsum * rsum) {
+        if (c_.flags[k]) {  // separated: the history is dropped
+          c_.flags[k] = 0;
+          c_.ft[k].setZero();
+          c_.theta[k].setZero();
+          c_.force_i[k].setZero();
+          c_.torque_i[k].setZero();
+          c_.torque_j[k].setZero();
+          c_.fn[k] = 0;
+        }
+        continue;
+      }
+      const double dist = std::sqrt(dist2);
+      ContactKinematics kin;
+      kin.n = d / dist;
+      kin.overlap = rsum - dist;
+      const double ai = r[i] - 0.5 * kin.overlap, aj = r[j] - 0.5 * kin.overlap;
+      const Vec3 vrel = v[j] - v[i] - (ai * w[i] + aj * w[j]).cross(kin.n);
+      kin.dus = (vrel - vrel.dot(kin.n) * kin.n) * dt;
+      const Vec3 wrel = w[j] - w[i];
+      kin.dtheta = (wrel - wrel.dot(kin.n) * kin.n) * dt;
+      kin.twist = 0.5 * dt * (w[i] + w[j]).dot(kin.n);
+      const PairStiffness s = pair_stiffness(law, kn[i], kn[j], ks[i], ks[j], r[i], r[j]);
+      ContactHistory h{c_.ft[k], c_.theta[k]};
+      const ContactOutcome out = evaluate_contact(law, s, kin, h);
+      c_.ft[k] = h.ft;
+      c_.theta[k] = h.theta;
+      const Vec3 nxft = kin.n.cross(h.ft);
+      c_.force_i[k] = out.force_on_a;
+      c_.torque_i[k] = ai * nxft + out.moment_on_a;
+      c_.torque_j[k] = aj * nxft - out.moment_on_a;
+      c_.fn[k] = out.fn;
+      c_.flags[k] = static_cast<uint8_t>(kTouching | (out.sliding ? kSliding : 0) |
+                                         (out.rolling_plastic ? kRollingPlastic : 0));
+    }
+  });
+}
+
+void World::accumulate_forces() {
+  const int64_t n = static_cast<int64_t>(p_.size());
+  const uint32_t* start = c_.adj_start.data();
+  const uint32_t* adj = c_.adj.data();
+  pool_.get(threads()).for_range(n, [&](int64_t s0, int64_t s1) {
+    for (int64_t s = s0; s < s1; ++s) {
+      Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+      for (uint32_t e = start[s]; e < start[s + 1]; ++e) {
+        const uint32_t k = adj[e] >> 1;
+        if (adj[e] & 1) {
+          f -= c_.force_i[k];
+          t += c_.torque_j[k];
+        } else {
+          f += c_.force_i[k];
+          t += c_.torque_i[k];
+        }
+      }
+      p_.f[s] = f;
+      p_.t[s] = t;
+    }
+  });
+}
+
+void World::compute_wall_forces() {
+  const double dt = dt_;
+  for (int w = 0; w < 6; ++w) {
+    Wall& wall = walls_[w];
+    WallContacts& wc = wc_[w];
+    wall.force = 0;
+    wall.stiffness = 0;
+    wall.contacts = 0;
+    if (!wall.active) continue;
+    const Vec3 inward = wall.inward() * Vec3::Unit(wall.axis);
+    const Vec3 wall_v = wall.velocity * Vec3::Unit(wall.axis);
+    for (size_t e = 0; e < wc.slot.size(); ++e) {
+      const uint32_t s = wc.slot[e];
+      const double d = wall.inward() * (p_.x[s][wall.axis] - wall.position);
+      const double overlap = p_.r[s] - d;
+      if (overlap <= 0) {
+        if (wc.flags[e]) {
+          wc.flags[e] = 0;
+          wc.ft[e].setZero();
+          wc.theta[e].setZero();
+          wc.fn[e] = 0;
+        }
+        continue;
+      }
+      // The wall acts as a sphere of the particle's own stiffness and radius.
+      ContactKinematics kin;
+      kin.n = -inward;
+      kin.overlap = overlap;
+      const double a = d;
+      const Vec3 vrel = wall_v - p_.v[s] - a * p_.w[s].cross(kin.n);
+      kin.dus = (vrel - vrel.dot(kin.n) * kin.n) * dt;
+      const Vec3 wrel = -p_.w[s];
+      kin.dtheta = (wrel - wrel.dot(kin.n) * kin.n) * dt;
+      kin.twist = 0.5 * dt * p_.w[s].dot(kin.n);
+      const PairStiffness st =
+          pair_stiffness(wall_law_, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], p_.r[s], p_.r[s]);
+      ContactHistory h{wc.ft[e], wc.theta[e]};
+      const ContactOutcome out = evaluate_contact(wall_law_, st, kin, h);
+      wc.ft[e] = h.ft;
+      wc.theta[e] = h.theta;
+      wc.fn[e] = out.fn;
+      wc.flags[e] = static_cast<uint8_t>(kTouching | (out.sliding ? kSliding : 0) |
+                                         (out.rolling_plastic ? kRollingPlastic : 0));
+      p_.f[s] += out.force_on_a;
+      p_.t[s] += a * kin.n.cross(h.ft) + out.moment_on_a;
+      wall.force += out.fn;
+      wall.stiffness += st.kn;
+      ++wall.contacts;
+    }
+  }
+}
+
+void World::integrate() {
+  const int64_t n = static_cast<int64_t>(p_.size());
+  const double dt = dt_, damping = material_.damping;
+  const Vec3 g = gravity_;
+  ThreadPool& pool = pool_.get(threads());
+  // Per-block partial results; max and min do not depend on the combination order.
+  std::array<double, 64> disp_part{};
+  std::array<int64_t, 64> bad_part;
+  bad_part.fill(std::numeric_limits<int64_t>::max());
+  std::atomic<int> block{0};
+  pool.for_range(n, [&](int64_t s0, int64_t s1) {
+    const int b = block.fetch_add(1, std::memory_order_relaxed);
+    double max_disp2 = 0;
+    int64_t bad = std::numeric_limits<int64_t>::max();
+    for (int64_t s = s0; s < s1; ++s) {
+      const double inv_m = p_.inv_m[s];
+      const Vec3 f = damped(p_.f[s] + g / inv_m, p_.v[s], damping);
+      const Vec3 v = p_.v[s] + (dt * inv_m) * f;
+      p_.v[s] = v;
+      p_.x[s] += dt * v;
+      const Vec3 t = damped(p_.t[s], p_.w[s], damping);
+      const Vec3 w = p_.w[s] + (dt * p_.inv_i[s]) * t;
+      p_.w[s] = w;
+      // q' = q + dt/2 (0, w) q, renormalised (first order, cheap; spheres only need it
+      // for display of rotations).
+      Quat& q = p_.q[s];
+      const Vec3 u = 0.5 * dt * w;
+      const Quat dq(-u.dot(q.vec()), q.w() * u.x() + u.y() * q.z() - u.z() * q.y(),
+                    q.w() * u.y() + u.z() * q.x() - u.x() * q.z(),
+                    q.w() * u.z() + u.x() * q.y() - u.y() * q.x());
+      q.coeffs() += dq.coeffs();
+      q.normalize();
+      max_disp2 = std::max(max_disp2, (p_.x[s] - p_.x_rebuild[s]).squaredNorm());
+      // Moving more than half a radius in one step, or not a number: blown up.
+      const double step2 = v.squaredNorm() * dt * dt;
+      if (!(step2 < 0.25 * p_.r[s] * p_.r[s]) || !(w.squaredNorm() * dt * dt < 0.25))
+        bad = std::min<int64_t>(bad, s);
+    }
+    disp_part[b] = max_disp2;
+    bad_part[b] = bad;
+  });
+  const int blocks = block.load();
+  double max_disp2 = 0;
+  int64_t bad = std::numeric_limits<int64_t>::max();
+  for (int b = 0; b < blocks; ++b) {
+    max_disp2 = std::max(max_disp2, disp_part[b]);
+    bad = std::min(bad, bad_part[b]);
+  }
+  if (bad != std::numeric_limits<int64_t>::max()) check_blowup(bad, "runaway velocity");
+  max_disp2_ = std::max(max_disp2_, max_disp2);
+}
+
+void World::check_blowup(int64_t slot, const char* what) const {
+  std::ostringstream msg;
+  const Vec3 v = p_.v[slot];
+  msg << "simulation blew up at step " << step_ << " (t = " << time_ << " s): particle "
+      << p_.id[slot] << " (radius " << p_.r[slot] << " m) has " << what << ", |v| = " << v.norm()
+      << " m/s at dt = " << dt_ << " s. Hint: the time step is too large for the stiffness "
+      << "(critical time step " << critical_time_step()
+      << " s); lower dt or the dt safety factor, or check kn and the density.";
+  throw SimulationError(msg.str(), step_, p_.id[slot]);
+}
+
+void World::step() {
+  if (need_rebuild_) rebuild();
+  auto t0 = Clock::now();
+  compute_contact_forces();
+  timings_.forces += seconds_since(t0);
+  t0 = Clock::now();
+  accumulate_forces();
+  timings_.accumulation += seconds_since(t0);
+  t0 = Clock::now();
+  compute_wall_forces();
+  timings_.walls += seconds_since(t0);
+  t0 = Clock::now();
+  integrate();
+  double wall_move = 0;
+  for (int w = 0; w < 6; ++w) {
+    Wall& wall = walls_[w];
+    wall.position += wall.velocity * dt_;
+    wall_move = std::max(wall_move, std::abs(wall.position - wall_pos_rebuild_[w]));
+  }
+  timings_.integration += seconds_since(t0);
+  ++step_;
+  time_ += dt_;
+  const double disp = std::sqrt(max_disp2_);
+  if (2 * disp > skin_ || disp + wall_move > skin_) need_rebuild_ = true;
+}
+
+double World::critical_time_step() const {
+  const size_t n = p_.size();
+  std::vector<double> kt(n, 0.0), kr(n, 0.0);
+  for (size_t k = 0; k < c_.size(); ++k) {
+    if (!(c_.flags[k] & kTouching)) continue;
+    const uint32_t i = c_.i[k], j = c_.j[k];
+    const PairStiffness s =
+        pair_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j]);
+    kt[i] += s.kn;
+    kt[j] += s.kn;
+    kr[i] += s.ks * p_.r[i] * p_.r[i] + s.kr;
+    kr[j] += s.ks * p_.r[j] * p_.r[j] + s.kr;
+  }
+  for (int w = 0; w < 6; ++w)
+    for (size_t e = 0; e < wc_[w].slot.size(); ++e) {
+      if (!(wc_[w].flags[e] & kTouching)) continue;
+      const uint32_t s = wc_[w].slot[e];
+      const PairStiffness st =
+          pair_stiffness(wall_law_, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], p_.r[s], p_.r[s]);
+      kt[s] += st.kn;
+      kr[s] += st.ks * p_.r[s] * p_.r[s] + st.kr;
+    }
+  double dt = std::numeric_limits<double>::infinity();
+  for (size_t s = 0; s < n; ++s) {
+    if (kt[s] == 0) {  // isolated: one contact with a like particle
+      const PairStiffness st =
+          pair_stiffness(law_, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], p_.r[s], p_.r[s]);
+      kt[s] = st.kn;
+      kr[s] = st.ks * p_.r[s] * p_.r[s] + st.kr;
+    }
+    dt = std::min(dt, std::sqrt(1.0 / (p_.inv_m[s] * kt[s])));
+    if (kr[s] > 0) dt = std::min(dt, std::sqrt(1.0 / (p_.inv_i[s] * kr[s])));
+  }
+  return dt;
+}
+
+double World::kinetic_energy() const {
+  double e = 0;
+  for (size_t s = 0; s < p_.size(); ++s)
+    e += 0.5 * (p_.v[s].squaredNorm() / p_.inv_m[s] + p_.w[s].squaredNorm() / p_.inv_i[s]);
+  return e;
+}
+
+double World::solid_volume() const {
+  double v = 0;
+  for (double r : p_.r) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  return v;
+}
+
+double World::max_overlap_ratio() const {
+  double m = 0;
+  for (size_t k = 0; k < c_.size(); ++k) {
+    const uint32_t i = c_.i[k], j = c_.j[k];
+    const double un = p_.r[i] + p_.r[j] - (p_.x[j] - p_.x[i]).norm();
+    if (un > 0) m = std::max(m, un / std::min(p_.r[i], p_.r[j]));
+  }
+  return m;
+}
+
+SnapshotObservables World::observables() const {
+  SnapshotObservables o;
+  o.kinetic_energy = kinetic_energy();
+  double sum_f = 0, sum_c = 0;
+  int64_t nc = 0;
+  for (size_t k = 0; k < c_.size(); ++k) {
+    if (!(c_.flags[k] & kTouching)) continue;
+    ++o.contacts;
+    if (c_.flags[k] & kSliding) ++o.sliding;
+    if (c_.flags[k] & kRollingPlastic) ++o.rolling_plastic;
+    sum_c += c_.force_i[k].norm();
+  }
+  nc = o.contacts;
+  for (int w = 0; w < 6; ++w)
+    for (size_t e = 0; e < wc_[w].slot.size(); ++e)
+      if (wc_[w].flags[e] & kTouching) {
+        sum_c += std::hypot(wc_[w].fn[e], wc_[w].ft[e].norm());
+        ++nc;
+      }
+  for (size_t s = 0; s < p_.size(); ++s) sum_f += (p_.f[s] + gravity_ / p_.inv_m[s]).norm();
+  const double n = static_cast<double>(std::max<size_t>(p_.size(), 1));
+  o.unbalanced_ratio = nc > 0 ? (sum_f / n) / (sum_c / nc) : (sum_f > 0 ? 1.0 : 0.0);
+  o.coordination = 2.0 * o.contacts / n;
+  return o;
+}
+
+Snapshot World::snapshot() const {
+  Snapshot s;
+  s.step = step_;
+  s.time = time_;
+  const size_t n = p_.size();
+  s.positions.resize(n);
+  s.radii.resize(n);
+  s.orientations.resize(n);
+  s.velocities.resize(n);
+  s.angular_velocities.resize(n);
+  for (size_t id = 0; id < n; ++id) {
+    const uint32_t k = slot_of_id_[id];
+    s.positions[id] = p_.x[k];
+    s.radii[id] = p_.r[k];
+    s.orientations[id] = p_.q[k];
+    s.velocities[id] = p_.v[k];
+    s.angular_velocities[id] = p_.w[k];
+  }
+  for (size_t k = 0; k < c_.size(); ++k) {
+    if (!(c_.flags[k] & kTouching)) continue;
+    const uint32_t i = c_.i[k], j = c_.j[k];
+    SnapshotContact c;
+    c.a = p_.id[i];
+    c.b = p_.id[j];
+    c.normal = (p_.x[j] - p_.x[i]).normalized();
+    c.fn = c_.fn[k];
+    c.ft = c_.ft[k];
+    const PairStiffness st =
+        pair_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j]);
+    c.moment = st.kr * c_.theta[k];
+    const double m_pl = law_.eta * st.r_mean * c.fn;
+    c.rolling_ratio = m_pl > 0 ? std::min(1.0, c.moment.norm() / m_pl) : 0.0;
+    c.sliding = c_.flags[k] & kSliding;
+    s.contacts.push_back(c);
+  }
+  for (int w = 0; w < 6; ++w) {
+    SnapshotWall& sw = s.walls[w];
+    sw.axis = walls_[w].axis;
+    sw.side = walls_[w].side;
+    sw.position = walls_[w].position;
+    sw.force = walls_[w].force;
+    sw.stress = walls_[w].active ? walls_.stress(w) : 0.0;
+  }
+  s.observables = observables();
+  return s;
+}
+
+}  // namespace triax

@@ -1,0 +1,126 @@
+// The DEM engine state and its explicit time step. Owns particles, walls and contacts;
+// knows nothing of tests, rendering or files. A step is:
+//   [rebuild neighbour list if needed] -> contact forces (parallel over pairs)
+//   -> fixed-order accumulation per particle (parallel over particles)
+//   -> wall contacts (serial, fixed order) -> leapfrog integration with Cundall damping.
+// No step depends on the thread count: 1 and N threads give bitwise identical states.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "engine/contact_law.hpp"
+#include "engine/contact_store.hpp"
+#include "engine/material.hpp"
+#include "engine/neighbor_list.hpp"
+#include "engine/particles.hpp"
+#include "engine/snapshot.hpp"
+#include "engine/thread_pool.hpp"
+#include "engine/walls.hpp"
+
+namespace triax {
+
+struct StepTimings {  // accumulated seconds, for benchmarks
+  double detection = 0, forces = 0, accumulation = 0, walls = 0, integration = 0;
+  int64_t rebuilds = 0;
+};
+
+class World {
+ public:
+  World(const Material& material, const WallMaterial& wall_material = {});
+
+  // -- building
+  uint32_t add_particle(const Vec3& x, double radius);  // returns the stable id
+  // Places the six walls on the box faces and activates them.
+  void set_box(const Vec3& lo, const Vec3& hi) {
+    walls_.set_box(lo, hi);
+    for (auto& w : walls_.w) w.active = true;
+    need_rebuild_ = true;
+  }
+  void set_gravity(const Vec3& g) { gravity_ = g; }
+  void set_threads(int threads) { threads_ = std::min(threads, 64); }  // 0: all cores
+  void set_skin(double skin);                                          // m; default 0.1 r_min
+  void set_dt(double dt) { dt_ = dt; }
+
+  // -- parameters that may change between steps
+  void set_material(const Material& m);  // friction, rolling, damping, density ...
+  const Material& material() const { return material_; }
+  const WallMaterial& wall_material() const { return wall_material_; }
+  // Multiplies every radius (and mass, inertia) by `factor` (sample growth).
+  void scale_radii(double factor);
+  // Sets the radius of one particle by id (overlap removal after growth).
+  void set_radius(uint32_t id, double r);
+  // Per-particle stiffness moduli (Pa) and state, by id.
+  void set_stiffness(uint32_t id, double kn, double ks);
+  void set_velocity(uint32_t id, const Vec3& v, const Vec3& w);
+  void set_position(uint32_t id, const Vec3& x);
+  Vec3 position(uint32_t id) const { return p_.x[slot_of_id_[id]]; }
+  Vec3 velocity(uint32_t id) const { return p_.v[slot_of_id_[id]]; }
+  Vec3 angular_velocity(uint32_t id) const { return p_.w[slot_of_id_[id]]; }
+  double mass(uint32_t id) const { return 1.0 / p_.inv_m[slot_of_id_[id]]; }
+  double inertia(uint32_t id) const { return 1.0 / p_.inv_i[slot_of_id_[id]]; }
+
+  // -- stepping
+  void step();
+  void steps(int64_t n) {
+    for (int64_t k = 0; k < n; ++k) step();
+  }
+  // sqrt(m / K) over particles for translation and rotation, K the stiffness of their
+  // contacts (a single contact's for isolated particles).
+  double critical_time_step() const;
+
+  // -- observation
+  SnapshotObservables observables() const;
+  Snapshot snapshot() const;
+  double kinetic_energy() const;
+  double solid_volume() const;
+  double porosity() const { return 1.0 - solid_volume() / walls_.volume(); }
+  double max_overlap_ratio() const;  // max over touching pairs of Un / min(rA, rB)
+
+  int64_t step_count() const { return step_; }
+  double time() const { return time_; }
+  double dt() const { return dt_; }
+  double skin() const { return skin_; }
+  int threads() const;
+  size_t particle_count() const { return p_.size(); }
+  WallSet& walls() { return walls_; }
+  const WallSet& walls() const { return walls_; }
+  const Particles& particles() const { return p_; }
+  Particles& particles() { return p_; }
+  const ContactStore& contacts() const { return c_; }
+  const std::vector<uint32_t>& slot_of_id() const { return slot_of_id_; }
+  const StepTimings& timings() const { return timings_; }
+  void reset_timings() { timings_ = {}; }
+  // Forces a neighbour-list rebuild before the next step (positions or radii changed).
+  void invalidate_neighbors() { need_rebuild_ = true; }
+
+ private:
+  void rebuild();
+  void compute_contact_forces();
+  void accumulate_forces();
+  void compute_wall_forces();
+  void integrate();
+  void check_blowup(int64_t slot, const char* what) const;
+
+  Material material_;
+  WallMaterial wall_material_;
+  LawParameters law_, wall_law_;
+  Particles p_;
+  ContactStore c_;
+  std::array<WallContacts, 6> wc_;
+  std::array<double, 6> wall_pos_rebuild_{};
+  WallSet walls_;
+  CellGrid grid_;
+  PoolHandle pool_;  // not part of the state: copies make their own
+  std::vector<uint32_t> slot_of_id_;
+  Vec3 gravity_ = Vec3::Zero();
+  double dt_ = 1e-5;
+  double skin_ = -1;
+  int threads_ = 0;
+  int64_t step_ = 0;
+  double time_ = 0;
+  bool need_rebuild_ = true;
+  double max_disp2_ = 0;  // since the last rebuild
+  StepTimings timings_;
+};
+
+}  // namespace triax
