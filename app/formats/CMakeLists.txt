@@ -1,1 +1,12 @@
-# owned by the app/formats work; placeholder until it lands
+# File formats at the app edge: TOML configs (toml++), results.h5 (HDF5 C++), CSV and JSON.
+# Needs only the engine's headers (plain data structs), no engine code.
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+
+add_library(triax_formats STATIC config_file.cpp results_file.cpp)
+target_include_directories(triax_formats PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(triax_formats
+  PUBLIC triax_engine
+  PRIVATE hdf5::hdf5_cpp hdf5::hdf5 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_compile_features(triax_formats PUBLIC cxx_std_20)

@@ -2,8 +2,11 @@
 // range), apply --set KEY=VALUE overrides, and write a config back as TOML.
 // Units at this edge follow the key names (test.sigma3_kpa is kPa); TriaxConfig is SI.
 #pragma once
+#include <array>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "engine/triaxial_config.hpp"
@@ -29,5 +32,15 @@ void validate_config(const TriaxConfig& cfg);
 std::vector<std::string> config_keys();
 // The config as TOML, every key present; parse_config(to_toml(c)) == c.
 std::string to_toml(const TriaxConfig& cfg);
+
+// One key's value in the units its name says (what to_toml writes): numbers as double,
+// integers as int64_t, stiffness_reading and packing_file as strings, size_m as 3 doubles.
+using ConfigValue = std::variant<bool, int64_t, double, std::string, std::array<double, 3>>;
+struct ConfigEntry {
+  std::string key;  // "section.key", as in config_keys()
+  ConfigValue value;
+};
+// Every key with its value, in config_keys() order (results.h5 stores them as attributes).
+std::vector<ConfigEntry> config_entries(const TriaxConfig& cfg);
 
 }  // namespace triax

@@ -1,5 +1,5 @@
 // results.h5: the HDF5 file a triaxial run writes and the renderer/studio replay.
-// Layout (documented in README.md):
+// Layout (documented in app/formats/README-results.md):
 //   /config            attribute "toml" (text) + one attribute per key
 //   /curve             extendable compound table of CurvePoint rows, appended and
 //                      flushed as the run goes (a killed run keeps its curve)
@@ -57,6 +57,7 @@ class ResultsReader {
   ResultsReader& operator=(const ResultsReader&) = delete;
 
   std::string config_toml() const;
+  TriaxConfig config() const;  // config_toml() parsed back; throws ResultsError
   std::vector<CurvePoint> curve() const;
   std::optional<TestSummary> summary() const;
   size_t snapshot_count() const;
