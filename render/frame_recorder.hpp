@@ -1,0 +1,68 @@
+// Snapshots to PNG frames and/or a movie in one object, for `triax render` and
+// `triax run --movie`:
+//   FrameRecorder rec(options);  for (...) rec.add(snapshot);  rec.finish();
+// The camera is framed on the first snapshot and kept (optionally orbiting), and colour
+// ranges only grow across frames, so a movie does not flicker.
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "engine/snapshot.hpp"
+#include "render/backend.hpp"
+#include "render/camera.hpp"
+#include "render/movie_writer.hpp"
+#include "render/scene.hpp"
+
+namespace triax::render {
+
+struct RecorderOptions {
+  View view = View::Spheres;
+  ColorMode color = ColorMode::Radius;
+  int width = 1280, height = 720;
+  int fps = 30;
+  std::string out_dir;            // PNG frames out_dir/frame_00000.png ...; empty: no PNGs
+  std::string movie_path;         // H.264 movie; empty: no movie
+  float orbit_deg_per_frame = 0;  // camera azimuth turn per frame
+  BackendKind backend = BackendKind::OsMesa;
+  SceneOptions scene;                 // the rest of the look (view and color above win)
+  std::optional<OrbitCamera> camera;  // default: framed on the first snapshot's box
+  bool sticky_ranges = true;          // colour/force ranges never shrink across frames
+  std::string ffmpeg = "ffmpeg";
+};
+
+class FrameRecorder {
+ public:
+  // Creates out_dir and starts ffmpeg as needed; throws RenderError (no PNG dir and no
+  // movie, unwritable directory, missing ffmpeg, no GL context).
+  explicit FrameRecorder(RecorderOptions options);
+  ~FrameRecorder();
+  FrameRecorder(const FrameRecorder&) = delete;
+  FrameRecorder& operator=(const FrameRecorder&) = delete;
+
+  // Renders one frame. Displacement and rotation are measured from the first snapshot,
+  // or from the first one in the "shear" stage once it arrives.
+  void add(const Snapshot& snapshot);
+  // Finishes the movie (waits for ffmpeg); throws RenderError if it failed.
+  void finish();
+
+  size_t frames() const { return frames_; }
+  OrbitCamera& camera() { return camera_; }
+  Backend& backend() { return *backend_; }
+  const std::string& last_png() const { return last_png_; }
+  double last_frame_ms() const { return last_ms_; }  // render + read back + write
+
+ private:
+  RecorderOptions opt_;
+  std::unique_ptr<Backend> backend_;
+  std::unique_ptr<MovieWriter> movie_;
+  OrbitCamera camera_;
+  bool camera_set_ = false;
+  std::optional<Snapshot> reference_;
+  double sphere_max_ = 0, force_max_ = 0;
+  size_t frames_ = 0;
+  std::string last_png_;
+  double last_ms_ = 0;
+};
+
+}  // namespace triax::render
