@@ -10,8 +10,16 @@
 namespace triax {
 
 namespace {
-constexpr int kSpins = 1 << 15;  // ~0.1-1 ms of spinning before sleeping
+constexpr int kPauseSpins = 1 << 11;  // busy-wait first: phases are a few us apart
+constexpr int kSpins = 1 << 14;       // then yield (the peer may be descheduled), then sleep
+
+inline void backoff(int spins) {
+  if (spins < kPauseSpins)
+    TRIAX_PAUSE();
+  else
+    std::this_thread::yield();
 }
+}  // namespace
 
 ThreadPool::ThreadPool(int threads) {
   for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { worker(t); });

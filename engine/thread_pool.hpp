@@ -4,6 +4,7 @@
 // on a futex, so an idle engine costs no CPU. OpenMP's passive waiting cost ~1 ms per
 // parallel region on a loaded 2-core machine, more than a whole step.
 #pragma once
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -21,11 +22,14 @@ class ThreadPool {
 
   int size() const { return static_cast<int>(workers_.size()) + 1; }
 
-  // Calls f(begin, end) on every thread for its static block of [0, n); returns when all
-  // blocks are done.
+  // Calls f(begin, end) for static blocks of [0, n), at least `grain` items each, one
+  // block per thread; returns when all blocks are done. Small ranges run inline: waking a
+  // peer costs more than the work.
   template <class F>
-  void for_range(int64_t n, F&& f) {
-    if (size() == 1 || n < 2 * size()) {
+  void for_range(int64_t n, F&& f, int64_t grain = 1) {
+    const int parts =
+        static_cast<int>(std::clamp<int64_t>(n / std::max<int64_t>(grain, 1), 1, size()));
+    if (parts == 1) {
       f(int64_t{0}, n);
       return;
     }
@@ -33,11 +37,11 @@ class ThreadPool {
       F* f;
       int64_t n;
       int parts;
-    } ctx{&f, n, size()};
+    } ctx{&f, n, parts};
     dispatch(
         [](void* c, int t) {
           auto* x = static_cast<Ctx*>(c);
-          (*x->f)(x->n * t / x->parts, x->n * (t + 1) / x->parts);
+          if (t < x->parts) (*x->f)(x->n * t / x->parts, x->n * (t + 1) / x->parts);
         },
         &ctx);
   }

@@ -173,20 +173,23 @@ void World::rebuild() {
   c_.i.swap(pi);
   c_.j.swap(pj);
   const int64_t np = static_cast<int64_t>(c_.size());
-  pool.for_range(np, [&](int64_t k0, int64_t k1) {
-    for (int64_t k = k0; k < k1; ++k) {
-      const uint32_t a = p_.id[c_.i[k]], b = p_.id[c_.j[k]];
-      const uint64_t key = pair_key(a, b);
-      auto it = std::lower_bound(kept.begin(), kept.end(), key,
-                                 [](const Kept& e, uint64_t kk) { return e.key < kk; });
-      if (it != kept.end() && it->key == key) {
-        const double sign = a < b ? 1.0 : -1.0;
-        c_.ft[k] = sign * it->ft;
-        c_.theta[k] = sign * it->theta;
-        c_.flags[k] = kTouching;
-      }
-    }
-  });
+  pool.for_range(
+      np,
+      [&](int64_t k0, int64_t k1) {
+        for (int64_t k = k0; k < k1; ++k) {
+          const uint32_t a = p_.id[c_.i[k]], b = p_.id[c_.j[k]];
+          const uint64_t key = pair_key(a, b);
+          auto it = std::lower_bound(kept.begin(), kept.end(), key,
+                                     [](const Kept& e, uint64_t kk) { return e.key < kk; });
+          if (it != kept.end() && it->key == key) {
+            const double sign = a < b ? 1.0 : -1.0;
+            c_.ft[k] = sign * it->ft;
+            c_.theta[k] = sign * it->theta;
+            c_.flags[k] = kTouching;
+          }
+        }
+      },
+      grain_);
   c_.build_adjacency(p_.size());
 
   // 4. Wall candidates: particles within the skin of each active wall.
@@ -230,71 +233,77 @@ void World::compute_contact_forces() {
   const double* r = p_.r.data();
   const double* kn = p_.kn.data();
   const double* ks = p_.ks.data();
-  pool_.get(threads()).for_range(np, [&](int64_t k0, int64_t k1) {
-    for (int64_t k = k0; k < k1; ++k) {
-      const uint32_t i = c_.i[k], j = c_.j[k];
-      const Vec3 d = x[j] - x[i];
-      const double dist2 = d.squaredNorm();
-      const double rsum = r[i] + r[j];
-      if (dist2 >= rsum * rsum) {
-        if (c_.flags[k]) {  // separated: the history is dropped
-          c_.flags[k] = 0;
-          c_.ft[k].setZero();
-          c_.theta[k].setZero();
-          c_.force_i[k].setZero();
-          c_.torque_i[k].setZero();
-          c_.torque_j[k].setZero();
-          c_.fn[k] = 0;
+  pool_.get(threads()).for_range(
+      np,
+      [&](int64_t k0, int64_t k1) {
+        for (int64_t k = k0; k < k1; ++k) {
+          const uint32_t i = c_.i[k], j = c_.j[k];
+          const Vec3 d = x[j] - x[i];
+          const double dist2 = d.squaredNorm();
+          const double rsum = r[i] + r[j];
+          if (dist2 >= rsum * rsum) {
+            if (c_.flags[k]) {  // separated: the history is dropped
+              c_.flags[k] = 0;
+              c_.ft[k].setZero();
+              c_.theta[k].setZero();
+              c_.force_i[k].setZero();
+              c_.torque_i[k].setZero();
+              c_.torque_j[k].setZero();
+              c_.fn[k] = 0;
+            }
+            continue;
+          }
+          const double dist = std::sqrt(dist2);
+          ContactKinematics kin;
+          kin.n = d / dist;
+          kin.overlap = rsum - dist;
+          const double ai = r[i] - 0.5 * kin.overlap, aj = r[j] - 0.5 * kin.overlap;
+          const Vec3 vrel = v[j] - v[i] - (ai * w[i] + aj * w[j]).cross(kin.n);
+          kin.dus = (vrel - vrel.dot(kin.n) * kin.n) * dt;
+          const Vec3 wrel = w[j] - w[i];
+          kin.dtheta = (wrel - wrel.dot(kin.n) * kin.n) * dt;
+          kin.twist = 0.5 * dt * (w[i] + w[j]).dot(kin.n);
+          const PairStiffness s = pair_stiffness(law, kn[i], kn[j], ks[i], ks[j], r[i], r[j]);
+          ContactHistory h{c_.ft[k], c_.theta[k]};
+          const ContactOutcome out = evaluate_contact(law, s, kin, h);
+          c_.ft[k] = h.ft;
+          c_.theta[k] = h.theta;
+          const Vec3 nxft = kin.n.cross(h.ft);
+          c_.force_i[k] = out.force_on_a;
+          c_.torque_i[k] = ai * nxft + out.moment_on_a;
+          c_.torque_j[k] = aj * nxft - out.moment_on_a;
+          c_.fn[k] = out.fn;
+          c_.flags[k] = static_cast<uint8_t>(kTouching | (out.sliding ? kSliding : 0) |
+                                             (out.rolling_plastic ? kRollingPlastic : 0));
         }
-        continue;
-      }
-      const double dist = std::sqrt(dist2);
-      ContactKinematics kin;
-      kin.n = d / dist;
-      kin.overlap = rsum - dist;
-      const double ai = r[i] - 0.5 * kin.overlap, aj = r[j] - 0.5 * kin.overlap;
-      const Vec3 vrel = v[j] - v[i] - (ai * w[i] + aj * w[j]).cross(kin.n);
-      kin.dus = (vrel - vrel.dot(kin.n) * kin.n) * dt;
-      const Vec3 wrel = w[j] - w[i];
-      kin.dtheta = (wrel - wrel.dot(kin.n) * kin.n) * dt;
-      kin.twist = 0.5 * dt * (w[i] + w[j]).dot(kin.n);
-      const PairStiffness s = pair_stiffness(law, kn[i], kn[j], ks[i], ks[j], r[i], r[j]);
-      ContactHistory h{c_.ft[k], c_.theta[k]};
-      const ContactOutcome out = evaluate_contact(law, s, kin, h);
-      c_.ft[k] = h.ft;
-      c_.theta[k] = h.theta;
-      const Vec3 nxft = kin.n.cross(h.ft);
-      c_.force_i[k] = out.force_on_a;
-      c_.torque_i[k] = ai * nxft + out.moment_on_a;
-      c_.torque_j[k] = aj * nxft - out.moment_on_a;
-      c_.fn[k] = out.fn;
-      c_.flags[k] = static_cast<uint8_t>(kTouching | (out.sliding ? kSliding : 0) |
-                                         (out.rolling_plastic ? kRollingPlastic : 0));
-    }
-  });
+      },
+      grain_);
 }
 
 void World::accumulate_forces() {
   const int64_t n = static_cast<int64_t>(p_.size());
   const uint32_t* start = c_.adj_start.data();
   const uint32_t* adj = c_.adj.data();
-  pool_.get(threads()).for_range(n, [&](int64_t s0, int64_t s1) {
-    for (int64_t s = s0; s < s1; ++s) {
-      Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-      for (uint32_t e = start[s]; e < start[s + 1]; ++e) {
-        const uint32_t k = adj[e] >> 1;
-        if (adj[e] & 1) {
-          f -= c_.force_i[k];
-          t += c_.torque_j[k];
-        } else {
-          f += c_.force_i[k];
-          t += c_.torque_i[k];
+  pool_.get(threads()).for_range(
+      n,
+      [&](int64_t s0, int64_t s1) {
+        for (int64_t s = s0; s < s1; ++s) {
+          Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+          for (uint32_t e = start[s]; e < start[s + 1]; ++e) {
+            const uint32_t k = adj[e] >> 1;
+            if (adj[e] & 1) {
+              f -= c_.force_i[k];
+              t += c_.torque_j[k];
+            } else {
+              f += c_.force_i[k];
+              t += c_.torque_i[k];
+            }
+          }
+          p_.f[s] = f;
+          p_.t[s] = t;
         }
-      }
-      p_.f[s] = f;
-      p_.t[s] = t;
-    }
-  });
+      },
+      grain_);
 }
 
 void World::compute_wall_forces() {
@@ -359,37 +368,40 @@ void World::integrate() {
   std::array<int64_t, 64> bad_part;
   bad_part.fill(std::numeric_limits<int64_t>::max());
   std::atomic<int> block{0};
-  pool.for_range(n, [&](int64_t s0, int64_t s1) {
-    const int b = block.fetch_add(1, std::memory_order_relaxed);
-    double max_disp2 = 0;
-    int64_t bad = std::numeric_limits<int64_t>::max();
-    for (int64_t s = s0; s < s1; ++s) {
-      const double inv_m = p_.inv_m[s];
-      const Vec3 f = damped(p_.f[s] + g / inv_m, p_.v[s], damping);
-      const Vec3 v = p_.v[s] + (dt * inv_m) * f;
-      p_.v[s] = v;
-      p_.x[s] += dt * v;
-      const Vec3 t = damped(p_.t[s], p_.w[s], damping);
-      const Vec3 w = p_.w[s] + (dt * p_.inv_i[s]) * t;
-      p_.w[s] = w;
-      // q' = q + dt/2 (0, w) q, renormalised (first order, cheap; spheres only need it
-      // for display of rotations).
-      Quat& q = p_.q[s];
-      const Vec3 u = 0.5 * dt * w;
-      const Quat dq(-u.dot(q.vec()), q.w() * u.x() + u.y() * q.z() - u.z() * q.y(),
-                    q.w() * u.y() + u.z() * q.x() - u.x() * q.z(),
-                    q.w() * u.z() + u.x() * q.y() - u.y() * q.x());
-      q.coeffs() += dq.coeffs();
-      q.normalize();
-      max_disp2 = std::max(max_disp2, (p_.x[s] - p_.x_rebuild[s]).squaredNorm());
-      // Moving more than half a radius in one step, or not a number: blown up.
-      const double step2 = v.squaredNorm() * dt * dt;
-      if (!(step2 < 0.25 * p_.r[s] * p_.r[s]) || !(w.squaredNorm() * dt * dt < 0.25))
-        bad = std::min<int64_t>(bad, s);
-    }
-    disp_part[b] = max_disp2;
-    bad_part[b] = bad;
-  });
+  pool.for_range(
+      n,
+      [&](int64_t s0, int64_t s1) {
+        const int b = block.fetch_add(1, std::memory_order_relaxed);
+        double max_disp2 = 0;
+        int64_t bad = std::numeric_limits<int64_t>::max();
+        for (int64_t s = s0; s < s1; ++s) {
+          const double inv_m = p_.inv_m[s];
+          const Vec3 f = damped(p_.f[s] + g / inv_m, p_.v[s], damping);
+          const Vec3 v = p_.v[s] + (dt * inv_m) * f;
+          p_.v[s] = v;
+          p_.x[s] += dt * v;
+          const Vec3 t = damped(p_.t[s], p_.w[s], damping);
+          const Vec3 w = p_.w[s] + (dt * p_.inv_i[s]) * t;
+          p_.w[s] = w;
+          // q' = q + dt/2 (0, w) q, renormalised (first order, cheap; spheres only need it
+          // for display of rotations).
+          Quat& q = p_.q[s];
+          const Vec3 u = 0.5 * dt * w;
+          const Quat dq(-u.dot(q.vec()), q.w() * u.x() + u.y() * q.z() - u.z() * q.y(),
+                        q.w() * u.y() + u.z() * q.x() - u.x() * q.z(),
+                        q.w() * u.z() + u.x() * q.y() - u.y() * q.x());
+          q.coeffs() += dq.coeffs();
+          q.normalize();
+          max_disp2 = std::max(max_disp2, (p_.x[s] - p_.x_rebuild[s]).squaredNorm());
+          // Moving more than half a radius in one step, or not a number: blown up.
+          const double step2 = v.squaredNorm() * dt * dt;
+          if (!(step2 < 0.25 * p_.r[s] * p_.r[s]) || !(w.squaredNorm() * dt * dt < 0.25))
+            bad = std::min<int64_t>(bad, s);
+        }
+        disp_part[b] = max_disp2;
+        bad_part[b] = bad;
+      },
+      grain_);
   const int blocks = block.load();
   double max_disp2 = 0;
   int64_t bad = std::numeric_limits<int64_t>::max();

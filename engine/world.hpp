@@ -5,6 +5,7 @@
 //   -> wall contacts (serial, fixed order) -> leapfrog integration with Cundall damping.
 // No step depends on the thread count: 1 and N threads give bitwise identical states.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -39,6 +40,8 @@ class World {
   void set_gravity(const Vec3& g) { gravity_ = g; }
   void set_threads(int threads) { threads_ = std::min(threads, 64); }  // 0: all cores
   void set_skin(double skin);                                          // m; default 0.1 r_min
+  // Fewest items (pairs, particles) per thread in a parallel phase; below, it runs inline.
+  void set_parallel_grain(int64_t grain) { grain_ = std::max<int64_t>(grain, 1); }
   void set_dt(double dt) { dt_ = dt; }
 
   // -- parameters that may change between steps
@@ -116,6 +119,7 @@ class World {
   double dt_ = 1e-5;
   double skin_ = -1;
   int threads_ = 0;
+  int64_t grain_ = 2048;
   int64_t step_ = 0;
   double time_ = 0;
   bool need_rebuild_ = true;
