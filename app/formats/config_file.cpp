@@ -16,6 +16,8 @@
 #include <sstream>
 #include <string_view>
 #include <tuple>
+#include <type_traits>
+#include <utility>
 
 namespace triax {
 namespace {
@@ -24,400 +26,176 @@ enum class Kind { Number, Integer, Boolean, String, Vec3 };
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+using Getter = ConfigValue (*)(const TriaxConfig&);
+using Setter = void (*)(TriaxConfig&, const ConfigValue&);
+
+// Accepted values of a number or integer key (and of each entry of a Vec3).
+struct Range {
+  double lo = -kInf, hi = kInf;
+  bool lo_open = false, hi_open = false;
+};
+// clang-format off
+constexpr Range gt(double lo) { return {lo, kInf, true, false}; }
+constexpr Range ge(double lo) { return {lo, kInf, false, false}; }
+constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }      // [lo, hi]
+constexpr Range open(double lo, double hi) { return {lo, hi, true, true}; }          // (lo, hi)
+constexpr Range open_closed(double lo, double hi) { return {lo, hi, true, false}; }  // (lo, hi]
+constexpr Range closed_open(double lo, double hi) { return {lo, hi, false, true}; }  // [lo, hi)
+constexpr Range any() { return {}; }
+// clang-format on
+
+// How a key reads and writes its field of TriaxConfig.
+struct Access {
+  Kind kind;
+  Getter get;
+  Setter set;
+};
+
+// TOML-side type of a C++ field: integers of every width travel as int64_t.
+template <class T>
+using Stored = std::conditional_t<std::is_same_v<T, bool>, bool,
+                                  std::conditional_t<std::is_integral_v<T>, int64_t, T>>;
+
+// A plain field `cfg.*Section.*Field`, its kind deduced from its type.
+template <auto Section, auto Field>
+constexpr Access field() {
+  using T = std::decay_t<decltype(std::declval<TriaxConfig>().*Section.*Field)>;
+  constexpr Kind kind = std::is_same_v<T, bool>     ? Kind::Boolean
+                        : std::is_integral_v<T>     ? Kind::Integer
+                        : std::is_same_v<T, double> ? Kind::Number
+                                                    : Kind::String;
+  return {kind, [](const TriaxConfig& c) { return ConfigValue(Stored<T>(c.*Section.*Field)); },
+          [](TriaxConfig& c, const ConfigValue& v) {
+            c.*Section.*Field = static_cast<T>(std::get<Stored<T>>(v));
+          }};
+}
+
+constexpr auto kMaterial = &TriaxConfig::material;
+constexpr auto kWall = &TriaxConfig::wall;
+constexpr auto kSample = &TriaxConfig::sample;
+constexpr auto kTest = &TriaxConfig::test;
+
+// The three keys whose text differs from the field: units, an enum, a vector.
+constexpr Access sigma3_kpa{
+    Kind::Number, [](const TriaxConfig& c) { return ConfigValue(c.test.sigma3 / 1e3); },
+    [](TriaxConfig& c, const ConfigValue& v) { c.test.sigma3 = std::get<double>(v) * 1e3; }};
+constexpr Access stiffness_reading{
+    Kind::String,
+    [](const TriaxConfig& c) {
+      return ConfigValue(
+          std::string(c.material.stiffness_reading == StiffnessReading::Full ? "full" : "paper"));
+    },
+    [](TriaxConfig& c, const ConfigValue& v) {
+      c.material.stiffness_reading =
+          std::get<std::string>(v) == "full" ? StiffnessReading::Full : StiffnessReading::Paper;
+    }};
+constexpr Access size_m{Kind::Vec3,
+                        [](const TriaxConfig& c) {
+                          const Vec3& s = c.sample.size;
+                          return ConfigValue(std::array<double, 3>{s.x(), s.y(), s.z()});
+                        },
+                        [](TriaxConfig& c, const ConfigValue& v) {
+                          const auto& a = std::get<std::array<double, 3>>(v);
+                          c.sample.size = Vec3(a[0], a[1], a[2]);
+                        }};
+
 struct KeySpec {
+  KeySpec(const char* key, Access a, Range r, const char* unit, const char* doc,
+          std::vector<std::string> choices = {})
+      : key(key),
+        kind(a.kind),
+        doc(doc),
+        unit(unit),
+        lo(r.lo),
+        hi(r.hi),
+        lo_open(r.lo_open),
+        hi_open(r.hi_open),
+        choices(std::move(choices)),
+        get(a.get),
+        set(a.set) {}
   const char* key;  // "section.key"
   Kind kind;
   const char* doc;   // one line for to_toml
   const char* unit;  // shown in range messages, "" for none
-  // Accepted range for numbers / integers (and each entry of a Vec3).
-  double lo = -kInf, hi = kInf;
-  bool lo_open = false, hi_open = false;
+  double lo, hi;
+  bool lo_open, hi_open;
   std::vector<std::string> choices;  // for enumerated strings
-  ConfigValue (*get)(const TriaxConfig&);
-  void (*set)(TriaxConfig&, const ConfigValue&);
+  Getter get;
+  Setter set;
 };
-
-double num(const ConfigValue& v) {
-  return std::get<double>(v);
-}
-int64_t integer(const ConfigValue& v) {
-  return std::get<int64_t>(v);
-}
 
 const std::vector<KeySpec>& key_specs() {
   // Immutable after the first call; the order is the order of to_toml and config_keys.
+  // clang-format off
   static const std::vector<KeySpec> specs = {
-      {"material.kn_pa",
-       Kind::Number,
-       "normal contact stiffness modulus kn",
-       "Pa",
-       0,
-       kInf,
-       true,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.material.kn; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.material.kn = num(v); }},
-      {"material.alpha",
-       Kind::Number,
-       "stiffness ratio ks/kn",
-       "",
-       0,
-       10,
-       true,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.material.alpha; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.material.alpha = num(v); }},
-      {"material.mu_deg",
-       Kind::Number,
-       "inter-particle friction angle",
-       "deg",
-       0,
-       89,
-       false,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.material.mu_deg; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.material.mu_deg = num(v); }},
-      {"material.beta",
-       Kind::Number,
-       "rolling stiffness coefficient, kr = beta Ks r^2",
-       "",
-       0,
-       10,
-       false,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.material.beta; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.material.beta = num(v); }},
-      {"material.eta",
-       Kind::Number,
-       "plastic moment coefficient, Mpl = eta r |Fn|",
-       "",
-       0,
-       10,
-       false,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.material.eta; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.material.eta = num(v); }},
-      {"material.density",
-       Kind::Number,
-       "grain density",
-       "kg/m^3",
-       0,
-       kInf,
-       true,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.material.density; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.material.density = num(v); }},
-      {"material.damping",
-       Kind::Number,
-       "Cundall local non-viscous damping",
-       "",
-       0,
-       1,
-       false,
-       true,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.material.damping; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.material.damping = num(v); }},
-      {"material.stiffness_reading",
-       Kind::String,
-       "eq. 6: \"paper\" Kn = kn r/2 for equal kn, \"full\" Kn = kn r",
-       "",
-       -kInf,
-       kInf,
-       false,
-       false,
-       {"paper", "full"},
-       [](const TriaxConfig& c) -> ConfigValue {
-         return std::string(c.material.stiffness_reading == StiffnessReading::Full ? "full"
-                                                                                   : "paper");
-       },
-       [](TriaxConfig& c, const ConfigValue& v) {
-         c.material.stiffness_reading =
-             std::get<std::string>(v) == "full" ? StiffnessReading::Full : StiffnessReading::Paper;
-       }},
-      {"wall.mu_deg",
-       Kind::Number,
-       "wall friction angle (0: smooth walls)",
-       "deg",
-       0,
-       89,
-       false,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.wall.mu_deg; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.wall.mu_deg = num(v); }},
-      {"wall.rolling",
-       Kind::Boolean,
-       "rolling resistance at walls",
-       "",
-       -kInf,
-       kInf,
-       false,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.wall.rolling; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.wall.rolling = std::get<bool>(v); }},
-      {"sample.count",
-       Kind::Integer,
-       "number of spheres",
-       "",
-       10,
-       5000000,
-       false,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.sample.count; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.sample.count = integer(v); }},
-      {"sample.porosity",
-       Kind::Number,
-       "target porosity after radius expansion",
-       "",
-       0.3,
-       0.6,
-       true,
-       true,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.sample.porosity; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.sample.porosity = num(v); }},
-      {"sample.r_min",
-       Kind::Number,
-       "smallest radius",
-       "m",
-       0,
-       kInf,
-       true,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.sample.r_min; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.sample.r_min = num(v); }},
-      {"sample.r_max",
-       Kind::Number,
-       "largest radius (> r_min)",
-       "m",
-       0,
-       kInf,
-       true,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.sample.r_max; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.sample.r_max = num(v); }},
-      {"sample.weibull_shape",
-       Kind::Number,
-       "shape k of the truncated Weibull radii",
-       "",
-       0,
-       kInf,
-       true,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.sample.weibull_shape; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.sample.weibull_shape = num(v); }},
-      {"sample.weibull_scale",
-       Kind::Number,
-       "scale lambda of the truncated Weibull radii",
-       "m",
-       0,
-       kInf,
-       true,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.sample.weibull_scale; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.sample.weibull_scale = num(v); }},
-      {"sample.seed",
-       Kind::Integer,
-       "random seed of the sample generation",
-       "",
-       0,
-       static_cast<double>(INT64_MAX),
-       false,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue {
-         // Seeds above INT64_MAX cannot be written as TOML integers; validate rejects them.
-         return static_cast<int64_t>(std::min<uint64_t>(c.sample.seed, uint64_t(INT64_MAX)));
-       },
-       [](TriaxConfig& c, const ConfigValue& v) {
-         c.sample.seed = static_cast<uint64_t>(integer(v));
-       }},
-      {"sample.size_m",
-       Kind::Vec3,
-       "prism [x, y, z], axial along y",
-       "m",
-       0,
-       kInf,
-       true,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue {
-         return std::array<double, 3>{c.sample.size.x(), c.sample.size.y(), c.sample.size.z()};
-       },
-       [](TriaxConfig& c, const ConfigValue& v) {
-         const auto& a = std::get<std::array<double, 3>>(v);
-         c.sample.size = Vec3(a[0], a[1], a[2]);
-       }},
-      {"sample.packing_file",
-       Kind::String,
-       "start from this packing instead of generating (relative: to this file)",
-       "",
-       -kInf,
-       kInf,
-       false,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.sample.packing_file; },
-       [](TriaxConfig& c, const ConfigValue& v) {
-         c.sample.packing_file = std::get<std::string>(v);
-       }},
-      {"test.sigma3_kpa",
-       Kind::Number,
-       "confining pressure",
-       "kPa",
-       0,
-       kInf,
-       true,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.test.sigma3 / 1e3; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.test.sigma3 = num(v) * 1e3; }},
-      {"test.axial_strain_max",
-       Kind::Number,
-       "axial strain at which shearing stops",
-       "",
-       0,
-       0.5,
-       true,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.test.axial_strain_max; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.test.axial_strain_max = num(v); }},
-      {"test.inertial_number",
-       Kind::Number,
-       "I = rate d50 sqrt(rho/sigma3), sets the strain rate",
-       "",
-       0,
-       0.1,
-       true,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.test.inertial_number; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.test.inertial_number = num(v); }},
-      {"test.strain_rate_per_s",
-       Kind::Number,
-       "axial strain rate (0: from the inertial number)",
-       "1/s",
-       0,
-       kInf,
-       false,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.test.strain_rate; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.test.strain_rate = num(v); }},
-      {"test.record_interval",
-       Kind::Number,
-       "axial strain between curve points",
-       "",
-       0,
-       kInf,
-       true,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.test.record_interval; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.test.record_interval = num(v); }},
-      {"test.snapshot_interval",
-       Kind::Number,
-       "axial strain between full snapshots (0: none)",
-       "",
-       0,
-       kInf,
-       false,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.test.snapshot_interval; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.test.snapshot_interval = num(v); }},
-      {"test.small_strain",
-       Kind::Number,
-       "upper end of the E and nu fit range",
-       "",
-       0,
-       0.05,
-       true,
-       true,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.test.small_strain; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.test.small_strain = num(v); }},
-      {"test.stress_tolerance",
-       Kind::Number,
-       "isotropic stage: |sigma - sigma3| / sigma3",
-       "",
-       0,
-       kInf,
-       true,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.test.stress_tolerance; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.test.stress_tolerance = num(v); }},
-      {"test.unbalanced_tolerance",
-       Kind::Number,
-       "isotropic stage: unbalanced force ratio",
-       "",
-       0,
-       kInf,
-       true,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.test.unbalanced_tolerance; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.test.unbalanced_tolerance = num(v); }},
-      {"test.dt_safety",
-       Kind::Number,
-       "time step / critical time step",
-       "",
-       0,
-       1,
-       true,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.test.dt_safety; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.test.dt_safety = num(v); }},
-      {"test.servo_gain",
-       Kind::Number,
-       "fraction of the wall stress error corrected per step",
-       "",
-       0,
-       1,
-       true,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.test.servo_gain; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.test.servo_gain = num(v); }},
-      {"test.max_isotropic_steps",
-       Kind::Integer,
-       "give up isotropic compression after",
-       "steps",
-       1,
-       static_cast<double>(INT64_MAX),
-       false,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return c.test.max_isotropic_steps; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.test.max_isotropic_steps = integer(v); }},
-      {"test.threads",
-       Kind::Integer,
-       "OpenMP threads (0: OpenMP default)",
-       "",
-       0,
-       static_cast<double>(INT_MAX),
-       false,
-       false,
-       {},
-       [](const TriaxConfig& c) -> ConfigValue { return int64_t{c.test.threads}; },
-       [](TriaxConfig& c, const ConfigValue& v) { c.test.threads = static_cast<int>(integer(v)); }},
+    {"material.kn_pa", field<kMaterial, &Material::kn>(), gt(0), "Pa",
+     "normal contact stiffness modulus kn"},
+    {"material.alpha", field<kMaterial, &Material::alpha>(), open_closed(0, 10), "",
+     "stiffness ratio ks/kn"},
+    {"material.mu_deg", field<kMaterial, &Material::mu_deg>(), closed(0, 89), "deg",
+     "inter-particle friction angle"},
+    {"material.beta", field<kMaterial, &Material::beta>(), closed(0, 10), "",
+     "rolling stiffness coefficient, kr = beta Ks r^2"},
+    {"material.eta", field<kMaterial, &Material::eta>(), closed(0, 10), "",
+     "plastic moment coefficient, Mpl = eta r |Fn|"},
+    {"material.density", field<kMaterial, &Material::density>(), gt(0), "kg/m^3",
+     "grain density"},
+    {"material.damping", field<kMaterial, &Material::damping>(), closed_open(0, 1), "",
+     "Cundall local non-viscous damping"},
+    {"material.stiffness_reading", stiffness_reading, any(), "",
+     "eq. 6: \"paper\" Kn = kn r/2 for equal kn, \"full\" Kn = kn r", {"paper", "full"}},
+    {"wall.mu_deg", field<kWall, &WallMaterial::mu_deg>(), closed(0, 89), "deg",
+     "wall friction angle (0: smooth walls)"},
+    {"wall.rolling", field<kWall, &WallMaterial::rolling>(), any(), "",
+     "rolling resistance at walls"},
+    {"sample.count", field<kSample, &SampleConfig::count>(), closed(10, 5000000), "",
+     "number of spheres"},
+    {"sample.porosity", field<kSample, &SampleConfig::porosity>(), open(0.3, 0.6), "",
+     "target porosity after radius expansion"},
+    {"sample.r_min", field<kSample, &SampleConfig::r_min>(), gt(0), "m",
+     "smallest radius"},
+    {"sample.r_max", field<kSample, &SampleConfig::r_max>(), gt(0), "m",
+     "largest radius (> r_min)"},
+    {"sample.weibull_shape", field<kSample, &SampleConfig::weibull_shape>(), gt(0), "",
+     "shape k of the truncated Weibull radii"},
+    {"sample.weibull_scale", field<kSample, &SampleConfig::weibull_scale>(), gt(0), "m",
+     "scale lambda of the truncated Weibull radii"},
+    // Seeds above INT64_MAX cannot be written as TOML integers; validate_config rejects them.
+    {"sample.seed", field<kSample, &SampleConfig::seed>(), ge(0), "",
+     "random seed of the sample generation"},
+    {"sample.size_m", size_m, gt(0), "m",
+     "prism [x, y, z], axial along y"},
+    {"sample.packing_file", field<kSample, &SampleConfig::packing_file>(), any(), "",
+     "start from this packing instead of generating (relative: to this file)"},
+    {"test.sigma3_kpa", sigma3_kpa, gt(0), "kPa",
+     "confining pressure"},
+    {"test.axial_strain_max", field<kTest, &TestConfig::axial_strain_max>(), open_closed(0, 0.5), "",
+     "axial strain at which shearing stops"},
+    {"test.inertial_number", field<kTest, &TestConfig::inertial_number>(), open_closed(0, 0.1), "",
+     "I = rate d50 sqrt(rho/sigma3), sets the strain rate"},
+    {"test.strain_rate_per_s", field<kTest, &TestConfig::strain_rate>(), ge(0), "1/s",
+     "axial strain rate (0: from the inertial number)"},
+    {"test.record_interval", field<kTest, &TestConfig::record_interval>(), gt(0), "",
+     "axial strain between curve points"},
+    {"test.snapshot_interval", field<kTest, &TestConfig::snapshot_interval>(), ge(0), "",
+     "axial strain between full snapshots (0: none)"},
+    {"test.small_strain", field<kTest, &TestConfig::small_strain>(), open(0, 0.05), "",
+     "upper end of the E and nu fit range"},
+    {"test.stress_tolerance", field<kTest, &TestConfig::stress_tolerance>(), gt(0), "",
+     "isotropic stage: |sigma - sigma3| / sigma3"},
+    {"test.unbalanced_tolerance", field<kTest, &TestConfig::unbalanced_tolerance>(), gt(0), "",
+     "isotropic stage: unbalanced force ratio"},
+    {"test.dt_safety", field<kTest, &TestConfig::dt_safety>(), open_closed(0, 1), "",
+     "time step / critical time step"},
+    {"test.servo_gain", field<kTest, &TestConfig::servo_gain>(), open_closed(0, 1), "",
+     "fraction of the wall stress error corrected per step"},
+    {"test.max_isotropic_steps", field<kTest, &TestConfig::max_isotropic_steps>(), ge(1), "steps",
+     "give up isotropic compression after"},
+    // Upper bound: the field is an int (the message shows ">= 0").
+    {"test.threads", field<kTest, &TestConfig::threads>(), closed(0, INT_MAX), "",
+     "OpenMP threads (0: OpenMP default)"},
   };
+  // clang-format on
   return specs;
 }
 
