@@ -41,6 +41,10 @@ FrameRecorder::FrameRecorder(RecorderOptions options) : opt_(std::move(options))
   backend_ = make_backend(opt_.backend, opt_.width, opt_.height);
   opt_.scene.view = opt_.view;
   opt_.scene.color = opt_.color;
+  if (opt_.reference) {
+    reference_ = std::move(opt_.reference);
+    fixed_reference_ = true;
+  }
   if (opt_.camera) {
     camera_ = *opt_.camera;
     camera_set_ = true;
@@ -51,7 +55,8 @@ FrameRecorder::~FrameRecorder() = default;  // MovieWriter's destructor closes f
 
 void FrameRecorder::add(const Snapshot& s) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (!reference_ || (s.test.stage == "shear" && reference_->test.stage != "shear")) {
+  if (!fixed_reference_ &&
+      (!reference_ || (s.test.stage == "shear" && reference_->test.stage != "shear"))) {
     reference_ = s;
   }
   if (!camera_set_) {

@@ -28,6 +28,9 @@ struct RecorderOptions {
   SceneOptions scene;                 // the rest of the look (view and color above win)
   std::optional<OrbitCamera> camera;  // default: framed on the first snapshot's box
   bool sticky_ranges = true;          // colour/force ranges never shrink across frames
+  // Displacement/rotation reference; default: the first snapshot added, replaced by the
+  // first one in the "shear" stage.
+  std::optional<Snapshot> reference;
   std::string ffmpeg = "ffmpeg";
 };
 
@@ -59,6 +62,7 @@ class FrameRecorder {
   OrbitCamera camera_;
   bool camera_set_ = false;
   std::optional<Snapshot> reference_;
+  bool fixed_reference_ = false;
   double sphere_max_ = 0, force_max_ = 0;
   size_t frames_ = 0;
   std::string last_png_;

@@ -1,0 +1,36 @@
+// `triax render RESULTS.h5 --out DIR ...`: replays the snapshots stored in a results file
+// into PNG frames and/or an H.264 movie, off-screen (OSMesa), with DISPLAY unset.
+#pragma once
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace triax {
+
+struct RenderCommandOptions {
+  std::string results;           // RESULTS.h5
+  std::string out_dir;           // PNG frames DIR/frame_00000.png ...
+  std::string view = "spheres";  // spheres | forces | both
+  std::string color = "radius";  // radius | displacement | rotation | rolling
+  int width = 1280, height = 720;
+  int fps = 30;
+  std::string movie;               // optional DIR/movie.mp4
+  int every = 1;                   // every N-th snapshot
+  double orbit_deg = 0;            // camera azimuth turned across all frames
+  bool no_png = false;             // movie only
+  std::string backend = "osmesa";  // osmesa | null (tests)
+};
+
+// Runs the command; messages and progress on stderr. Returns the exit code: 0 done,
+// 2 bad input (options, unreadable file, no snapshots, missing ffmpeg, unwritable
+// directory), 1 a failure while rendering or encoding.
+int run_render_command(const RenderCommandOptions& options);
+
+// Registers the `render` subcommand. On failure its callback throws
+// CLI::RuntimeError(code) after printing the message, so `return app.exit(e)` in main
+// yields the code.
+void add_render_command(CLI::App& app);
+
+}  // namespace triax
