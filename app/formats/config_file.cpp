@@ -527,6 +527,8 @@ void apply_override(TriaxConfig& cfg, const std::string& text) {
     is_toml = parsed.size() == 1 && parsed.contains("v");
   } catch (const toml::parse_error&) {
   }
+  // A string key takes the text as written even when it also reads as TOML (pack=1e3).
+  if (is_toml && s->kind == Kind::String && !parsed.get("v")->is_string()) is_toml = false;
   if (is_toml) {
     assign(cfg, *s, *parsed.get("v"), " (in --set " + text + ")");
   } else {

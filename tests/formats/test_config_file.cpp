@@ -123,6 +123,17 @@ TEST(ConfigFile, ToTomlWritesEveryKey) {
   EXPECT_EQ(config_keys().size(), 32u);  // 8 material, 2 wall, 9 sample, 13 test
 }
 
+// Tripwire: every field of TriaxConfig must have a key (to_toml writes every key, and
+// results.h5 stores the config as TOML). A field added in engine/ changes these (x86-64,
+// libstdc++) sizes; then
+// add its key to the table in app/formats/config_file.cpp and update the numbers here.
+TEST(ConfigFile, EveryConfigFieldHasAKey) {
+  EXPECT_EQ(sizeof(Material), 64u) << "new Material field? add a material.* key";
+  EXPECT_EQ(sizeof(WallMaterial), 16u) << "new WallMaterial field? add a wall.* key";
+  EXPECT_EQ(sizeof(SampleConfig), 80u + sizeof(std::string)) << "new SampleConfig field?";
+  EXPECT_EQ(sizeof(TestConfig), 104u) << "new TestConfig field? add a test.* key";
+}
+
 TEST(ConfigFile, RoundTripOfDefaultsIsExact) {
   const TriaxConfig c{};
   expect_same(parse_config(to_toml(c), "roundtrip.toml"), c);
@@ -273,6 +284,10 @@ TEST(ConfigFile, OverridesApplyOverTheFile) {
   const TriaxConfig d = parse_config(
       "", "f.toml", {"material.stiffness_reading=\"full\"", "material.stiffness_reading=paper"});
   EXPECT_EQ(d.material.stiffness_reading, StiffnessReading::Paper);
+  // String keys take bare text even where it would read as another TOML type.
+  EXPECT_EQ(parse_config("", "f.toml", {"sample.packing_file=1e3"}).sample.packing_file, "1e3");
+  EXPECT_EQ(parse_config("", "f.toml", {"sample.packing_file=a=b.txt"}).sample.packing_file,
+            "a=b.txt");
 }
 
 TEST(ConfigFile, BadOverridesAreConfigErrors) {
