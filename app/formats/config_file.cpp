@@ -187,6 +187,8 @@ const std::vector<KeySpec>& key_specs() {
      "isotropic stage: unbalanced force ratio"},
     {"test.dt_safety", field<kTest, &TestConfig::dt_safety>(), open_closed(0, 1), "",
      "time step / critical time step"},
+    {"test.dt_s", field<kTest, &TestConfig::dt>(), ge(0), "s",
+     "fixed time step (0: dt_safety x critical time step)"},
     {"test.servo_gain", field<kTest, &TestConfig::servo_gain>(), open_closed(0, 1), "",
      "fraction of the wall stress error corrected per step"},
     {"test.max_isotropic_steps", field<kTest, &TestConfig::max_isotropic_steps>(), ge(1), "steps",

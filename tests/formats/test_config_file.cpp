@@ -49,6 +49,7 @@ void expect_same(const TriaxConfig& a, const TriaxConfig& b) {
   EXPECT_EQ(a.test.stress_tolerance, b.test.stress_tolerance);
   EXPECT_EQ(a.test.unbalanced_tolerance, b.test.unbalanced_tolerance);
   EXPECT_EQ(a.test.dt_safety, b.test.dt_safety);
+  EXPECT_EQ(a.test.dt, b.test.dt);
   EXPECT_EQ(a.test.servo_gain, b.test.servo_gain);
   EXPECT_EQ(a.test.max_isotropic_steps, b.test.max_isotropic_steps);
   EXPECT_EQ(a.test.threads, b.test.threads);
@@ -104,7 +105,7 @@ threads = 3
   EXPECT_EQ(c.sample.packing_file, "/abs/pack.txt");
   EXPECT_EQ(c.test.sigma3, 250e3);  // kPa in the file, Pa inside
   EXPECT_EQ(c.test.threads, 3);
-  EXPECT_EQ(c.material.mu_deg, 30.0);  // untouched keys keep their defaults
+  EXPECT_EQ(c.material.mu_deg, TriaxConfig{}.material.mu_deg);  // untouched: default
 }
 
 TEST(ConfigFile, ToTomlWritesEveryKey) {
@@ -120,18 +121,18 @@ TEST(ConfigFile, ToTomlWritesEveryKey) {
     ASSERT_NE(sec_pos, std::string::npos) << section;
     EXPECT_NE(text.find(line, sec_pos), std::string::npos) << key;
   }
-  EXPECT_EQ(config_keys().size(), 32u);  // 8 material, 2 wall, 9 sample, 13 test
+  EXPECT_EQ(config_keys().size(), 33u);  // 8 material, 2 wall, 9 sample, 14 test
 }
 
 // Tripwire: every field of TriaxConfig must have a key (to_toml writes every key, and
-// results.h5 stores the config as TOML). A field added in engine/ changes these (x86-64,
-// libstdc++) sizes; then
-// add its key to the table in app/formats/config_file.cpp and update the numbers here.
+// results.h5 stores the config as TOML). A field added in engine/ changes these sizes
+// (x86-64, libstdc++); then add its key to the table in app/formats/config_file.cpp and
+// update the numbers here.
 TEST(ConfigFile, EveryConfigFieldHasAKey) {
   EXPECT_EQ(sizeof(Material), 64u) << "new Material field? add a material.* key";
   EXPECT_EQ(sizeof(WallMaterial), 16u) << "new WallMaterial field? add a wall.* key";
   EXPECT_EQ(sizeof(SampleConfig), 80u + sizeof(std::string)) << "new SampleConfig field?";
-  EXPECT_EQ(sizeof(TestConfig), 104u) << "new TestConfig field? add a test.* key";
+  EXPECT_EQ(sizeof(TestConfig), 112u) << "new TestConfig field? add a test.* key";
 }
 
 TEST(ConfigFile, RoundTripOfDefaultsIsExact) {
@@ -157,6 +158,7 @@ TEST(ConfigFile, RoundTripOfAwkwardValuesIsExact) {
   c.test.strain_rate = 12345678901234567890.0;  // shortest text has no '.' or exponent
   c.test.threads = 7;
   c.test.max_isotropic_steps = 1;
+  c.test.dt = 1.2345678901234567e-5;
   const TriaxConfig back = parse_config(to_toml(c), "awkward.toml");
   expect_same(back, c);
 }
@@ -332,7 +334,7 @@ TEST(ConfigFile, EntriesFollowKeysOrderAndUnits) {
       EXPECT_EQ(std::get<double>(e.value), 300.0);
     }
     if (e.key == "sample.count") {
-      EXPECT_EQ(std::get<int64_t>(e.value), 10648);
+      EXPECT_EQ(std::get<int64_t>(e.value), c.sample.count);
     }
     if (e.key == "material.stiffness_reading") {
       EXPECT_EQ(std::get<std::string>(e.value), "paper");
