@@ -19,6 +19,10 @@ class CellGrid {
   void find_pairs(const Particles& p, double skin, ThreadPool& pool, std::vector<uint32_t>& pi,
                   std::vector<uint32_t>& pj);
 
+  size_t memory_bytes() const {
+    return (cell_of_.capacity() + cell_start_.capacity()) * sizeof(uint32_t);
+  }
+
  private:
   void setup(const Particles& p, double skin);
   Vec3 lo_;

@@ -33,7 +33,8 @@ struct TestConfig {
   double small_strain = 0.005;      // E and nu fit range
   double stress_tolerance = 0.01;   // isotropic stage: |sigma - sigma3| / sigma3
   double unbalanced_tolerance = 0.01;
-  double dt_safety = 0.5;   // dt = dt_safety * critical time step
+  double dt_safety = 0.8;   // dt = dt_safety * critical time step
+  double dt = 0;            // s; if > 0 a fixed time step instead (benchmarks)
   double servo_gain = 0.5;  // fraction of the stress error corrected per step
   int64_t max_isotropic_steps = 400000;
   int threads = 0;  // 0: OpenMP default

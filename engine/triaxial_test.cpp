@@ -76,7 +76,7 @@ TriaxialTest::TriaxialTest(const TriaxConfig& cfg) : cfg_(cfg) {
   world_ = world_from_packing(pk, growth, WallMaterial{}, cfg_.test.threads);
   growth_target_scale_ = std::cbrt((1 - cfg_.sample.porosity) * volume / vs) / s0;
   strain_rate_ = 0;
-  world_->set_dt(cfg_.test.dt_safety * world_->critical_time_step());
+  update_dt();
   stage_ = Stage::Generation;
 }
 
@@ -87,6 +87,11 @@ TriaxialTest::TriaxialTest(const TriaxConfig& cfg, const World& prepared)
 }
 
 TriaxialTest::~TriaxialTest() = default;
+
+void TriaxialTest::update_dt() {
+  world_->set_dt(cfg_.test.dt > 0 ? cfg_.test.dt
+                                  : cfg_.test.dt_safety * world_->critical_time_step());
+}
 
 void TriaxialTest::set_stage(Stage s) {
   const Stage from = stage_;
@@ -134,7 +139,7 @@ void TriaxialTest::step_generation() {
     if (f > 1) {
       w.scale_radii(f);
       current_scale_ *= f;
-      if (++growth_cycles_ % 20 == 0) w.set_dt(cfg_.test.dt_safety * w.critical_time_step());
+      if (++growth_cycles_ % 20 == 0) update_dt();
     }
     return;
   }
@@ -174,7 +179,7 @@ void TriaxialTest::begin_isotropic() {
   w.set_material(cfg_.material);
   w.invalidate_neighbors();
   w.step();  // forms the contacts so that the time step sees them
-  w.set_dt(cfg_.test.dt_safety * w.critical_time_step());
+  update_dt();
   const double d50 = median_diameter(w);
   strain_rate_ =
       cfg_.test.strain_rate > 0
@@ -224,7 +229,7 @@ void TriaxialTest::step_isotropic() {
 void TriaxialTest::begin_shear() {
   World& w = *world_;
   for (int k = 0; k < 6; ++k) w.walls()[k].velocity = 0;
-  w.set_dt(cfg_.test.dt_safety * w.critical_time_step());
+  update_dt();
   h0_ = w.walls().length(1);
   lx0_ = w.walls().length(0);
   lz0_ = w.walls().length(2);

@@ -63,11 +63,15 @@ class TriaxialTest {
   bool advance(int64_t max_steps);
   // Runs only until the generation stage has ended (series: prepare once, then copy).
   void run_generation();
+  // Starts the shear stage from the current state, skipping isotropic compression (a
+  // packing already at sigma3, benchmarks).
+  void skip_to_shear() { begin_shear(); }
 
   Stage stage() const { return stage_; }
   Progress progress() const;
   const std::vector<CurvePoint>& curve() const { return curve_; }
   const TriaxConfig& config() const { return cfg_; }
+  double wall_seconds() const { return wall_seconds_; }
   Snapshot snapshot() const;
   Fabric fabric() const { return compute_fabric(snapshot()); }
   TestSummary summary() const;
@@ -92,6 +96,7 @@ class TriaxialTest {
   void servo_wall(int w, double target_stress, double v_max);
   CurvePoint measure() const;
   void set_stage(Stage s);
+  void update_dt();
 
   TriaxConfig cfg_;
   std::unique_ptr<World> world_;

@@ -486,6 +486,27 @@ double World::critical_time_step() const {
   return dt;
 }
 
+namespace {
+template <class T>
+size_t bytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+}  // namespace
+
+MemoryUse World::memory_use() const {
+  MemoryUse m;
+  m.particles = bytes(p_.x) + bytes(p_.v) + bytes(p_.w) + bytes(p_.f) + bytes(p_.t) + bytes(p_.q) +
+                bytes(p_.r) + bytes(p_.inv_m) + bytes(p_.inv_i) + bytes(p_.kn) + bytes(p_.ks) +
+                bytes(p_.id) + bytes(p_.x_rebuild) + bytes(slot_of_id_) + bytes(c_.adj_start);
+  m.contacts = bytes(c_.i) + bytes(c_.j) + bytes(c_.ft) + bytes(c_.theta) + bytes(c_.force_i) +
+               bytes(c_.torque_i) + bytes(c_.torque_j) + bytes(c_.fn) + bytes(c_.flags) +
+               bytes(c_.adj);
+  for (const WallContacts& wc : wc_)
+    m.walls += bytes(wc.slot) + bytes(wc.ft) + bytes(wc.theta) + bytes(wc.fn) + bytes(wc.flags);
+  m.grid = grid_.memory_bytes();
+  return m;
+}
+
 double World::kinetic_energy() const {
   double e = 0;
   for (size_t s = 0; s < p_.size(); ++s)

@@ -20,6 +20,11 @@
 
 namespace triax {
 
+struct MemoryUse {  // bytes held by the state arrays
+  size_t particles = 0, contacts = 0, walls = 0, grid = 0;
+  size_t total() const { return particles + contacts + walls + grid; }
+};
+
 struct StepTimings {  // accumulated seconds, for benchmarks
   double detection = 0, forces = 0, accumulation = 0, walls = 0, integration = 0;
   int64_t rebuilds = 0;
@@ -92,6 +97,7 @@ class World {
   const ContactStore& contacts() const { return c_; }
   const std::vector<uint32_t>& slot_of_id() const { return slot_of_id_; }
   const StepTimings& timings() const { return timings_; }
+  MemoryUse memory_use() const;
   void reset_timings() { timings_ = {}; }
   // Forces a neighbour-list rebuild before the next step (positions or radii changed).
   void invalidate_neighbors() { need_rebuild_ = true; }

@@ -1,0 +1,15 @@
+// Registration of the CLI subcommands (one file each). Each callback throws
+// CLI::RuntimeError(code) on failure after printing its message: 2 for bad input,
+// 1 for a run that failed, 3 for a run that stopped before the end (results written).
+#pragma once
+
+namespace CLI {
+class App;
+}
+
+namespace triax {
+void add_run_command(CLI::App& app);
+void add_series_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
+void add_config_command(CLI::App& app);
+}  // namespace triax

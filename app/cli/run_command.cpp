@@ -1,0 +1,83 @@
+// `triax run`: one drained triaxial test, all stages, outputs in DIR.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <memory>
+
+#include "app/cli/commands.hpp"
+#include "app/cli/config_options.hpp"
+#include "app/cli/run_session.hpp"
+#include "app/formats/results_file.hpp"
+#include "engine/packing_io.hpp"
+#include "render/movie_writer.hpp"
+
+namespace triax {
+
+namespace {
+struct RunOptions {
+  ConfigOptions config;
+  std::string out;
+  std::string movie;
+  bool quiet = false;
+};
+
+void print_summary(const TestSummary& s) {
+  const MacroParameters& m = s.macro;
+  std::printf(
+      "sigma3 %.0f kPa: E = %.1f MPa, nu = %.3f, phi_peak = %.2f deg, psi = %.2f deg, "
+      "q_peak = %.1f kPa at eps1 = %.2f %%, n0 = %.3f, %lld steps in %.1f s\n",
+      s.sigma3 / 1e3, m.young_modulus / 1e6, m.poisson_ratio, m.peak_friction_deg, m.dilatancy_deg,
+      m.peak_deviator / 1e3, 100 * m.axial_strain_at_peak, s.initial_porosity,
+      static_cast<long long>(s.steps), s.wall_seconds);
+}
+}  // namespace
+
+int run_one(const TriaxConfig& cfg, const SessionOptions& so) {
+  SessionResult r;
+  try {
+    r = run_session(cfg, so);
+  } catch (const ResultsError& e) {
+    std::fprintf(stderr, "triax: %s\n", e.what());
+    return 1;
+  } catch (const PackingError& e) {
+    std::fprintf(stderr, "triax: %s\n", e.what());
+    return 2;
+  } catch (const std::runtime_error& e) {  // output directory, movie (ffmpeg) ...
+    std::fprintf(stderr, "triax: %s\n", e.what());
+    return 2;
+  }
+  print_summary(r.summary);
+  std::printf("results in %s (results.h5, curve.csv, summary.json)\n", so.out_dir.c_str());
+  if (!r.completed) {
+    std::fprintf(stderr, "triax: the test did not complete: %s (what was recorded is saved)\n",
+                 r.error.c_str());
+    return 3;
+  }
+  return 0;
+}
+
+void add_run_command(CLI::App& app) {
+  auto opt = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "run",
+      "Run one drained triaxial test: radius expansion to the target porosity (or a packing "
+      "file), isotropic compression to sigma3 between six servo walls, then axial compression at "
+      "constant strain rate with the lateral walls at sigma3. Writes DIR/results.h5, "
+      "DIR/curve.csv and DIR/summary.json.\nExit codes: 0 done, 2 bad input, 3 stopped early "
+      "(results so far written), 1 other failure.");
+  add_config_options(*cmd, opt->config);
+  cmd->add_option("-o,--out", opt->out, "Output directory")->required();
+  cmd->add_option("--movie", opt->movie, "Also render an H.264 movie of the run (off-screen)");
+  cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
+  cmd->callback([opt]() {
+    const TriaxConfig cfg = load_config_or_exit(opt->config);
+    SessionOptions so;
+    so.out_dir = opt->out;
+    so.movie = opt->movie;
+    so.quiet = opt->quiet;
+    so.interrupted = &install_interrupt_flag();
+    const int code = run_one(cfg, so);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace triax
