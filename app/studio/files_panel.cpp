@@ -1,0 +1,131 @@
+// Save results (results.h5 + curve.csv + summary.json via app/formats), screenshots,
+// movies of the 3D view, and replay of a results.h5 (scrub through its snapshots; the
+// plots follow the cursor).
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <filesystem>
+
+#include "app/formats/results_file.hpp"
+#include "app/studio/studio_app.hpp"
+
+namespace triax::studio {
+
+namespace {
+
+// Runs on a worker thread: everything it touches is an immutable copy.
+std::string save_results(const std::string& dir, RunRecord rec, SimulationStatus st) {
+  try {
+    std::filesystem::create_directories(dir);
+    TestSummary summary;
+    if (rec.summary) {
+      summary = *rec.summary;
+    } else {
+      // Still running: summarise what has been recorded so far.
+      summary.sigma3 = rec.config.test.sigma3;
+      summary.macro = extract_macro(rec.curve, rec.config.test.small_strain);
+      summary.particles = rec.config.sample.count;
+      summary.steps = st.progress.step;
+      summary.status = "in progress (saved from the studio)";
+    }
+    {
+      ResultsWriter w(dir + "/results.h5", rec.config);
+      for (const auto& p : rec.curve) w.append_curve(p);
+      for (const auto& s : rec.snapshots) w.write_snapshot(*s);
+      if (rec.fabric_isotropic) w.write_fabric("isotropic", *rec.fabric_isotropic);
+      if (rec.fabric_final) w.write_fabric("final", *rec.fabric_final);
+      w.write_summary(summary);
+      w.flush();
+    }
+    write_curve_csv(dir + "/curve.csv", rec.curve);
+    write_text_file(dir + "/summary.json", summary_json(summary));
+    return "saved " + dir + "/results.h5, curve.csv, summary.json (" +
+           std::to_string(rec.curve.size()) + " points, " + std::to_string(rec.snapshots.size()) +
+           " snapshots)";
+  } catch (const std::exception& e) {
+    return std::string("save failed: ") + e.what();
+  }
+}
+
+}  // namespace
+
+void draw_files_panel(StudioApp& app) {
+  const bool busy = app.saving.valid();
+  const float path_w = -150;
+
+  ImGui::SetNextItemWidth(path_w);
+  ImGui::InputText("##resdir", &app.results_dir);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(busy || app.live.curve.empty() || app.replay.has_value());
+  if (ImGui::Button(busy ? "Saving..." : "Save results")) {
+    app.saving = std::async(std::launch::async, save_results, app.results_dir, app.sim.record(),
+                            app.live.status);
+  }
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip(
+        "Write DIR/results.h5 (config, curve, snapshots, fabric, summary),\n"
+        "DIR/curve.csv and DIR/summary.json for the current run");
+
+  ImGui::SetNextItemWidth(path_w);
+  ImGui::InputText("##shot", &app.screenshot_path);
+  ImGui::SameLine();
+  if (ImGui::Button("Screenshot")) app.screenshot_requested = true;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Save the whole window as PNG");
+
+  ImGui::SetNextItemWidth(path_w);
+  ImGui::InputText("##movie", &app.movie_path);
+  ImGui::SameLine();
+  if (!app.movie.recording()) {
+    if (ImGui::Button("Record 3D view")) {
+      const int w = static_cast<int>((app.view3d_rect.z - app.view3d_rect.x) * app.fb_scale);
+      const int h = static_cast<int>((app.view3d_rect.w - app.view3d_rect.y) * app.fb_scale);
+      std::string err;
+      if (app.movie.open(app.movie_path, w, h, 30, &err))
+        app.say("recording " + app.movie_path);
+      else
+        app.say(err, true);
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Record every frame of the 3D view to an H.264 mp4 (ffmpeg)");
+  } else {
+    if (ImGui::Button("Stop recording")) {
+      const auto frames = app.movie.frames();
+      const bool ok = app.movie.close();
+      app.say(ok ? "wrote " + app.movie_path + " (" + std::to_string(frames) + " frames)"
+                 : "ffmpeg failed writing " + app.movie_path,
+              !ok);
+    }
+    ImGui::SameLine();
+    ImGui::TextColored({1, 0.3f, 0.3f, 1}, "REC %lld", static_cast<long long>(app.movie.frames()));
+  }
+
+  ImGui::Separator();
+  ImGui::SetNextItemWidth(path_w);
+  ImGui::InputTextWithHint("##replay", "out/results.h5", &app.replay_path);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(busy);
+  if (ImGui::Button("Open replay")) app.open_replay(app.replay_path);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "Open a results.h5 written by `triax run` (or Save results) and\n"
+        "scrub through its snapshots; plots, 3D view and fabric follow");
+  if (app.replay) {
+    Replay& r = *app.replay;
+    ImGui::BeginDisabled(busy || r.snapshots == 0);
+    int k = r.cursor;
+    ImGui::SetNextItemWidth(path_w);
+    if (ImGui::SliderInt("##scrub", &k, 0, std::max<int>(0, static_cast<int>(r.snapshots) - 1),
+                         "snapshot %d"))
+      app.load_replay_snapshot(k);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Back to live")) app.close_replay();
+    if (r.snapshot)
+      ImGui::Text("eps1 %.2f %%  q %.1f kPa  step %lld", r.snapshot->test.axial_strain * 100,
+                  r.snapshot->test.deviator / 1e3, static_cast<long long>(r.snapshot->step));
+  }
+}
+
+}  // namespace triax::studio

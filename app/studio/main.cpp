@@ -1,0 +1,223 @@
+// triax-studio: the desktop studio (GLFW window, Dear ImGui, OpenGL 3.3 core).
+//
+// Scripted mode for tests and demos:
+//   triax-studio --config FILE --autorun --screenshot out.png --after-seconds S --quit
+// runs the test, saves the whole window to PNG after S seconds and exits 0; a line
+// "triax-studio: ..." on stdout (and --report FILE as JSON) says how far the run got.
+#include <glad/gl.h>
+// glad first: it provides the GL declarations GLFW would otherwise pull from GL/gl.h.
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/formats/config_file.hpp"
+#include "app/studio/asset_paths.hpp"
+#include "app/studio/screenshot.hpp"
+#include "app/studio/studio_app.hpp"
+
+namespace {
+
+struct Options {
+  std::string config;
+  std::vector<std::string> sets;
+  bool autorun = false;
+  std::string screenshot;
+  double after_seconds = -1;
+  bool quit = false;
+  int width = 1280, height = 800;
+  std::string report;
+  std::string replay;
+  double max_fps = 60;
+};
+
+void glfw_error(int code, const char* what) {
+  std::fprintf(stderr, "triax-studio: GLFW error %d: %s\n", code, what);
+}
+
+void apply_style() {
+  ImGui::StyleColorsDark();
+  ImGuiStyle& s = ImGui::GetStyle();
+  s.WindowRounding = 0;
+  s.FrameRounding = 2;
+  s.WindowBorderSize = 1;
+  s.ItemSpacing = ImVec2(6, 4);
+  s.WindowPadding = ImVec2(6, 6);
+  s.Colors[ImGuiCol_WindowBg] = ImVec4(0.09f, 0.10f, 0.12f, 1.0f);
+  s.Colors[ImGuiCol_TitleBg] = ImVec4(0.13f, 0.16f, 0.22f, 1.0f);
+  s.Colors[ImGuiCol_TitleBgActive] = ImVec4(0.16f, 0.22f, 0.32f, 1.0f);
+}
+
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (static_cast<unsigned char>(c) >= 0x20) o += c;
+  }
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace triax::studio;
+  Options o;
+  CLI::App cli{"Triax Studio: DEM drained triaxial tests with live plots and 3D views"};
+  cli.add_option("--config", o.config, "TOML config to start from")->check(CLI::ExistingFile);
+  cli.add_option("--set", o.sets, "Override a config key: section.key=value (repeatable)");
+  cli.add_flag("--autorun", o.autorun, "Start the run at once");
+  cli.add_option("--screenshot", o.screenshot, "Save the window as PNG (with --after-seconds)");
+  cli.add_option("--after-seconds", o.after_seconds,
+                 "Seconds after start for --screenshot / --quit");
+  cli.add_flag("--quit", o.quit, "Exit after --after-seconds (after the screenshot)");
+  cli.add_option("--width", o.width, "Window width")->check(CLI::Range(320, 8192));
+  cli.add_option("--height", o.height, "Window height")->check(CLI::Range(240, 8192));
+  cli.add_option("--report", o.report, "Write a JSON report of the run state on exit");
+  cli.add_option("--replay", o.replay, "Open a results.h5 for replay");
+  cli.add_option("--max-fps", o.max_fps, "Frame-rate cap (leaves CPU to the engine)")
+      ->check(CLI::Range(1.0, 1000.0));
+  CLI11_PARSE(cli, argc, argv);
+  if ((o.quit || !o.screenshot.empty()) && o.after_seconds < 0) o.after_seconds = 5;
+
+  triax::TriaxConfig cfg;
+  try {
+    cfg = o.config.empty() ? triax::parse_config("", "defaults", o.sets)
+                           : triax::load_config_file(o.config, o.sets);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "triax-studio: %s\n", e.what());
+    return 2;
+  }
+  const std::string assets = find_assets_dir();
+  if (assets.empty()) std::fprintf(stderr, "triax-studio: warning: assets/ not found\n");
+
+  glfwSetErrorCallback(glfw_error);
+  if (!glfwInit()) {
+    std::fprintf(stderr, "triax-studio: cannot initialise GLFW (no display?)\n");
+    return 1;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  GLFWwindow* window = glfwCreateWindow(o.width, o.height, "Triax Studio", nullptr, nullptr);
+  if (!window) {
+    std::fprintf(stderr, "triax-studio: cannot create an OpenGL 3.3 core window\n");
+    glfwTerminate();
+    return 1;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  if (!gladLoadGL(glfwGetProcAddress)) {
+    std::fprintf(stderr, "triax-studio: cannot load OpenGL functions\n");
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return 1;
+  }
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // the layout is tiled and fixed: nothing to keep
+  apply_style();
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330");
+
+  int rc = 0;
+  {
+    auto app = std::make_unique<StudioApp>(assets, cfg, o.config);
+    if (!o.replay.empty()) app->open_replay(o.replay);
+    if (o.autorun) app->start_run();
+
+    using clock = std::chrono::steady_clock;
+    const auto t_start = clock::now();
+    auto t_last = t_start;
+    bool shot_done = o.screenshot.empty();
+    while (!glfwWindowShouldClose(window)) {
+      // Idle: sleep in the event wait; running: poll and redraw at the frame cap.
+      if (app->running() || app->movie.recording() || o.after_seconds >= 0)
+        glfwPollEvents();
+      else
+        glfwWaitEventsTimeout(0.1);
+      const auto t_frame = clock::now();
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      app->frame(ImGui::GetIO().DisplaySize);
+      ImGui::Render();
+      int fb_w = 0, fb_h = 0;
+      glfwGetFramebufferSize(window, &fb_w, &fb_h);
+      glViewport(0, 0, fb_w, fb_h);
+      glClearColor(0.05f, 0.05f, 0.07f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      const float scale = ImGui::GetIO().DisplayFramebufferScale.x;
+      app->after_render(fb_w, fb_h, scale > 0 ? scale : 1.0f);
+
+      const double elapsed = std::chrono::duration<double>(clock::now() - t_start).count();
+      const bool due = o.after_seconds >= 0 && elapsed >= o.after_seconds;
+      if (due && !shot_done) {
+        std::string err;
+        if (!save_framebuffer_png(o.screenshot, fb_w, fb_h, &err)) {
+          std::fprintf(stderr, "triax-studio: %s\n", err.c_str());
+          rc = 1;
+        }
+        shot_done = true;
+      }
+      glfwSwapBuffers(window);
+
+      // Frame statistics, then the cap (sleeping leaves the CPU to the engine).
+      const auto t_end = clock::now();
+      const double cpu_ms = std::chrono::duration<double, std::milli>(t_end - t_frame).count();
+      const double dt = std::chrono::duration<double>(t_end - t_last).count();
+      t_last = t_end;
+      auto& st = app->stats;
+      ++st.frames;
+      if (dt > 0) st.fps = st.fps == 0 ? 1.0 / dt : 0.95 * st.fps + 0.05 / dt;
+      st.frame_ms = st.frame_ms == 0 ? cpu_ms : 0.95 * st.frame_ms + 0.05 * cpu_ms;
+      const double budget = 1.0 / o.max_fps;
+      const double spent = std::chrono::duration<double>(clock::now() - t_frame).count();
+      if (spent < budget)
+        std::this_thread::sleep_for(std::chrono::duration<double>(budget - spent));
+      if (due && o.quit) break;
+    }
+
+    // How far the run got (the scripted-mode test reads this).
+    const double elapsed = std::chrono::duration<double>(clock::now() - t_start).count();
+    const auto st = app->sim.status();
+    const auto& p = st.progress;
+    const double mean_fps = elapsed > 0 ? static_cast<double>(app->stats.frames) / elapsed : 0;
+    std::printf(
+        "triax-studio: state=%s stage=%s steps=%lld eps1=%.6f curve_points=%zu "
+        "steps_per_s=%.1f frames=%lld mean_fps=%.2f gui_ms=%.2f seconds=%.2f\n",
+        run_state_name(st.state), triax::stage_name(p.stage), static_cast<long long>(p.step),
+        p.axial_strain, st.curve_size, st.steps_per_second,
+        static_cast<long long>(app->stats.frames), mean_fps, app->stats.frame_ms, elapsed);
+    std::fflush(stdout);
+    if (!o.report.empty()) {
+      std::ofstream f(o.report);
+      f << "{\"state\": \"" << run_state_name(st.state) << "\", \"stage\": \""
+        << triax::stage_name(p.stage) << "\", \"steps\": " << p.step
+        << ", \"axial_strain\": " << p.axial_strain << ", \"curve_points\": " << st.curve_size
+        << ", \"steps_per_second\": " << st.steps_per_second
+        << ", \"frames\": " << app->stats.frames << ", \"mean_fps\": " << mean_fps
+        << ", \"gui_frame_ms\": " << app->stats.frame_ms << ", \"seconds\": " << elapsed
+        << ", \"error\": \"" << json_escape(st.error) << "\"}\n";
+    }
+    // app (and its simulation thread, joined) goes before the GL context.
+  }
+
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return rc;
+}

@@ -1,0 +1,236 @@
+#include "app/studio/studio_app.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/formats/results_file.hpp"
+#include "app/studio/screenshot.hpp"
+
+namespace triax::studio {
+
+void place_window(ImVec2 pos, ImVec2 size) {
+  ImGui::SetNextWindowPos(pos, ImGuiCond_Always);
+  ImGui::SetNextWindowSize(size, ImGuiCond_Always);
+}
+
+std::string describe_config(const TriaxConfig& c) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "b=%.3g mu=%.3g s3=%.0f kPa n=%lld", c.material.beta,
+                c.material.mu_deg, c.test.sigma3 / 1e3, static_cast<long long>(c.sample.count));
+  return buf;
+}
+
+StudioApp::StudioApp(std::string assets, TriaxConfig initial, std::string path)
+    : assets_dir(std::move(assets)), edit(std::move(initial)), config_path(std::move(path)) {
+  // The reference data is optional: the studio works without it, and says so.
+  try {
+    lab = load_reference_csv(assets_dir + "/reference/labenne_sand_experiment.csv", "Labenne lab");
+  } catch (const std::exception& e) {
+    say(std::string("reference data: ") + e.what(), true);
+  }
+  try {
+    paper = load_reference_csv(assets_dir + "/reference/paper_dem_results.csv", "Paper DEM");
+  } catch (const std::exception& e) {
+    say(std::string("reference data: ") + e.what(), true);
+  }
+}
+
+StudioApp::~StudioApp() {
+  movie.close();
+  if (saving.valid()) saving.wait();
+}
+
+void StudioApp::say(std::string text, bool error) {
+  message = std::move(text);
+  message_is_error = error;
+}
+
+void StudioApp::start_run() {
+  close_replay();
+  live.config = edit;
+  view3d.set_reference(nullptr);
+  sim.start(edit);
+}
+
+bool StudioApp::running() const {
+  const auto s = live.status.state;
+  return s == RunState::Running || s == RunState::Preparing;
+}
+
+void StudioApp::poll_simulation() {
+  SimulationUpdate u = sim.poll(live.run_id, live.curve.size());
+  if (u.status.run_id != live.run_id) {
+    live.curve.clear();
+    live.macro = MacroParameters{};
+    live.macro_points = 0;
+    live.snapshot.reset();
+    live.fabric.reset();
+    view3d.set_reference(nullptr);
+    live.run_id = u.status.run_id;
+  }
+  live.status = u.status;
+  live.curve.resize(u.first);
+  live.curve.insert(live.curve.end(), u.new_points.begin(), u.new_points.end());
+  if (u.snapshot_serial != live.snapshot_serial) {
+    live.snapshot = u.snapshot;
+    live.snapshot_serial = u.snapshot_serial;
+    // Displacement/rotation colours are relative to the first state of the shear stage.
+    if (live.snapshot && !view3d.reference() && live.snapshot->test.stage == "shear")
+      view3d.set_reference(live.snapshot);
+  }
+  live.fabric = u.fabric;
+  if (live.curve.size() != live.macro_points) {
+    live.macro = extract_macro(live.curve, live.config.test.small_strain);
+    live.macro_points = live.curve.size();
+  }
+}
+
+std::span<const CurvePoint> StudioApp::view_curve() const {
+  return replay ? std::span<const CurvePoint>(replay->curve)
+                : std::span<const CurvePoint>(live.curve);
+}
+const MacroParameters& StudioApp::view_macro() const {
+  return replay ? replay->macro : live.macro;
+}
+const Snapshot* StudioApp::view_snapshot() const {
+  return replay ? replay->snapshot.get() : live.snapshot.get();
+}
+const Fabric* StudioApp::view_fabric() const {
+  return replay ? replay->fabric.get() : live.fabric.get();
+}
+std::optional<double> StudioApp::view_cursor() const {
+  if (replay && replay->snapshot) return replay->snapshot->test.axial_strain;
+  return std::nullopt;
+}
+double StudioApp::view_sigma3() const {
+  if (replay) return replay->sigma3;
+  return live.status.state == RunState::Idle ? edit.test.sigma3 : live.config.test.sigma3;
+}
+
+void StudioApp::keep_current_run(const std::string& name) {
+  if (live.curve.empty()) {
+    say("nothing to keep: the run has no curve yet", true);
+    return;
+  }
+  KeptRun k;
+  k.name = name.empty() ? describe_config(live.config) : name;
+  k.config = live.config;
+  k.curve = live.curve;
+  k.macro = live.macro;
+  k.color = static_cast<int>(kept.size()) + 1;
+  kept.push_back(std::move(k));
+  say("kept run '" + kept.back().name + "' as an overlay");
+}
+
+void StudioApp::open_replay(const std::string& path) {
+  try {
+    Replay r;
+    r.path = path;
+    r.reader = std::make_shared<ResultsReader>(path);
+    r.curve = r.reader->curve();
+    r.snapshots = r.reader->snapshot_count();
+    r.config_toml = r.reader->config_toml();
+    r.macro = extract_macro(r.curve);
+    if (!r.curve.empty()) r.sigma3 = r.curve.front().sigma3;
+    if (auto s = r.reader->summary()) r.sigma3 = s->sigma3;
+    replay = std::move(r);
+    view3d.set_reference(nullptr);
+    if (replay->snapshots > 0) {
+      view3d.set_reference(std::make_shared<const Snapshot>(replay->reader->snapshot(0)));
+      load_replay_snapshot(0);
+    }
+    say("replaying " + path + " (" + std::to_string(replay->snapshots) + " snapshots, " +
+        std::to_string(replay->curve.size()) + " curve points)");
+  } catch (const std::exception& e) {
+    replay.reset();
+    say(std::string("cannot open results: ") + e.what(), true);
+  }
+}
+
+void StudioApp::close_replay() {
+  if (!replay) return;
+  replay.reset();
+  view3d.set_reference(nullptr);
+}
+
+void StudioApp::load_replay_snapshot(int k) {
+  if (!replay || replay->snapshots == 0) return;
+  k = std::clamp(k, 0, static_cast<int>(replay->snapshots) - 1);
+  replay->cursor = k;
+  if (replay->loaded == k) return;
+  try {
+    replay->snapshot = std::make_shared<const Snapshot>(replay->reader->snapshot(k));
+    replay->fabric = std::make_shared<const Fabric>(compute_fabric(*replay->snapshot));
+    replay->loaded = k;
+  } catch (const std::exception& e) {
+    say(std::string("cannot read snapshot: ") + e.what(), true);
+  }
+}
+
+void StudioApp::frame(ImVec2 d) {
+  poll_simulation();
+  sim.set_live_snapshots(!replay);
+  if (saving.valid() && saving.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    const std::string m = saving.get();
+    say(m, m.rfind("saved", 0) != 0);
+  }
+
+  // Tiled layout: left column (run + parameters), middle (3D + fabric), right (plots +
+  // runs/files), status bar. Proportions hold from 1024x640 up.
+  const float status_h = ImGui::GetFrameHeight() + 6;
+  const float h = d.y - status_h;
+  const float left_w = std::clamp(d.x * 0.27f, 300.0f, 380.0f);
+  const float rest = d.x - left_w;
+  const float mid_w = std::floor(rest * 0.46f);
+  const float right_w = rest - mid_w;
+  const float run_h = std::min(236.0f, h * 0.34f);
+  const float view_h = std::floor(h * 0.58f);
+  const float plots_h = std::floor(h * 0.64f);
+
+  draw_run_panel(*this, {0, 0}, {left_w, run_h});
+  draw_parameters_panel(*this, {0, run_h}, {left_w, h - run_h});
+  draw_view3d_window(*this, {left_w, 0}, {mid_w, view_h});
+  draw_fabric_panel(*this, {left_w, view_h}, {mid_w, h - view_h});
+  draw_plots_panel(*this, {left_w + mid_w, 0}, {right_w, plots_h});
+
+  place_window({left_w + mid_w, plots_h}, {right_w, h - plots_h});
+  if (ImGui::Begin("Runs", nullptr, kTiledWindow | ImGuiWindowFlags_NoTitleBar)) {
+    if (ImGui::BeginTabBar("bottom-right")) {
+      if (ImGui::BeginTabItem("Macro parameters & compare")) {
+        draw_runs_panel(*this);
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("Save / replay")) {
+        draw_files_panel(*this);
+        ImGui::EndTabItem();
+      }
+      ImGui::EndTabBar();
+    }
+  }
+  ImGui::End();
+  draw_status_bar(*this, {0, h}, {d.x, status_h});
+}
+
+void StudioApp::after_render(int fb_w, int fb_h, float scale) {
+  fb_scale = scale;
+  if (screenshot_requested) {
+    screenshot_requested = false;
+    std::string err;
+    if (save_framebuffer_png(screenshot_path, fb_w, fb_h, &err))
+      say("saved screenshot " + screenshot_path);
+    else
+      say(err, true);
+  }
+  if (movie.recording()) {
+    // The 3D view's rectangle, in framebuffer pixels from the bottom-left.
+    const int x = static_cast<int>(view3d_rect.x * fb_scale);
+    const int y = fb_h - static_cast<int>(view3d_rect.y * fb_scale) - movie.height();
+    if (x >= 0 && y >= 0 && x + movie.width() <= fb_w && y + movie.height() <= fb_h) {
+      if (!movie.write(read_framebuffer(x, y, movie.width(), movie.height())))
+        say("movie: ffmpeg stopped taking frames", true);
+    }
+  }
+}
+
+}  // namespace triax::studio

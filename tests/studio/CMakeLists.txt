@@ -1,0 +1,60 @@
+# Studio tests: plot/reference maths (plain gtest), the scripted mode under Xvfb (run +
+# screenshot check), and the simulation-thread exchange under ThreadSanitizer.
+
+find_package(Threads REQUIRED)
+
+# (1) Plot axis maths and reference CSVs: no GL, no engine.
+add_executable(studio_test_plot_axis test_plot_axis.cpp
+  ${PROJECT_SOURCE_DIR}/app/studio/plot_axis.cpp
+  ${PROJECT_SOURCE_DIR}/app/studio/reference_data.cpp)
+target_include_directories(studio_test_plot_axis PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(studio_test_plot_axis PRIVATE GTest::gtest_main)
+target_compile_definitions(studio_test_plot_axis PRIVATE
+  TRIAX_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+gtest_discover_tests(studio_test_plot_axis DISCOVERY_TIMEOUT 60)
+
+# (2) Scripted mode: run quick.toml in a virtual X server, screenshot after a few seconds,
+# then check the PNG is not blank and the report says the run advanced.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN AND TARGET triax-studio)
+  set(_shot ${CMAKE_CURRENT_BINARY_DIR}/scripted.png)
+  set(_report ${CMAKE_CURRENT_BINARY_DIR}/scripted.json)
+  add_test(NAME studio_scripted_run
+    COMMAND ${CMAKE_COMMAND} -E env LP_NUM_THREADS=2
+      ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+      $<TARGET_FILE:triax-studio> --config ${PROJECT_SOURCE_DIR}/assets/configs/quick.toml
+      --autorun --screenshot ${_shot} --after-seconds 10 --quit --report ${_report})
+  set_tests_properties(studio_scripted_run PROPERTIES TIMEOUT 120 FIXTURES_SETUP studio_shot
+    PASS_REGULAR_EXPRESSION "triax-studio: state=(running|finished)")
+  add_test(NAME studio_scripted_cleanup COMMAND ${CMAKE_COMMAND} -E rm -f ${_shot} ${_report})
+  set_tests_properties(studio_scripted_cleanup PROPERTIES FIXTURES_SETUP studio_shot_clean)
+  set_tests_properties(studio_scripted_run PROPERTIES FIXTURES_REQUIRED studio_shot_clean)
+
+  add_executable(studio_test_screenshot test_screenshot.cpp)
+  target_include_directories(studio_test_screenshot PRIVATE /usr/include/stb)
+  target_link_libraries(studio_test_screenshot PRIVATE GTest::gtest_main stb)
+  target_compile_definitions(studio_test_screenshot PRIVATE
+    STUDIO_SHOT="${_shot}" STUDIO_REPORT="${_report}")
+  add_test(NAME studio_screenshot_check COMMAND studio_test_screenshot)
+  set_tests_properties(studio_screenshot_check PROPERTIES FIXTURES_REQUIRED studio_shot)
+endif()
+
+# (3) ThreadSanitizer build of the engine <-> GUI exchange: the engine sources and the
+# simulation thread compiled again with -fsanitize=thread, driven from another thread.
+if(NOT TRIAX_TSAN)
+  file(GLOB _engine_tsan_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/*.cpp)
+  set(_tsan_flags -fsanitize=thread -g -O1)
+  add_library(triax_engine_tsan STATIC ${_engine_tsan_sources})
+  target_include_directories(triax_engine_tsan PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(triax_engine_tsan PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX Threads::Threads)
+  target_compile_options(triax_engine_tsan PUBLIC ${_tsan_flags})
+  target_link_options(triax_engine_tsan PUBLIC -fsanitize=thread)
+
+  add_executable(studio_test_simulation_thread_tsan test_simulation_thread.cpp
+    ${PROJECT_SOURCE_DIR}/app/studio/simulation_thread.cpp)
+  target_link_libraries(studio_test_simulation_thread_tsan PRIVATE triax_engine_tsan
+    GTest::gtest_main)
+  add_test(NAME studio_simulation_thread_tsan COMMAND studio_test_simulation_thread_tsan)
+  set_tests_properties(studio_simulation_thread_tsan PROPERTIES TIMEOUT 300
+    ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1;OMP_NUM_THREADS=1")
+endif()
