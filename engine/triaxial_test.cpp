@@ -16,6 +16,7 @@ namespace triax {
 namespace {
 constexpr int kGrowthCycle = 25;       // steps between growth increments
 constexpr int kConvergenceCheck = 50;  // steps between isotropic convergence checks
+constexpr double kServoIntegral = 0.01;  // integral gain of the wall servo, per step
 
 double median_diameter(const World& w) {
   std::vector<double> r = w.particles().r;
@@ -146,7 +147,8 @@ void TriaxialTest::step_generation() {
   // Target size reached: relax, then remove the remaining overlaps by shrinking radii.
   relax_steps_ += kGrowthCycle;
   const SnapshotObservables o = w.observables();
-  if (!(o.unbalanced_ratio < 0.01 || relax_steps_ >= 20000)) return;
+  // An assembly below jamming has rattlers, so the ratio may stay high: cap the wait.
+  if (!(o.unbalanced_ratio < 0.01 || relax_steps_ >= 2000)) return;
   const ContactStore& c = w.contacts();
   const Particles& p = w.particles();
   std::vector<double> shrink(p.size(), 0.0);  // by id
@@ -192,12 +194,16 @@ void TriaxialTest::begin_isotropic() {
 void TriaxialTest::servo_wall(int k, double target_stress, double v_max) {
   Wall& wall = world_->walls()[k];
   const double err = target_stress * world_->walls().area(wall.axis) - wall.force;
-  // Move by the fraction `gain` of the displacement that would cancel the force error,
-  // through the wall's current contact stiffness; clamped for quasi-static loading.
-  double v_in = wall.stiffness > 0 ? cfg_.test.servo_gain * err / (wall.stiffness * world_->dt())
-                                   : (err > 0 ? v_max : -v_max);
-  v_in = std::clamp(v_in, -v_max, v_max);
-  wall.velocity = wall.inward() * v_in;
+  // Proportional part: move by the fraction `gain` of the displacement that would cancel
+  // the force error, through the wall's current contact stiffness. Integral part: a wall
+  // that must keep moving (dilation in shear) would otherwise lag by a steady error.
+  if (wall.stiffness <= 0) {
+    wall.velocity = wall.inward() * (err > 0 ? v_max : -v_max);
+    return;
+  }
+  const double p = cfg_.test.servo_gain * err / (wall.stiffness * world_->dt());
+  servo_integral_[k] = std::clamp(servo_integral_[k] + kServoIntegral * p, -v_max, v_max);
+  wall.velocity = wall.inward() * std::clamp(p + servo_integral_[k], -v_max, v_max);
 }
 
 void TriaxialTest::step_isotropic() {

@@ -4,6 +4,7 @@
 // The caller drives it in chunks with advance(); between chunks it may take snapshots,
 // read the curve or change live parameters. Nothing here does I/O.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -111,6 +112,7 @@ class TriaxialTest {
   double current_scale_ = 1.0;
   int64_t phase_steps_ = 0, relax_steps_ = 0, growth_cycles_ = 0;
   double iso_error_ = 1.0;
+  std::array<double, 6> servo_integral_{};  // integral term of each wall's servo (m/s)
   int64_t shear_step0_ = 0;
   // shear reference state
   double h0_ = 0, lx0_ = 0, lz0_ = 0, v0_ = 0;
