@@ -51,7 +51,7 @@ std::string save_results(const std::string& dir, RunRecord rec, SimulationStatus
 
 void draw_files_panel(StudioApp& app) {
   const bool busy = app.saving.valid();
-  const float path_w = -150;
+  const float path_w = -160;
 
   ImGui::SetNextItemWidth(path_w);
   ImGui::InputText("##resdir", &app.results_dir);
@@ -111,6 +111,12 @@ void draw_files_panel(StudioApp& app) {
     ImGui::SetTooltip(
         "Open a results.h5 written by `triax run` (or Save results) and\n"
         "scrub through its snapshots; plots, 3D view and fabric follow");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(busy);
+  if (ImGui::Button("Overlay")) app.keep_results_file(app.replay_path);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Add the file's curves to the plots as a kept run (compare runs)");
   if (app.replay) {
     Replay& r = *app.replay;
     ImGui::BeginDisabled(busy || r.snapshots == 0);

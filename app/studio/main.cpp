@@ -37,6 +37,7 @@ struct Options {
   int width = 1280, height = 800;
   std::string report;
   std::string replay;
+  std::vector<std::string> keep;
   double max_fps = 60;
 };
 
@@ -83,6 +84,7 @@ int main(int argc, char** argv) {
   cli.add_option("--height", o.height, "Window height")->check(CLI::Range(240, 8192));
   cli.add_option("--report", o.report, "Write a JSON report of the run state on exit");
   cli.add_option("--replay", o.replay, "Open a results.h5 for replay");
+  cli.add_option("--overlay", o.keep, "Show a results.h5 as a kept run (repeatable)");
   cli.add_option("--max-fps", o.max_fps, "Frame-rate cap (leaves CPU to the engine)")
       ->check(CLI::Range(1.0, 1000.0));
   CLI11_PARSE(cli, argc, argv);
@@ -133,6 +135,7 @@ int main(int argc, char** argv) {
   int rc = 0;
   {
     auto app = std::make_unique<StudioApp>(assets, cfg, o.config);
+    for (const auto& k : o.keep) app->keep_results_file(k);
     if (!o.replay.empty()) app->open_replay(o.replay);
     if (o.autorun) app->start_run();
 

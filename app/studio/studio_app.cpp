@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
+#include "app/formats/config_file.hpp"
 #include "app/formats/results_file.hpp"
 #include "app/studio/screenshot.hpp"
 
@@ -121,6 +123,27 @@ void StudioApp::keep_current_run(const std::string& name) {
   k.color = static_cast<int>(kept.size()) + 1;
   kept.push_back(std::move(k));
   say("kept run '" + kept.back().name + "' as an overlay");
+}
+
+void StudioApp::keep_results_file(const std::string& path) {
+  try {
+    ResultsReader r(path);
+    KeptRun k;
+    k.curve = r.curve();
+    try {
+      k.config = parse_config(r.config_toml(), path);
+    } catch (const std::exception&) {
+      // An older or foreign config: the curve is still worth showing.
+    }
+    k.macro = extract_macro(k.curve, k.config.test.small_strain);
+    const auto dir = std::filesystem::path(path).parent_path().filename().string();
+    k.name = (dir.empty() ? std::string("file") : dir) + ": " + describe_config(k.config);
+    k.color = static_cast<int>(kept.size()) + 1;
+    kept.push_back(std::move(k));
+    say("kept " + path + " as an overlay");
+  } catch (const std::exception& e) {
+    say(std::string("cannot keep results: ") + e.what(), true);
+  }
 }
 
 void StudioApp::open_replay(const std::string& path) {

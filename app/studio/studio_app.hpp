@@ -116,6 +116,8 @@ class StudioApp {
   double view_sigma3() const;                 // Pa
 
   void keep_current_run(const std::string& name);
+  // A results.h5 (e.g. from `triax run`) as a kept overlay, named after its folder.
+  void keep_results_file(const std::string& path);
   void open_replay(const std::string& path);
   void close_replay();
   void load_replay_snapshot(int k);
