@@ -7,6 +7,7 @@ void ContactStore::resize(size_t n) {
   j.resize(n);
   ft.assign(n, Vec3::Zero());
   theta.assign(n, Vec3::Zero());
+  stiffness.assign(n, PairStiffness{});
   force_i.assign(n, Vec3::Zero());
   torque_i.assign(n, Vec3::Zero());
   torque_j.assign(n, Vec3::Zero());

@@ -21,6 +21,7 @@ struct ContactStore {
   // history, carried across steps and rebuilds while the pair touches
   std::vector<Vec3> ft;     // shear force on i (N)
   std::vector<Vec3> theta;  // rolling rotation (rad)
+  std::vector<PairStiffness> stiffness;  // eqs. 6 and 9, cached at rebuild
   // results of the last step
   std::vector<Vec3> force_i;  // total force on i (j gets the opposite)
   std::vector<Vec3> torque_i, torque_j;

@@ -14,8 +14,8 @@
 namespace triax {
 
 namespace {
-constexpr int kGrowthCycle = 25;       // steps between growth increments
-constexpr int kConvergenceCheck = 50;  // steps between isotropic convergence checks
+constexpr int kGrowthCycle = 25;         // steps between growth increments
+constexpr int kConvergenceCheck = 50;    // steps between isotropic convergence checks
 constexpr double kServoIntegral = 0.01;  // integral gain of the wall servo, per step
 
 double median_diameter(const World& w) {
@@ -107,7 +107,9 @@ void TriaxialTest::run_generation() {
 bool TriaxialTest::advance(int64_t max_steps) {
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    for (int64_t k = 0; k < max_steps; ++k) {
+    // Stops at a stage boundary too, so callers can act between stages.
+    const Stage at_start = stage_;
+    for (int64_t k = 0; k < max_steps && stage_ == at_start; ++k) {
       if (stage_ == Stage::Generation)
         step_generation();
       else if (stage_ == Stage::Isotropic)

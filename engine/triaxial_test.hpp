@@ -59,7 +59,7 @@ class TriaxialTest {
   TriaxialTest(const TriaxialTest&) = delete;
   TriaxialTest& operator=(const TriaxialTest&) = delete;
 
-  // Runs up to max_steps steps (or to the end of the test). Returns false once the test
+  // Runs up to max_steps steps or to the end of the current stage. Returns false once the test
   // is Done or Failed. Throws SimulationError on a blow-up (the curve is kept).
   bool advance(int64_t max_steps);
   // Runs only until the generation stage has ended (series: prepare once, then copy).

@@ -30,7 +30,7 @@ double sphere_mass(double density, double r) {
 inline Vec3 damped(const Vec3& f, const Vec3& v, double damping) {
   Vec3 out;
   for (int k = 0; k < 3; ++k) {
-    const double s = v[k] > 0 ? 1.0 : (v[k] < 0 ? -1.0 : 0.0);
+    const double s = static_cast<double>((v[k] > 0) - (v[k] < 0));  // branch-free sign
     out[k] = f[k] - damping * std::abs(f[k]) * s;
   }
   return out;
@@ -79,6 +79,7 @@ void World::set_skin(double skin) {
 
 void World::set_material(const Material& m) {
   const bool masses = m.density != material_.density;
+  need_rebuild_ = true;  // the pair stiffness cache depends on kn, alpha, beta
   material_ = m;
   law_ = LawParameters::from(material_);
   wall_law_ = LawParameters::for_walls(material_, wall_material_);
@@ -116,6 +117,7 @@ void World::set_stiffness(uint32_t id, double kn, double ks) {
   const uint32_t s = slot_of_id_.at(id);
   p_.kn[s] = kn;
   p_.ks[s] = ks;
+  need_rebuild_ = true;
 }
 
 void World::set_velocity(uint32_t id, const Vec3& v, const Vec3& w) {
@@ -191,6 +193,12 @@ void World::rebuild() {
       },
       grain_);
   c_.build_adjacency(p_.size());
+  // Pair stiffnesses only change with radii or moduli, which force a rebuild.
+  for (size_t k = 0; k < c_.size(); ++k) {
+    const uint32_t i = c_.i[k], j = c_.j[k];
+    c_.stiffness[k] =
+        pair_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j]);
+  }
 
   // 4. Wall candidates: particles within the skin of each active wall.
   for (int w = 0; w < 6; ++w) {
@@ -227,35 +235,45 @@ void World::compute_contact_forces() {
   const int64_t np = static_cast<int64_t>(c_.size());
   const double dt = dt_;
   const LawParameters law = law_;
-  const Vec3* x = p_.x.data();
-  const Vec3* v = p_.v.data();
-  const Vec3* w = p_.w.data();
-  const double* r = p_.r.data();
-  const double* kn = p_.kn.data();
-  const double* ks = p_.ks.data();
+  // Raw restrict pointers: the compiler may not otherwise assume that stores into one
+  // array leave the others (and the vectors' own pointers) untouched.
+  const Vec3* __restrict x = p_.x.data();
+  const Vec3* __restrict v = p_.v.data();
+  const Vec3* __restrict w = p_.w.data();
+  const double* __restrict r = p_.r.data();
+  const uint32_t* __restrict pi = c_.i.data();
+  const uint32_t* __restrict pj = c_.j.data();
+  const PairStiffness* __restrict stiff = c_.stiffness.data();
+  Vec3* __restrict ft = c_.ft.data();
+  Vec3* __restrict theta = c_.theta.data();
+  Vec3* __restrict force = c_.force_i.data();
+  Vec3* __restrict torque_i = c_.torque_i.data();
+  Vec3* __restrict torque_j = c_.torque_j.data();
+  double* __restrict fn = c_.fn.data();
+  uint8_t* __restrict flags = c_.flags.data();
   pool_.get(threads()).for_range(
       np,
       [&](int64_t k0, int64_t k1) {
         for (int64_t k = k0; k < k1; ++k) {
-          const uint32_t i = c_.i[k], j = c_.j[k];
+          const uint32_t i = pi[k], j = pj[k];
           const Vec3 d = x[j] - x[i];
           const double dist2 = d.squaredNorm();
           const double rsum = r[i] + r[j];
           if (dist2 >= rsum * rsum) {
-            if (c_.flags[k]) {  // separated: the history is dropped
-              c_.flags[k] = 0;
-              c_.ft[k].setZero();
-              c_.theta[k].setZero();
-              c_.force_i[k].setZero();
-              c_.torque_i[k].setZero();
-              c_.torque_j[k].setZero();
-              c_.fn[k] = 0;
+            if (flags[k]) {  // separated: the history is dropped
+              flags[k] = 0;
+              ft[k].setZero();
+              theta[k].setZero();
+              force[k].setZero();
+              torque_i[k].setZero();
+              torque_j[k].setZero();
+              fn[k] = 0;
             }
             continue;
           }
           const double dist = std::sqrt(dist2);
           ContactKinematics kin;
-          kin.n = d / dist;
+          kin.n = d * (1.0 / dist);
           kin.overlap = rsum - dist;
           const double ai = r[i] - 0.5 * kin.overlap, aj = r[j] - 0.5 * kin.overlap;
           const Vec3 vrel = v[j] - v[i] - (ai * w[i] + aj * w[j]).cross(kin.n);
@@ -263,18 +281,17 @@ void World::compute_contact_forces() {
           const Vec3 wrel = w[j] - w[i];
           kin.dtheta = (wrel - wrel.dot(kin.n) * kin.n) * dt;
           kin.twist = 0.5 * dt * (w[i] + w[j]).dot(kin.n);
-          const PairStiffness s = pair_stiffness(law, kn[i], kn[j], ks[i], ks[j], r[i], r[j]);
-          ContactHistory h{c_.ft[k], c_.theta[k]};
-          const ContactOutcome out = evaluate_contact(law, s, kin, h);
-          c_.ft[k] = h.ft;
-          c_.theta[k] = h.theta;
+          ContactHistory h{ft[k], theta[k]};
+          const ContactOutcome out = evaluate_contact(law, stiff[k], kin, h);
+          ft[k] = h.ft;
+          theta[k] = h.theta;
           const Vec3 nxft = kin.n.cross(h.ft);
-          c_.force_i[k] = out.force_on_a;
-          c_.torque_i[k] = ai * nxft + out.moment_on_a;
-          c_.torque_j[k] = aj * nxft - out.moment_on_a;
-          c_.fn[k] = out.fn;
-          c_.flags[k] = static_cast<uint8_t>(kTouching | (out.sliding ? kSliding : 0) |
-                                             (out.rolling_plastic ? kRollingPlastic : 0));
+          force[k] = out.force_on_a;
+          torque_i[k] = ai * nxft + out.moment_on_a;
+          torque_j[k] = aj * nxft - out.moment_on_a;
+          fn[k] = out.fn;
+          flags[k] = static_cast<uint8_t>(kTouching | (out.sliding ? kSliding : 0) |
+                                          (out.rolling_plastic ? kRollingPlastic : 0));
         }
       },
       grain_);
@@ -362,7 +379,18 @@ void World::integrate() {
   const int64_t n = static_cast<int64_t>(p_.size());
   const double dt = dt_, damping = material_.damping;
   const Vec3 g = gravity_;
+  const bool gravity = !g.isZero();
   ThreadPool& pool = pool_.get(threads());
+  Vec3* __restrict x = p_.x.data();
+  Vec3* __restrict v = p_.v.data();
+  Vec3* __restrict w = p_.w.data();
+  Quat* __restrict q = p_.q.data();
+  const Vec3* __restrict f = p_.f.data();
+  const Vec3* __restrict t = p_.t.data();
+  const Vec3* __restrict x0 = p_.x_rebuild.data();
+  const double* __restrict inv_m = p_.inv_m.data();
+  const double* __restrict inv_i = p_.inv_i.data();
+  const double* __restrict r = p_.r.data();
   // Per-block partial results; max and min do not depend on the combination order.
   std::array<double, 64> disp_part{};
   std::array<int64_t, 64> bad_part;
@@ -375,27 +403,24 @@ void World::integrate() {
         double max_disp2 = 0;
         int64_t bad = std::numeric_limits<int64_t>::max();
         for (int64_t s = s0; s < s1; ++s) {
-          const double inv_m = p_.inv_m[s];
-          const Vec3 f = damped(p_.f[s] + g / inv_m, p_.v[s], damping);
-          const Vec3 v = p_.v[s] + (dt * inv_m) * f;
-          p_.v[s] = v;
-          p_.x[s] += dt * v;
-          const Vec3 t = damped(p_.t[s], p_.w[s], damping);
-          const Vec3 w = p_.w[s] + (dt * p_.inv_i[s]) * t;
-          p_.w[s] = w;
-          // q' = q + dt/2 (0, w) q, renormalised (first order, cheap; spheres only need it
-          // for display of rotations).
-          Quat& q = p_.q[s];
-          const Vec3 u = 0.5 * dt * w;
-          const Quat dq(-u.dot(q.vec()), q.w() * u.x() + u.y() * q.z() - u.z() * q.y(),
-                        q.w() * u.y() + u.z() * q.x() - u.x() * q.z(),
-                        q.w() * u.z() + u.x() * q.y() - u.y() * q.x());
-          q.coeffs() += dq.coeffs();
-          q.normalize();
-          max_disp2 = std::max(max_disp2, (p_.x[s] - p_.x_rebuild[s]).squaredNorm());
+          const Vec3 fs = gravity ? Vec3(f[s] + g / inv_m[s]) : f[s];
+          const Vec3 vs = v[s] + (dt * inv_m[s]) * damped(fs, v[s], damping);
+          v[s] = vs;
+          x[s] += dt * vs;
+          const Vec3 ws = w[s] + (dt * inv_i[s]) * damped(t[s], w[s], damping);
+          w[s] = ws;
+          // q' = q + dt/2 (0, w) q, renormalised (first order; spheres need the
+          // orientation only to show rotations).
+          const Vec3 u = 0.5 * dt * ws;
+          Quat qs = q[s];
+          const double qw = qs.w() - u.dot(qs.vec());
+          const Vec3 qv = qs.vec() + qs.w() * u + u.cross(qs.vec());
+          const double inv_len = 1.0 / std::sqrt(qw * qw + qv.squaredNorm());
+          q[s] = Quat(qw * inv_len, qv.x() * inv_len, qv.y() * inv_len, qv.z() * inv_len);
+          max_disp2 = std::max(max_disp2, (x[s] - x0[s]).squaredNorm());
           // Moving more than half a radius in one step, or not a number: blown up.
-          const double step2 = v.squaredNorm() * dt * dt;
-          if (!(step2 < 0.25 * p_.r[s] * p_.r[s]) || !(w.squaredNorm() * dt * dt < 0.25))
+          const double step2 = vs.squaredNorm() * dt * dt;
+          if (!(step2 < 0.25 * r[s] * r[s]) || !(ws.squaredNorm() * dt * dt < 0.25))
             bad = std::min<int64_t>(bad, s);
         }
         disp_part[b] = max_disp2;

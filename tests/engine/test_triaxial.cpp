@@ -1,0 +1,122 @@
+// The drained triaxial test on a ~1,500-sphere sample: servo accuracy and the trends of
+// the paper's parametric study (§6, §8.3): phi_peak rises with beta and with mu, E rises
+// in proportion to kn, nu falls as alpha rises, and the dense sample contracts then dilates.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <memory>
+
+#include "engine/triaxial_test.hpp"
+#include "engine/world.hpp"
+
+using namespace triax;
+
+namespace {
+
+TriaxConfig small_sample() {
+  TriaxConfig c;
+  c.sample.count = 1500;
+  c.sample.size = Vec3(1.054, 2.108, 1.054);  // 1,500 spheres of the paper's sizes at n = 0.40
+  c.sample.seed = 42;
+  c.test.axial_strain_max = 0.06;
+  c.test.snapshot_interval = 0;
+  c.test.threads = 2;
+  return c;
+}
+
+// One shared sample, generated once, as in a laboratory series.
+class TriaxialTrends : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    prep_ = new TriaxialTest(small_sample());
+    prep_->run_generation();
+  }
+  static void TearDownTestSuite() {
+    delete prep_;
+    prep_ = nullptr;
+  }
+  static TestSummary run(const std::function<void(TriaxConfig&)>& change,
+                         std::vector<CurvePoint>* curve = nullptr) {
+    TriaxConfig c = small_sample();
+    change(c);
+    TriaxialTest t(c, prep_->world());
+    while (t.advance(20000)) {
+    }
+    EXPECT_EQ(t.stage(), Stage::Done) << t.progress().message;
+    if (curve) *curve = t.curve();
+    const TestSummary s = t.summary();
+    std::printf("  [run] E %.1f MPa, nu %.3f, phi %.2f deg, psi %.2f deg, n0 %.4f\n",
+                s.macro.young_modulus / 1e6, s.macro.poisson_ratio, s.macro.peak_friction_deg,
+                s.macro.dilatancy_deg, s.initial_porosity);
+    return s;
+  }
+  // The Table 2 reference run, shared by the comparisons.
+  static const TestSummary& base() {
+    static const TestSummary s = run([](TriaxConfig&) {}, &base_curve_);
+    return s;
+  }
+  static TriaxialTest* prep_;
+  static std::vector<CurvePoint> base_curve_;
+};
+TriaxialTest* TriaxialTrends::prep_ = nullptr;
+std::vector<CurvePoint> TriaxialTrends::base_curve_;
+
+}  // namespace
+
+TEST_F(TriaxialTrends, GeneratedSampleHasTheTargetPorosity) {
+  // Radii are only reduced at the very end to remove overlaps: porosity at or just above.
+  EXPECT_NEAR(prep_->world().porosity(), 0.40, 0.005);
+  EXPECT_LT(prep_->world().max_overlap_ratio(), 1e-9);
+}
+
+TEST_F(TriaxialTrends, ServoHoldsSigma3AndSampleContractsThenDilates) {
+  const TestSummary& s = base();
+  const std::vector<CurvePoint>& curve = base_curve_;
+  ASSERT_GT(curve.size(), 50u);
+  for (const CurvePoint& p : curve)
+    EXPECT_NEAR(p.sigma3, 100e3, 2e3) << "at eps1 = " << p.eps1;  // within 2 %
+  // contraction first (epsv > 0), then dilation well past the initial volume
+  EXPECT_GT(s.macro.characteristic_epsv, 0.0);
+  EXPECT_LT(s.macro.characteristic_strain, 0.02);
+  EXPECT_LT(curve.back().epsv, -0.01);
+  EXPECT_GT(s.macro.dilatancy_deg, 0.0);
+  EXPECT_GT(s.macro.peak_friction_deg, 25.0);
+  EXPECT_LT(s.macro.peak_friction_deg, 50.0);
+}
+
+TEST_F(TriaxialTrends, PeakFrictionRisesWithRollingResistance) {
+  const double with = base().macro.peak_friction_deg;
+  const double without = run([](TriaxConfig& c) { c.material.beta = 0; }).macro.peak_friction_deg;
+  EXPECT_GT(with, without + 1.0) << "beta 0.12: " << with << " deg, beta 0: " << without;
+}
+
+TEST_F(TriaxialTrends, PeakFrictionRisesWithInterparticleFriction) {
+  const double mu30 = base().macro.peak_friction_deg;
+  const double mu15 = run([](TriaxConfig& c) { c.material.mu_deg = 15; }).macro.peak_friction_deg;
+  EXPECT_GT(mu30, mu15 + 2.0) << "mu 30: " << mu30 << " deg, mu 15: " << mu15;
+}
+
+TEST_F(TriaxialTrends, YoungModulusRoughlyProportionalToKn) {
+  // The quasi-elastic modulus: fitted over the first 0.1 % of axial strain, where contacts
+  // barely slide (at 0.5 % plastic sliding already softens the response).
+  auto elastic = [](double kn_factor) {
+    return [kn_factor](TriaxConfig& c) {
+      c.material.kn *= kn_factor;
+      c.test.record_interval = 1e-4;
+      c.test.small_strain = 1e-3;
+      c.test.axial_strain_max = 0.01;
+    };
+  };
+  const double e1 = run(elastic(1)).macro.young_modulus;
+  const double e2 = run(elastic(2)).macro.young_modulus;
+  EXPECT_GT(e2 / e1, 1.5) << e1 << " vs " << e2;
+  EXPECT_LT(e2 / e1, 2.5) << e1 << " vs " << e2;
+}
+
+TEST_F(TriaxialTrends, PoissonRatioFallsAsAlphaRises) {
+  const double nu_low = base().macro.poisson_ratio;
+  const double nu_high = run([](TriaxConfig& c) { c.material.alpha = 0.3; }).macro.poisson_ratio;
+  EXPECT_LT(nu_high, nu_low - 0.03) << "alpha 0.04: " << nu_low << ", alpha 0.3: " << nu_high;
+}
