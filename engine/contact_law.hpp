@@ -70,14 +70,19 @@ struct ContactOutcome {
 };
 
 // Moves a history vector along with the contact plane: rotation about n by `twist`, then
-// projection on the new plane keeping its length (first-order rigid rotation).
+// projection on the new plane keeping its length (first-order rigid rotation). The length
+// is restored with one Newton step for 1/sqrt instead of a square root: the per-step
+// change is tiny (of the order of the squared rotation angle).
 inline void carry_in_plane(Vec3& h, const Vec3& n, double twist) {
   const double len2 = h.squaredNorm();
   if (len2 == 0) return;
   h += twist * n.cross(h);
   h -= h.dot(n) * n;
   const double now2 = h.squaredNorm();
-  if (now2 > 0) h *= std::sqrt(len2 / now2);
+  if (now2 > 0) {
+    const double x = len2 / now2;  // wanted squared scale, close to 1
+    h *= 0.5 * (1.0 + x) - 0.125 * (x - 1.0) * (x - 1.0);  // sqrt(x) to O((x-1)^3)
+  }
 }
 
 // Normal sub-model (eq. 5a): linear spring, no tension.
@@ -112,11 +117,11 @@ inline bool rolling_update(Vec3& theta, Vec3& moment, const ContactKinematics& k
   theta += k.dtheta;
   theta -= theta.dot(k.n) * k.n;  // rolling acts in the contact plane only
   const double m_pl = eta * s.r_mean * fn;
-  const double m_el = s.kr * theta.norm();
-  if (m_el >= m_pl) {
+  const double m_el2 = s.kr * s.kr * theta.squaredNorm();
+  if (m_el2 >= m_pl * m_pl) {
     // eq. 14: moment at the limit, theta_r reset to Mpl / kr along the same direction
-    const double scale = m_el > 0 ? m_pl / m_el : 0.0;
-    theta *= scale;
+    const double m_el = std::sqrt(m_el2);
+    theta *= m_el > 0 ? m_pl / m_el : 0.0;
     moment = s.kr * theta;
     return m_el > 0;
   }

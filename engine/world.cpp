@@ -415,7 +415,8 @@ void World::integrate() {
           Quat qs = q[s];
           const double qw = qs.w() - u.dot(qs.vec());
           const Vec3 qv = qs.vec() + qs.w() * u + u.cross(qs.vec());
-          const double inv_len = 1.0 / std::sqrt(qw * qw + qv.squaredNorm());
+          // |q|^2 = 1 + O((w dt)^2): one Newton step for 1/sqrt renormalises it.
+          const double inv_len = 0.5 * (3.0 - (qw * qw + qv.squaredNorm()));
           q[s] = Quat(qw * inv_len, qv.x() * inv_len, qv.y() * inv_len, qv.z() * inv_len);
           max_disp2 = std::max(max_disp2, (x[s] - x0[s]).squaredNorm());
           // Moving more than half a radius in one step, or not a number: blown up.
