@@ -34,6 +34,7 @@ struct Options {
   std::string screenshot;
   double after_seconds = -1;
   bool quit = false;
+  bool quit_when_done = false;
   int width = 1280, height = 800;
   std::string report;
   std::string replay;
@@ -80,6 +81,8 @@ int main(int argc, char** argv) {
   cli.add_option("--after-seconds", o.after_seconds,
                  "Seconds after start for --screenshot / --quit");
   cli.add_flag("--quit", o.quit, "Exit after --after-seconds (after the screenshot)");
+  cli.add_flag("--quit-when-done", o.quit_when_done,
+               "Exit when the run has finished or failed (screenshot first, if asked)");
   cli.add_option("--width", o.width, "Window width")->check(CLI::Range(320, 8192));
   cli.add_option("--height", o.height, "Window height")->check(CLI::Range(240, 8192));
   cli.add_option("--report", o.report, "Write a JSON report of the run state on exit");
@@ -88,7 +91,8 @@ int main(int argc, char** argv) {
   cli.add_option("--max-fps", o.max_fps, "Frame-rate cap (leaves CPU to the engine)")
       ->check(CLI::Range(1.0, 1000.0));
   CLI11_PARSE(cli, argc, argv);
-  if ((o.quit || !o.screenshot.empty()) && o.after_seconds < 0) o.after_seconds = 5;
+  if ((o.quit || !o.screenshot.empty()) && o.after_seconds < 0 && !o.quit_when_done)
+    o.after_seconds = 5;
 
   triax::TriaxConfig cfg;
   try {
@@ -165,7 +169,9 @@ int main(int argc, char** argv) {
       app->after_render(fb_w, fb_h, scale > 0 ? scale : 1.0f);
 
       const double elapsed = std::chrono::duration<double>(clock::now() - t_start).count();
-      const bool due = o.after_seconds >= 0 && elapsed >= o.after_seconds;
+      const RunState rs = app->live.status.state;
+      const bool ended = o.quit_when_done && (rs == RunState::Finished || rs == RunState::Failed);
+      const bool due = (o.after_seconds >= 0 && elapsed >= o.after_seconds) || ended;
       if (due && !shot_done) {
         std::string err;
         if (!save_framebuffer_png(o.screenshot, fb_w, fb_h, &err)) {
@@ -189,7 +195,7 @@ int main(int argc, char** argv) {
       const double spent = std::chrono::duration<double>(clock::now() - t_frame).count();
       if (spent < budget)
         std::this_thread::sleep_for(std::chrono::duration<double>(budget - spent));
-      if (due && o.quit) break;
+      if (due && (o.quit || ended)) break;
     }
 
     // How far the run got (the scripted-mode test reads this).

@@ -213,7 +213,8 @@ PlotHover draw_plot(const char* id, const PlotOptions& opt, std::span<const Plot
         ++rows;
       }
     if (rows > 0) {
-      const float x = left + 6;
+      const float x = opt.legend_bottom_right ? right - w - 32 : left + 6;
+      if (opt.legend_bottom_right) y = bottom - rows * line_h - 6;
       dl->AddRectFilled({x - 3, y - 2}, {x + w + 26, y + rows * line_h + 2},
                         IM_COL32(10, 10, 14, 190));
       for (const auto& s : series) {

@@ -37,6 +37,7 @@ struct PlotOptions {
   std::optional<AxisRange> x_range, y_range;  // in displayed units; unset: auto
   std::optional<double> cursor_x;             // stored units; vertical line
   bool legend = true;
+  bool legend_bottom_right = false;  // where curves rise from the bottom-left (q-eps1)
   int x_ticks = 6, y_ticks = 5;
 };
 

@@ -132,6 +132,7 @@ void draw_plots_panel(StudioApp& app, ImVec2 pos, ImVec2 size) {
   oq.y_scale = 1e-3;
   oq.cursor_x = app.view_cursor();
   oq.x_range = AxisRange{0, nice_ticks({0, x_end * 100}, oq.x_ticks).hi};  // shared by both
+  oq.legend_bottom_right = true;
   draw_plot("q", oq, q, ImVec2(0, plot_h));
   PlotOptions ov = oq;
   ov.y_label = "eps_v [%] (compr. +)";

@@ -58,7 +58,7 @@ void draw_runs_panel(StudioApp& app) {
   const float table_h = ImGui::GetContentRegionAvail().y;
   if (ImGui::BeginTable("macro", 9, flags, ImVec2(0, table_h))) {
     ImGui::TableSetupScrollFreeze(0, 1);
-    ImGui::TableSetupColumn("run", ImGuiTableColumnFlags_WidthStretch, 2.6f);
+    ImGui::TableSetupColumn("run", ImGuiTableColumnFlags_WidthStretch, 2.0f);
     for (const char* h :
          {"s3 kPa", "beta", "E MPa", "nu", "phi deg", "psi deg", "q pk kPa", "e1 pk %"})
       ImGui::TableSetupColumn(h);

@@ -283,11 +283,15 @@ void SimulationThread::publish(bool force) {
   published_points_ = curve.size();
   std::shared_ptr<const Snapshot> snap;
   std::shared_ptr<const Fabric> fab;
-  const bool snap_due =
-      live && opt_.snapshot_hz > 0 && t - last_snapshot_time_ >= 1.0 / opt_.snapshot_hz;
+  // A snapshot copies every particle and contact, and each new one is re-rendered by the
+  // GUI: big samples get fewer (about 3 Hz at 10k spheres) so the engine keeps its speed.
+  const double particles = static_cast<double>(record_particles_);
+  const double hz = std::min(opt_.snapshot_hz, std::max(2.0, opt_.snapshot_budget / particles));
+  const bool snap_due = live && opt_.snapshot_hz > 0 && t - last_snapshot_time_ >= 1.0 / hz;
   const bool fabric_due = opt_.fabric_hz > 0 && t - last_fabric_time_ >= 1.0 / opt_.fabric_hz;
   if (force || snap_due || fabric_due) {
     snap = std::make_shared<const Snapshot>(test_->snapshot());
+    record_particles_ = std::max<size_t>(snap->positions.size(), 1);
     last_snapshot_time_ = t;
     if (force || fabric_due) {
       fab = std::make_shared<const Fabric>(compute_fabric(*snap));

@@ -87,7 +87,8 @@ class SimulationThread {
   struct Options {
     double chunk_target_ms = 25;  // advance() chunks sized to this (command latency)
     int64_t min_chunk = 1, max_chunk = 2000;
-    double snapshot_hz = 15;  // live snapshots at most this often (0: only on request)
+    double snapshot_hz = 15;       // live snapshots at most this often (0: only on request)
+    double snapshot_budget = 3e4;  // and at most budget / particles per second (>= 2 Hz)
     double fabric_hz = 2;
     bool keep_snapshots = true;  // keep the on_snapshot_due snapshots for saving/replay
   };
@@ -135,6 +136,7 @@ class SimulationThread {
   std::vector<std::shared_ptr<const Snapshot>> due_snapshots_;
   std::shared_ptr<const Fabric> fabric_isotropic_;
   size_t published_points_ = 0;
+  size_t record_particles_ = 1;  // particles in the last snapshot (sets the live rate)
   double rate_ema_ = 0;
 
   // Shared state, guarded by mu_.
