@@ -16,6 +16,7 @@ namespace triax {
 namespace {
 constexpr int kGrowthCycle = 25;         // steps between growth increments
 constexpr int kConvergenceCheck = 50;    // steps between isotropic convergence checks
+constexpr int kMaxStalledCycles = 400;  // growth cycles without growth before giving up
 constexpr double kServoIntegral = 0.01;  // integral gain of the wall servo, per step
 
 double median_diameter(const World& w) {
@@ -142,7 +143,15 @@ void TriaxialTest::step_generation() {
     if (f > 1) {
       w.scale_radii(f);
       current_scale_ *= f;
+      stalled_cycles_ = 0;
       if (++growth_cycles_ % 20 == 0) update_dt();
+    } else if (++stalled_cycles_ > kMaxStalledCycles) {
+      // Overlaps no longer relax: the frictionless assembly has jammed above the target.
+      std::ostringstream m;
+      m << "sample generation jammed at porosity " << w.porosity() << " before reaching "
+        << cfg_.sample.porosity << " (overlaps stay above 1 % of the radii); use more spheres "
+        << "or a larger box for the largest radius, or a higher sample.porosity";
+      throw SimulationError(m.str(), w.step_count(), -1);
     }
     return;
   }

@@ -110,7 +110,7 @@ class TriaxialTest {
   // generation state
   double growth_target_scale_ = 1.0;  // radius factor still to apply at the start
   double current_scale_ = 1.0;
-  int64_t phase_steps_ = 0, relax_steps_ = 0, growth_cycles_ = 0;
+  int64_t phase_steps_ = 0, relax_steps_ = 0, growth_cycles_ = 0, stalled_cycles_ = 0;
   double iso_error_ = 1.0;
   std::array<double, 6> servo_integral_{};  // integral term of each wall's servo (m/s)
   int64_t shear_step0_ = 0;

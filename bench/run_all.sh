@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# The performance table of issue 6 in one run on this machine (ratios are what count: run it
+# on a quiet machine, `uptime` load well below the core count).
+#   bench/run_all.sh [STEPS]          (default 2000)
+# Prints: triax bench at 1 and 2 threads on the shared packing (shear stage, dt = 1e-4 s),
+# the 1.33 M-sphere tiled packing, the render benchmark, and (if installed) the peers.
+set -euo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+steps="${1:-2000}"
+triax="$here/build/bin/triax"
+packing="$here/../shared/data/packing_10648.txt"
+[ -x "$triax" ] || { echo "bench: build first (make build)" >&2; exit 2; }
+[ -f "$packing" ] || { echo "bench: shared packing not found at $packing" >&2; exit 2; }
+
+field() { grep -o "$1=[^ ]*" | head -1 | cut -d= -f2; }
+row() {  # label, bench output
+  printf '%-34s %10s %14s %10s %8s %9s\n' "$1" "$(echo "$2" | field ms_per_step)" \
+    "$(echo "$2" | field particle_steps_per_s)" "$(echo "$2" | field contacts)" \
+    "$(echo "$2" | field bytes_per_particle)" "$(echo "$2" | field peak_rss_mb)"
+}
+echo "load: $(cut -d' ' -f1-3 /proc/loadavg)   cores: $(nproc)   steps: $steps"
+printf '%-34s %10s %14s %10s %8s %9s\n' "run" "ms/step" "part-steps/s" "contacts" "B/part" "RSS MB"
+t1=$("$triax" bench --packing "$packing" --steps "$steps" --threads 1)
+row "triax 10,648, 1 thread" "$t1"
+t2=$("$triax" bench --packing "$packing" --steps "$steps" --threads 2)
+row "triax 10,648, 2 threads" "$t2"
+big=$("$triax" bench --packing "$packing" --steps $((steps / 20 > 20 ? steps / 20 : 20)) --warmup 10 --threads 2 --tile 5)
+row "triax 1,331,000 (tile 5), 2 thr" "$big"
+echo "$t2" | grep -E "ms_per_step" | sed 's/^/  split (2 threads): /'
+echo "$big" | grep -E "memory_bytes" | sed 's/^/  1.33 M: /'
+python3 - "$t2" "$big" <<'PY'
+import re, sys
+def f(s, k): return float(re.search(k + r"=([0-9.e+-]+)", s).group(1))
+small, big = f(sys.argv[1], "particle_steps_per_s"), f(sys.argv[2], "particle_steps_per_s")
+print(f"  scaling: 1.33 M keeps {100 * big / small:.0f} % of the per-particle throughput")
+PY
+if [ -x "$here/build/bin/triax-render-bench" ]; then
+  echo "render (OSMesa, 1280x720, LP_NUM_THREADS=2):"
+  LP_NUM_THREADS=2 "$here/build/bin/triax-render-bench" --packing "$packing" | sed 's/^/  /'
+fi
+if command -v liggghts >/dev/null 2>&1 && [ -x "$here/bench/peers/run_peers.sh" ]; then
+  echo "peers:"
+  bash "$here/bench/peers/run_peers.sh" "$steps" | sed 's/^/  /'
+fi
