@@ -80,7 +80,7 @@ inline void carry_in_plane(Vec3& h, const Vec3& n, double twist) {
   h -= h.dot(n) * n;
   const double now2 = h.squaredNorm();
   if (now2 > 0) {
-    const double x = len2 / now2;  // wanted squared scale, close to 1
+    const double x = len2 / now2;                          // wanted squared scale, close to 1
     h *= 0.5 * (1.0 + x) - 0.125 * (x - 1.0) * (x - 1.0);  // sqrt(x) to O((x-1)^3)
   }
 }

@@ -33,9 +33,11 @@ void ContactStore::build_adjacency(size_t particles) {
 
 void WallContacts::resize(size_t n) {
   slot.resize(n);
+  wall.resize(n);
   ft.assign(n, Vec3::Zero());
   theta.assign(n, Vec3::Zero());
   fn.assign(n, 0.0);
+  kn.assign(n, 0.0);
   flags.assign(n, 0);
 }
 

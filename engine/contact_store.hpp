@@ -19,8 +19,8 @@ enum ContactFlags : uint8_t {
 struct ContactStore {
   std::vector<uint32_t> i, j;  // slots of the pair, i < j
   // history, carried across steps and rebuilds while the pair touches
-  std::vector<Vec3> ft;     // shear force on i (N)
-  std::vector<Vec3> theta;  // rolling rotation (rad)
+  std::vector<Vec3> ft;                  // shear force on i (N)
+  std::vector<Vec3> theta;               // rolling rotation (rad)
   std::vector<PairStiffness> stiffness;  // eqs. 6 and 9, cached at rebuild
   // results of the last step
   std::vector<Vec3> force_i;  // total force on i (j gets the opposite)
@@ -36,12 +36,17 @@ struct ContactStore {
   void build_adjacency(size_t particles);
 };
 
-// Contacts of one wall with the particles near it (candidates within the skin).
+// Sphere-wall contact candidates (particles within the skin of an active wall), sorted by
+// particle slot with a CSR index, so each particle's wall contacts are evaluated together
+// with the rest of its update.
 struct WallContacts {
-  std::vector<uint32_t> slot;
-  std::vector<Vec3> ft, theta;
-  std::vector<double> fn;
+  std::vector<uint32_t> slot;   // particle slot
+  std::vector<uint8_t> wall;    // wall index 0..5
+  std::vector<Vec3> ft, theta;  // history
+  std::vector<double> fn, kn;   // normal force (N) and contact stiffness (N/m), last step
   std::vector<uint8_t> flags;
+  std::vector<uint32_t> start;  // entries of slot s: [start[s], start[s + 1])
+  size_t size() const { return slot.size(); }
   void resize(size_t n);
 };
 

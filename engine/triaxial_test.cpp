@@ -16,7 +16,7 @@ namespace triax {
 namespace {
 constexpr int kGrowthCycle = 25;         // steps between growth increments
 constexpr int kConvergenceCheck = 50;    // steps between isotropic convergence checks
-constexpr int kMaxStalledCycles = 400;  // growth cycles without growth before giving up
+constexpr int kMaxStalledCycles = 400;   // growth cycles without growth before giving up
 constexpr double kServoIntegral = 0.01;  // integral gain of the wall servo, per step
 
 double median_diameter(const World& w) {

@@ -153,14 +153,14 @@ void World::rebuild() {
     kept.push_back({pair_key(a, b), sign * c_.ft[k], sign * c_.theta[k]});
   }
   std::sort(kept.begin(), kept.end(), [](const Kept& l, const Kept& r) { return l.key < r.key; });
-  std::array<std::vector<std::pair<uint32_t, std::pair<Vec3, Vec3>>>, 6> kept_wall;
-  for (int w = 0; w < 6; ++w) {
-    for (size_t e = 0; e < wc_[w].slot.size(); ++e)
-      if (wc_[w].flags[e] & kTouching)
-        kept_wall[w].push_back({p_.id[wc_[w].slot[e]], {wc_[w].ft[e], wc_[w].theta[e]}});
-    std::sort(kept_wall[w].begin(), kept_wall[w].end(),
-              [](const auto& l, const auto& r) { return l.first < r.first; });
-  }
+  // Wall history keyed by id * 8 + wall.
+  std::vector<std::pair<uint64_t, std::pair<Vec3, Vec3>>> kept_wall;
+  for (size_t e = 0; e < wc_.size(); ++e)
+    if (wc_.flags[e] & kTouching)
+      kept_wall.push_back(
+          {uint64_t(p_.id[wc_.slot[e]]) * 8 + wc_.wall[e], {wc_.ft[e], wc_.theta[e]}});
+  std::sort(kept_wall.begin(), kept_wall.end(),
+            [](const auto& l, const auto& r) { return l.first < r.first; });
 
   // 2. Reorder slots by cell for locality.
   const std::vector<uint32_t> order = grid_.sort_order(p_, skin_);
@@ -200,30 +200,36 @@ void World::rebuild() {
         pair_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j]);
   }
 
-  // 4. Wall candidates: particles within the skin of each active wall.
-  for (int w = 0; w < 6; ++w) {
-    const Wall& wall = walls_[w];
-    WallContacts& wc = wc_[w];
-    std::vector<uint32_t> slots;
-    if (wall.active)
-      for (size_t s = 0; s < p_.size(); ++s) {
-        const double d = wall.inward() * (p_.x[s][wall.axis] - wall.position);
-        if (d - p_.r[s] < skin_) slots.push_back(static_cast<uint32_t>(s));
-      }
-    wc.resize(slots.size());
-    wc.slot = slots;
-    for (size_t e = 0; e < slots.size(); ++e) {
-      const uint32_t id = p_.id[slots[e]];
-      auto it = std::lower_bound(kept_wall[w].begin(), kept_wall[w].end(), id,
-                                 [](const auto& l, uint32_t v) { return l.first < v; });
-      if (it != kept_wall[w].end() && it->first == id) {
-        wc.ft[e] = it->second.first;
-        wc.theta[e] = it->second.second;
-        wc.flags[e] = kTouching;
+  // 4. Wall candidates: particles within the skin of each active wall, by slot.
+  std::vector<uint32_t> slots;
+  std::vector<uint8_t> which;
+  wc_.start.assign(p_.size() + 1, 0);
+  for (size_t s = 0; s < p_.size(); ++s) {
+    for (int k = 0; k < 6; ++k) {
+      const Wall& wall = walls_[k];
+      if (!wall.active) continue;
+      const double d = wall.inward() * (p_.x[s][wall.axis] - wall.position);
+      if (d - p_.r[s] < skin_) {
+        slots.push_back(static_cast<uint32_t>(s));
+        which.push_back(static_cast<uint8_t>(k));
       }
     }
-    wall_pos_rebuild_[w] = wall.position;
+    wc_.start[s + 1] = static_cast<uint32_t>(slots.size());
   }
+  wc_.resize(slots.size());
+  wc_.slot = slots;
+  wc_.wall = which;
+  for (size_t e = 0; e < slots.size(); ++e) {
+    const uint64_t key = uint64_t(p_.id[slots[e]]) * 8 + which[e];
+    auto it = std::lower_bound(kept_wall.begin(), kept_wall.end(), key,
+                               [](const auto& l, uint64_t v) { return l.first < v; });
+    if (it != kept_wall.end() && it->first == key) {
+      wc_.ft[e] = it->second.first;
+      wc_.theta[e] = it->second.second;
+      wc_.flags[e] = kTouching;
+    }
+  }
+  for (int k = 0; k < 6; ++k) wall_pos_rebuild_[k] = walls_[k].position;
   p_.x_rebuild = p_.x;
   max_disp2_ = 0;
   need_rebuild_ = false;
@@ -297,100 +303,29 @@ void World::compute_contact_forces() {
       grain_);
 }
 
-void World::accumulate_forces() {
-  const int64_t n = static_cast<int64_t>(p_.size());
-  const uint32_t* start = c_.adj_start.data();
-  const uint32_t* adj = c_.adj.data();
-  pool_.get(threads()).for_range(
-      n,
-      [&](int64_t s0, int64_t s1) {
-        for (int64_t s = s0; s < s1; ++s) {
-          Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-          for (uint32_t e = start[s]; e < start[s + 1]; ++e) {
-            const uint32_t k = adj[e] >> 1;
-            if (adj[e] & 1) {
-              f -= c_.force_i[k];
-              t += c_.torque_j[k];
-            } else {
-              f += c_.force_i[k];
-              t += c_.torque_i[k];
-            }
-          }
-          p_.f[s] = f;
-          p_.t[s] = t;
-        }
-      },
-      grain_);
-}
-
-void World::compute_wall_forces() {
-  const double dt = dt_;
-  for (int w = 0; w < 6; ++w) {
-    Wall& wall = walls_[w];
-    WallContacts& wc = wc_[w];
-    wall.force = 0;
-    wall.stiffness = 0;
-    wall.contacts = 0;
-    if (!wall.active) continue;
-    const Vec3 inward = wall.inward() * Vec3::Unit(wall.axis);
-    const Vec3 wall_v = wall.velocity * Vec3::Unit(wall.axis);
-    for (size_t e = 0; e < wc.slot.size(); ++e) {
-      const uint32_t s = wc.slot[e];
-      const double d = wall.inward() * (p_.x[s][wall.axis] - wall.position);
-      const double overlap = p_.r[s] - d;
-      if (overlap <= 0) {
-        if (wc.flags[e]) {
-          wc.flags[e] = 0;
-          wc.ft[e].setZero();
-          wc.theta[e].setZero();
-          wc.fn[e] = 0;
-        }
-        continue;
-      }
-      // The wall acts as a sphere of the particle's own stiffness and radius.
-      ContactKinematics kin;
-      kin.n = -inward;
-      kin.overlap = overlap;
-      const double a = d;
-      const Vec3 vrel = wall_v - p_.v[s] - a * p_.w[s].cross(kin.n);
-      kin.dus = (vrel - vrel.dot(kin.n) * kin.n) * dt;
-      const Vec3 wrel = -p_.w[s];
-      kin.dtheta = (wrel - wrel.dot(kin.n) * kin.n) * dt;
-      kin.twist = 0.5 * dt * p_.w[s].dot(kin.n);
-      const PairStiffness st =
-          pair_stiffness(wall_law_, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], p_.r[s], p_.r[s]);
-      ContactHistory h{wc.ft[e], wc.theta[e]};
-      const ContactOutcome out = evaluate_contact(wall_law_, st, kin, h);
-      wc.ft[e] = h.ft;
-      wc.theta[e] = h.theta;
-      wc.fn[e] = out.fn;
-      wc.flags[e] = static_cast<uint8_t>(kTouching | (out.sliding ? kSliding : 0) |
-                                         (out.rolling_plastic ? kRollingPlastic : 0));
-      p_.f[s] += out.force_on_a;
-      p_.t[s] += a * kin.n.cross(h.ft) + out.moment_on_a;
-      wall.force += out.fn;
-      wall.stiffness += st.kn;
-      ++wall.contacts;
-    }
-  }
-}
-
-void World::integrate() {
+void World::update_particles() {
   const int64_t n = static_cast<int64_t>(p_.size());
   const double dt = dt_, damping = material_.damping;
   const Vec3 g = gravity_;
   const bool gravity = !g.isZero();
+  const LawParameters wall_law = wall_law_;
   ThreadPool& pool = pool_.get(threads());
   Vec3* __restrict x = p_.x.data();
   Vec3* __restrict v = p_.v.data();
   Vec3* __restrict w = p_.w.data();
   Quat* __restrict q = p_.q.data();
-  const Vec3* __restrict f = p_.f.data();
-  const Vec3* __restrict t = p_.t.data();
+  Vec3* __restrict f_out = p_.f.data();
+  Vec3* __restrict t_out = p_.t.data();
   const Vec3* __restrict x0 = p_.x_rebuild.data();
   const double* __restrict inv_m = p_.inv_m.data();
   const double* __restrict inv_i = p_.inv_i.data();
   const double* __restrict r = p_.r.data();
+  const uint32_t* __restrict start = c_.adj_start.data();
+  const uint32_t* __restrict adj = c_.adj.data();
+  const Vec3* __restrict force = c_.force_i.data();
+  const Vec3* __restrict torque_i = c_.torque_i.data();
+  const Vec3* __restrict torque_j = c_.torque_j.data();
+  const uint32_t* __restrict wstart = wc_.start.data();
   // Per-block partial results; max and min do not depend on the combination order.
   std::array<double, 64> disp_part{};
   std::array<int64_t, 64> bad_part;
@@ -403,16 +338,67 @@ void World::integrate() {
         double max_disp2 = 0;
         int64_t bad = std::numeric_limits<int64_t>::max();
         for (int64_t s = s0; s < s1; ++s) {
-          const Vec3 fs = gravity ? Vec3(f[s] + g / inv_m[s]) : f[s];
+          // 1. Pair forces in the particle's fixed adjacency order.
+          Vec3 fs = Vec3::Zero(), ts = Vec3::Zero();
+          for (uint32_t e = start[s]; e < start[s + 1]; ++e) {
+            const uint32_t k = adj[e] >> 1;
+            if (adj[e] & 1) {
+              fs -= force[k];
+              ts += torque_j[k];
+            } else {
+              fs += force[k];
+              ts += torque_i[k];
+            }
+          }
+          // 2. Its wall contacts: the wall acts as a sphere of the particle's own
+          //    stiffness and radius, with the same sub-models.
+          for (uint32_t e = wstart[s]; e < wstart[s + 1]; ++e) {
+            const Wall& wall = walls_[wc_.wall[e]];
+            const double d = wall.inward() * (x[s][wall.axis] - wall.position);
+            const double overlap = r[s] - d;
+            if (overlap <= 0) {
+              if (wc_.flags[e]) {
+                wc_.flags[e] = 0;
+                wc_.ft[e].setZero();
+                wc_.theta[e].setZero();
+                wc_.fn[e] = 0;
+              }
+              continue;
+            }
+            ContactKinematics kin;
+            kin.n = -wall.inward() * Vec3::Unit(wall.axis);
+            kin.overlap = overlap;
+            const Vec3 vrel = wall.velocity * Vec3::Unit(wall.axis) - v[s] - d * w[s].cross(kin.n);
+            kin.dus = (vrel - vrel.dot(kin.n) * kin.n) * dt;
+            const Vec3 wrel = -w[s];
+            kin.dtheta = (wrel - wrel.dot(kin.n) * kin.n) * dt;
+            kin.twist = 0.5 * dt * w[s].dot(kin.n);
+            const PairStiffness st =
+                pair_stiffness(wall_law, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], r[s], r[s]);
+            ContactHistory h{wc_.ft[e], wc_.theta[e]};
+            const ContactOutcome out = evaluate_contact(wall_law, st, kin, h);
+            wc_.ft[e] = h.ft;
+            wc_.theta[e] = h.theta;
+            wc_.fn[e] = out.fn;
+            wc_.kn[e] = st.kn;
+            wc_.flags[e] = static_cast<uint8_t>(kTouching | (out.sliding ? kSliding : 0) |
+                                                (out.rolling_plastic ? kRollingPlastic : 0));
+            fs += out.force_on_a;
+            ts += d * kin.n.cross(h.ft) + out.moment_on_a;
+          }
+          f_out[s] = fs;
+          t_out[s] = ts;
+          // 3. Leapfrog with Cundall damping.
+          if (gravity) fs += g / inv_m[s];
           const Vec3 vs = v[s] + (dt * inv_m[s]) * damped(fs, v[s], damping);
           v[s] = vs;
           x[s] += dt * vs;
-          const Vec3 ws = w[s] + (dt * inv_i[s]) * damped(t[s], w[s], damping);
+          const Vec3 ws = w[s] + (dt * inv_i[s]) * damped(ts, w[s], damping);
           w[s] = ws;
           // q' = q + dt/2 (0, w) q, renormalised (first order; spheres need the
           // orientation only to show rotations).
           const Vec3 u = 0.5 * dt * ws;
-          Quat qs = q[s];
+          const Quat qs = q[s];
           const double qw = qs.w() - u.dot(qs.vec());
           const Vec3 qv = qs.vec() + qs.w() * u + u.cross(qs.vec());
           // |q|^2 = 1 + O((w dt)^2): one Newton step for 1/sqrt renormalises it.
@@ -439,6 +425,21 @@ void World::integrate() {
   max_disp2_ = std::max(max_disp2_, max_disp2);
 }
 
+void World::sum_wall_forces() {
+  for (Wall& wall : walls_.w) {
+    wall.force = 0;
+    wall.stiffness = 0;
+    wall.contacts = 0;
+  }
+  for (size_t e = 0; e < wc_.size(); ++e) {
+    if (!(wc_.flags[e] & kTouching)) continue;
+    Wall& wall = walls_[wc_.wall[e]];
+    wall.force += wc_.fn[e];
+    wall.stiffness += wc_.kn[e];
+    ++wall.contacts;
+  }
+}
+
 void World::check_blowup(int64_t slot, const char* what) const {
   std::ostringstream msg;
   const Vec3 v = p_.v[slot];
@@ -456,20 +457,17 @@ void World::step() {
   compute_contact_forces();
   timings_.forces += seconds_since(t0);
   t0 = Clock::now();
-  accumulate_forces();
-  timings_.accumulation += seconds_since(t0);
-  t0 = Clock::now();
-  compute_wall_forces();
-  timings_.walls += seconds_since(t0);
-  t0 = Clock::now();
-  integrate();
-  double wall_move = 0;
-  for (int w = 0; w < 6; ++w) {
-    Wall& wall = walls_[w];
-    wall.position += wall.velocity * dt_;
-    wall_move = std::max(wall_move, std::abs(wall.position - wall_pos_rebuild_[w]));
-  }
+  update_particles();
   timings_.integration += seconds_since(t0);
+  t0 = Clock::now();
+  sum_wall_forces();
+  double wall_move = 0;
+  for (int k = 0; k < 6; ++k) {
+    Wall& wall = walls_[k];
+    wall.position += wall.velocity * dt_;
+    wall_move = std::max(wall_move, std::abs(wall.position - wall_pos_rebuild_[k]));
+  }
+  timings_.walls += seconds_since(t0);
   ++step_;
   time_ += dt_;
   const double disp = std::sqrt(max_disp2_);
@@ -489,15 +487,14 @@ double World::critical_time_step() const {
     kr[i] += s.ks * p_.r[i] * p_.r[i] + s.kr;
     kr[j] += s.ks * p_.r[j] * p_.r[j] + s.kr;
   }
-  for (int w = 0; w < 6; ++w)
-    for (size_t e = 0; e < wc_[w].slot.size(); ++e) {
-      if (!(wc_[w].flags[e] & kTouching)) continue;
-      const uint32_t s = wc_[w].slot[e];
-      const PairStiffness st =
-          pair_stiffness(wall_law_, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], p_.r[s], p_.r[s]);
-      kt[s] += st.kn;
-      kr[s] += st.ks * p_.r[s] * p_.r[s] + st.kr;
-    }
+  for (size_t e = 0; e < wc_.size(); ++e) {
+    if (!(wc_.flags[e] & kTouching)) continue;
+    const uint32_t s = wc_.slot[e];
+    const PairStiffness st =
+        pair_stiffness(wall_law_, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], p_.r[s], p_.r[s]);
+    kt[s] += st.kn;
+    kr[s] += st.ks * p_.r[s] * p_.r[s] + st.kr;
+  }
   double dt = std::numeric_limits<double>::infinity();
   for (size_t s = 0; s < n; ++s) {
     if (kt[s] == 0) {  // isolated: one contact with a like particle
@@ -527,8 +524,8 @@ MemoryUse World::memory_use() const {
   m.contacts = bytes(c_.i) + bytes(c_.j) + bytes(c_.ft) + bytes(c_.theta) + bytes(c_.force_i) +
                bytes(c_.torque_i) + bytes(c_.torque_j) + bytes(c_.fn) + bytes(c_.flags) +
                bytes(c_.adj);
-  for (const WallContacts& wc : wc_)
-    m.walls += bytes(wc.slot) + bytes(wc.ft) + bytes(wc.theta) + bytes(wc.fn) + bytes(wc.flags);
+  m.walls = bytes(wc_.slot) + bytes(wc_.wall) + bytes(wc_.ft) + bytes(wc_.theta) + bytes(wc_.fn) +
+            bytes(wc_.kn) + bytes(wc_.flags) + bytes(wc_.start);
   m.grid = grid_.memory_bytes();
   return m;
 }
@@ -569,12 +566,11 @@ SnapshotObservables World::observables() const {
     sum_c += c_.force_i[k].norm();
   }
   nc = o.contacts;
-  for (int w = 0; w < 6; ++w)
-    for (size_t e = 0; e < wc_[w].slot.size(); ++e)
-      if (wc_[w].flags[e] & kTouching) {
-        sum_c += std::hypot(wc_[w].fn[e], wc_[w].ft[e].norm());
-        ++nc;
-      }
+  for (size_t e = 0; e < wc_.size(); ++e)
+    if (wc_.flags[e] & kTouching) {
+      sum_c += std::hypot(wc_.fn[e], wc_.ft[e].norm());
+      ++nc;
+    }
   for (size_t s = 0; s < p_.size(); ++s) sum_f += (p_.f[s] + gravity_ / p_.inv_m[s]).norm();
   const double n = static_cast<double>(std::max<size_t>(p_.size(), 1));
   o.unbalanced_ratio = nc > 0 ? (sum_f / n) / (sum_c / nc) : (sum_f > 0 ? 1.0 : 0.0);

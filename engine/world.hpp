@@ -25,8 +25,11 @@ struct MemoryUse {  // bytes held by the state arrays
   size_t total() const { return particles + contacts + walls + grid; }
 };
 
-struct StepTimings {  // accumulated seconds, for benchmarks
-  double detection = 0, forces = 0, accumulation = 0, walls = 0, integration = 0;
+struct StepTimings {       // accumulated seconds, for benchmarks
+  double detection = 0;    // neighbour-list rebuilds
+  double forces = 0;       // sphere-sphere contact law
+  double integration = 0;  // gather + sphere-wall contacts + leapfrog, per particle
+  double walls = 0;        // wall force totals and wall motion
   int64_t rebuilds = 0;
 };
 
@@ -105,9 +108,10 @@ class World {
  private:
   void rebuild();
   void compute_contact_forces();
-  void accumulate_forces();
-  void compute_wall_forces();
-  void integrate();
+  // Per particle, in one pass: gather its pair forces (fixed order), evaluate its wall
+  // contacts, integrate. Then the wall totals, serially in entry order.
+  void update_particles();
+  void sum_wall_forces();
   void check_blowup(int64_t slot, const char* what) const;
 
   Material material_;
@@ -115,7 +119,7 @@ class World {
   LawParameters law_, wall_law_;
   Particles p_;
   ContactStore c_;
-  std::array<WallContacts, 6> wc_;
+  WallContacts wc_;
   std::array<double, 6> wall_pos_rebuild_{};
   WallSet walls_;
   CellGrid grid_;

@@ -133,10 +133,11 @@ void add_bench_command(CLI::App& app) {
                   w.particle_count(), static_cast<long long>(o.contacts), w.contacts().size(),
                   w.threads(), w.dt(), opt->stage.c_str());
       std::printf(
-          "ms_per_step=%.4f detection_ms=%.4f forces_ms=%.4f accumulation_ms=%.4f "
-          "walls_ms=%.4f integration_ms=%.4f rebuilds=%lld\n",
-          s * per, t.detection * per, t.forces * per, t.accumulation * per, t.walls * per,
-          t.integration * per, static_cast<long long>(t.rebuilds));
+          "ms_per_step=%.4f detection_ms=%.4f forces_ms=%.4f integration_ms=%.4f "
+          "walls_ms=%.4f driver_ms=%.4f rebuilds=%lld\n",
+          s * per, t.detection * per, t.forces * per, t.integration * per, t.walls * per,
+          s * per - (t.detection + t.forces + t.integration + t.walls) * per,
+          static_cast<long long>(t.rebuilds));
       std::printf(
           "memory_bytes=%zu bytes_per_particle=%.1f bytes_per_contact=%.1f "
           "peak_rss_mb=%.1f\n",
