@@ -23,14 +23,22 @@ struct ContactStore {
   std::vector<Vec3> theta;               // rolling rotation (rad)
   std::vector<PairStiffness> stiffness;  // eqs. 6 and 9, cached at rebuild
   // results of the last step
-  std::vector<Vec3> force_i;  // total force on i (j gets the opposite)
-  std::vector<Vec3> torque_i, torque_j;
   std::vector<double> fn;      // normal force magnitude (N)
   std::vector<uint8_t> flags;  // ContactFlags
-  // per-particle adjacency (CSR): entries of slot s are adj[adj_start[s] .. adj_start[s+1]),
-  // each 2 * pair + (0 if s is the pair's i, 1 if its j); fixed order for determinism
-  std::vector<uint32_t> adj_start, adj;
+  // What each contact gives each of its two particles, stored in per-particle order:
+  // the entries of slot s are contrib[adj_start[s] .. adj_start[s+1]), in pair order. The
+  // force pass scatters into it, the particle pass sums it contiguously, in a fixed order
+  // whatever the thread count.
+  struct Contribution {
+    Vec3 f, t;  // force and torque on that particle
+  };
+  std::vector<Contribution> contrib;
+  std::vector<uint32_t> adj_start;
+  std::vector<uint32_t> at_i, at_j;  // entry of pair k in its i's and its j's list
 
+  Vec3 force_on_i(size_t k) const { return contrib[at_i[k]].f; }
+  Vec3 torque_on_i(size_t k) const { return contrib[at_i[k]].t; }
+  Vec3 torque_on_j(size_t k) const { return contrib[at_j[k]].t; }
   size_t size() const { return i.size(); }
   void resize(size_t n);
   void build_adjacency(size_t particles);

@@ -252,9 +252,9 @@ void World::compute_contact_forces() {
   const PairStiffness* __restrict stiff = c_.stiffness.data();
   Vec3* __restrict ft = c_.ft.data();
   Vec3* __restrict theta = c_.theta.data();
-  Vec3* __restrict force = c_.force_i.data();
-  Vec3* __restrict torque_i = c_.torque_i.data();
-  Vec3* __restrict torque_j = c_.torque_j.data();
+  ContactStore::Contribution* __restrict contrib = c_.contrib.data();
+  const uint32_t* __restrict at_i = c_.at_i.data();
+  const uint32_t* __restrict at_j = c_.at_j.data();
   double* __restrict fn = c_.fn.data();
   uint8_t* __restrict flags = c_.flags.data();
   pool_.get(threads()).for_range(
@@ -270,9 +270,8 @@ void World::compute_contact_forces() {
               flags[k] = 0;
               ft[k].setZero();
               theta[k].setZero();
-              force[k].setZero();
-              torque_i[k].setZero();
-              torque_j[k].setZero();
+              contrib[at_i[k]] = {Vec3::Zero(), Vec3::Zero()};
+              contrib[at_j[k]] = {Vec3::Zero(), Vec3::Zero()};
               fn[k] = 0;
             }
             continue;
@@ -292,9 +291,8 @@ void World::compute_contact_forces() {
           ft[k] = h.ft;
           theta[k] = h.theta;
           const Vec3 nxft = kin.n.cross(h.ft);
-          force[k] = out.force_on_a;
-          torque_i[k] = ai * nxft + out.moment_on_a;
-          torque_j[k] = aj * nxft - out.moment_on_a;
+          contrib[at_i[k]] = {out.force_on_a, ai * nxft + out.moment_on_a};
+          contrib[at_j[k]] = {-out.force_on_a, aj * nxft - out.moment_on_a};
           fn[k] = out.fn;
           flags[k] = static_cast<uint8_t>(kTouching | (out.sliding ? kSliding : 0) |
                                           (out.rolling_plastic ? kRollingPlastic : 0));
@@ -321,10 +319,7 @@ void World::update_particles() {
   const double* __restrict inv_i = p_.inv_i.data();
   const double* __restrict r = p_.r.data();
   const uint32_t* __restrict start = c_.adj_start.data();
-  const uint32_t* __restrict adj = c_.adj.data();
-  const Vec3* __restrict force = c_.force_i.data();
-  const Vec3* __restrict torque_i = c_.torque_i.data();
-  const Vec3* __restrict torque_j = c_.torque_j.data();
+  const ContactStore::Contribution* __restrict contrib = c_.contrib.data();
   const uint32_t* __restrict wstart = wc_.start.data();
   // Per-block partial results; max and min do not depend on the combination order.
   std::array<double, 64> disp_part{};
@@ -341,14 +336,8 @@ void World::update_particles() {
           // 1. Pair forces in the particle's fixed adjacency order.
           Vec3 fs = Vec3::Zero(), ts = Vec3::Zero();
           for (uint32_t e = start[s]; e < start[s + 1]; ++e) {
-            const uint32_t k = adj[e] >> 1;
-            if (adj[e] & 1) {
-              fs -= force[k];
-              ts += torque_j[k];
-            } else {
-              fs += force[k];
-              ts += torque_i[k];
-            }
+            fs += contrib[e].f;
+            ts += contrib[e].t;
           }
           // 2. Its wall contacts: the wall acts as a sphere of the particle's own
           //    stiffness and radius, with the same sub-models.
@@ -521,9 +510,8 @@ MemoryUse World::memory_use() const {
   m.particles = bytes(p_.x) + bytes(p_.v) + bytes(p_.w) + bytes(p_.f) + bytes(p_.t) + bytes(p_.q) +
                 bytes(p_.r) + bytes(p_.inv_m) + bytes(p_.inv_i) + bytes(p_.kn) + bytes(p_.ks) +
                 bytes(p_.id) + bytes(p_.x_rebuild) + bytes(slot_of_id_) + bytes(c_.adj_start);
-  m.contacts = bytes(c_.i) + bytes(c_.j) + bytes(c_.ft) + bytes(c_.theta) + bytes(c_.force_i) +
-               bytes(c_.torque_i) + bytes(c_.torque_j) + bytes(c_.fn) + bytes(c_.flags) +
-               bytes(c_.adj);
+  m.contacts = bytes(c_.i) + bytes(c_.j) + bytes(c_.ft) + bytes(c_.theta) + bytes(c_.stiffness) +
+               bytes(c_.fn) + bytes(c_.flags) + bytes(c_.contrib) + bytes(c_.at_i) + bytes(c_.at_j);
   m.walls = bytes(wc_.slot) + bytes(wc_.wall) + bytes(wc_.ft) + bytes(wc_.theta) + bytes(wc_.fn) +
             bytes(wc_.kn) + bytes(wc_.flags) + bytes(wc_.start);
   m.grid = grid_.memory_bytes();
@@ -563,7 +551,7 @@ SnapshotObservables World::observables() const {
     ++o.contacts;
     if (c_.flags[k] & kSliding) ++o.sliding;
     if (c_.flags[k] & kRollingPlastic) ++o.rolling_plastic;
-    sum_c += c_.force_i[k].norm();
+    sum_c += c_.force_on_i(k).norm();
   }
   nc = o.contacts;
   for (size_t e = 0; e < wc_.size(); ++e)
