@@ -2,6 +2,7 @@
 // servo, full MTL law), as particle-steps per second, with the time split per phase.
 #include <unistd.h>
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -47,9 +48,17 @@ long peak_rss_kb() {
 Packing tiled(const Packing& p, int tile) {
   if (tile <= 1) return p;
   Packing t;
-  const Vec3 size = p.box_hi - p.box_lo;
+  // Spheres press into the walls of the original box: copies are spaced by twice the
+  // deepest penetration so that they meet without overlap (each copy stays in
+  // equilibrium; the interfaces become free surfaces).
+  double pen = 0;
+  for (size_t s = 0; s < p.centers.size(); ++s)
+    for (int a = 0; a < 3; ++a)
+      pen = std::max({pen, p.radii[s] - (p.centers[s][a] - p.box_lo[a]),
+                      p.radii[s] - (p.box_hi[a] - p.centers[s][a])});
+  const Vec3 size = (p.box_hi - p.box_lo).array() + 2 * pen;
   t.box_lo = p.box_lo;
-  t.box_hi = p.box_lo + tile * size;
+  t.box_hi = p.box_lo + tile * size - Vec3::Constant(2 * pen);
   for (int i = 0; i < tile; ++i)
     for (int j = 0; j < tile; ++j)
       for (int k = 0; k < tile; ++k)
@@ -110,7 +119,12 @@ void add_bench_command(CLI::App& app) {
     }
     std::remove(tmp.c_str());
     World& w = test->world();
-    if (opt->stage == "shear") test->skip_to_shear();
+    if (opt->stage == "shear") {
+      test->skip_to_shear();
+      // Same wall speed as the single packing (the strain rate of a tile^3 sample would
+      // move its walls tile times faster and rebuild the neighbour list that much more).
+      test->set_strain_rate(test->strain_rate() / opt->tile);
+    }
     auto run = [&](int64_t n) {
       if (opt->stage == "shear") {
         test->advance(n);
