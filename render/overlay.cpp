@@ -102,7 +102,8 @@ std::vector<OverlayVertex> build_overlay(const Scene& scene, int width, int heig
     }
     for (int k = 0; k <= 4; ++k) {
       const float ty = y1 - bar_h * k / 4.0f;
-      append_rect(out, x1, ty - 0.5f * s, x1 + 3 * s, ty + 0.5f * s, text);
+      // Ticks on the bar's left edge: beside the label they read as a minus sign.
+      append_rect(out, x0 - 3 * s, ty - 0.5f * s, x0, ty + 0.5f * s, text);
       const double v = sc.min + (sc.max - sc.min) * k / 4.0;
       append_text(out, x1 + 5 * s, ty - 3.5f * s, format_value(v), s, text);
     }
