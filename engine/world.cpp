@@ -139,8 +139,14 @@ void World::rebuild() {
     for (double r : p_.r) rmin = std::min(rmin, r);
     skin_ = p_.size() ? 0.1 * rmin : 0.0;
   }
-  // 1. Keep the history of touching pairs, keyed by stable ids, oriented from the
-  //    smaller id to the larger.
+  // 1. The new slot order (by cell, for locality).
+  const std::vector<uint32_t> order = grid_.sort_order(p_, skin_);
+  std::vector<uint32_t> new_slot(order.size());
+  for (size_t s = 0; s < order.size(); ++s) new_slot[order[s]] = static_cast<uint32_t>(s);
+
+  // 2. The history of touching pairs, keyed by their slots in the new order and oriented
+  //    from the smaller slot to the larger (swapping i and j negates force and rotation),
+  //    sorted like the new pair list so that one linear merge carries it over.
   struct Kept {
     uint64_t key;
     Vec3 ft, theta;
@@ -148,7 +154,7 @@ void World::rebuild() {
   std::vector<Kept> kept;
   for (size_t k = 0; k < c_.size(); ++k) {
     if (!(c_.flags[k] & kTouching)) continue;
-    const uint32_t a = p_.id[c_.i[k]], b = p_.id[c_.j[k]];
+    const uint32_t a = new_slot[c_.i[k]], b = new_slot[c_.j[k]];
     const double sign = a < b ? 1.0 : -1.0;
     kept.push_back({pair_key(a, b), sign * c_.ft[k], sign * c_.theta[k]});
   }
@@ -162,36 +168,28 @@ void World::rebuild() {
   std::sort(kept_wall.begin(), kept_wall.end(),
             [](const auto& l, const auto& r) { return l.first < r.first; });
 
-  // 2. Reorder slots by cell for locality.
-  const std::vector<uint32_t> order = grid_.sort_order(p_, skin_);
+  // 3. Reorder.
   p_.permute(order);
   for (size_t s = 0; s < p_.size(); ++s) slot_of_id_[p_.id[s]] = static_cast<uint32_t>(s);
 
-  // 3. New candidate pairs, history carried over by id.
+  // 4. New candidate pairs (sorted by (i, j), i < j), history merged in.
   std::vector<uint32_t> pi, pj;
   ThreadPool& pool = pool_.get(nt);
   grid_.find_pairs(p_, skin_, pool, pi, pj);
   c_.resize(pi.size());
   c_.i.swap(pi);
   c_.j.swap(pj);
-  const int64_t np = static_cast<int64_t>(c_.size());
-  pool.for_range(
-      np,
-      [&](int64_t k0, int64_t k1) {
-        for (int64_t k = k0; k < k1; ++k) {
-          const uint32_t a = p_.id[c_.i[k]], b = p_.id[c_.j[k]];
-          const uint64_t key = pair_key(a, b);
-          auto it = std::lower_bound(kept.begin(), kept.end(), key,
-                                     [](const Kept& e, uint64_t kk) { return e.key < kk; });
-          if (it != kept.end() && it->key == key) {
-            const double sign = a < b ? 1.0 : -1.0;
-            c_.ft[k] = sign * it->ft;
-            c_.theta[k] = sign * it->theta;
-            c_.flags[k] = kTouching;
-          }
-        }
-      },
-      grain_);
+  size_t m = 0;
+  for (size_t k = 0; k < c_.size() && m < kept.size(); ++k) {
+    const uint64_t key = (uint64_t(c_.i[k]) << 32) | c_.j[k];
+    while (m < kept.size() && kept[m].key < key) ++m;  // pairs that drifted apart
+    if (m < kept.size() && kept[m].key == key) {
+      c_.ft[k] = kept[m].ft;
+      c_.theta[k] = kept[m].theta;
+      c_.flags[k] = kTouching;
+      ++m;
+    }
+  }
   c_.build_adjacency(p_.size());
   // Pair stiffnesses only change with radii or moduli, which force a rebuild.
   for (size_t k = 0; k < c_.size(); ++k) {
@@ -200,7 +198,7 @@ void World::rebuild() {
         pair_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j]);
   }
 
-  // 4. Wall candidates: particles within the skin of each active wall, by slot.
+  // 5. Wall candidates: particles within the skin of each active wall, by slot.
   std::vector<uint32_t> slots;
   std::vector<uint8_t> which;
   wc_.start.assign(p_.size() + 1, 0);
