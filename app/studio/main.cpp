@@ -39,7 +39,7 @@ struct Options {
   std::string report;
   std::string replay;
   std::vector<std::string> keep;
-  double max_fps = 60;
+  double max_fps = 25;  // the GUI shares the cores with the engine: 25 fps leaves it ~75 %
 };
 
 void glfw_error(int code, const char* what) {
