@@ -24,7 +24,8 @@ if(TRIAX_TSAN)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenMP REQUIRED)
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads REQUIRED)
 
 # The shared reference data beside the checkout (tests skip when it is absent).
 get_filename_component(TRIAX_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)

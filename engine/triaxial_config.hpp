@@ -37,7 +37,7 @@ struct TestConfig {
   double dt = 0;            // s; if > 0 a fixed time step instead (benchmarks)
   double servo_gain = 0.5;  // fraction of the stress error corrected per step
   int64_t max_isotropic_steps = 400000;
-  int threads = 0;  // 0: OpenMP default
+  int threads = 0;  // engine threads, 0: all cores
 };
 
 struct TriaxConfig {

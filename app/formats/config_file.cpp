@@ -195,7 +195,7 @@ const std::vector<KeySpec>& key_specs() {
      "give up isotropic compression after"},
     // Upper bound: the field is an int (the message shows ">= 0").
     {"test.threads", field<kTest, &TestConfig::threads>(), closed(0, INT_MAX), "",
-     "OpenMP threads (0: OpenMP default)"},
+     "engine threads (0: all cores)"},
   };
   // clang-format on
   return specs;

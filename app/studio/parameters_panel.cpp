@@ -208,7 +208,7 @@ void draw_parameters_panel(StudioApp& app, ImVec2 pos, ImVec2 size) {
     int threads = t.threads;
     ImGui::SetNextItemWidth(kInputWidth);
     if (ImGui::InputInt("threads", &threads)) t.threads = std::clamp(threads, 0, 256);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("OpenMP threads of the engine (0: default)");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Engine threads (0: all cores)");
   }
   ImGui::PopItemWidth();
   ImGui::EndChild();

@@ -46,7 +46,7 @@ if(NOT TRIAX_TSAN)
   set(_tsan_flags -fsanitize=thread -g -O1)
   add_library(triax_engine_tsan STATIC ${_engine_tsan_sources})
   target_include_directories(triax_engine_tsan PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(triax_engine_tsan PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX Threads::Threads)
+  target_link_libraries(triax_engine_tsan PUBLIC Eigen3::Eigen Threads::Threads)
   target_compile_options(triax_engine_tsan PUBLIC ${_tsan_flags})
   target_link_options(triax_engine_tsan PUBLIC -fsanitize=thread)
 
