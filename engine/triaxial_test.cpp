@@ -252,7 +252,6 @@ void TriaxialTest::begin_shear() {
   lz0_ = w.walls().length(2);
   v0_ = w.walls().volume();
   initial_porosity_ = w.porosity();
-  shear_step0_ = w.step_count();
   set_stage(Stage::Shear);
   set_strain_rate(strain_rate_);
   curve_.push_back(measure());
@@ -286,6 +285,20 @@ void TriaxialTest::step_shear() {
 }
 
 CurvePoint TriaxialTest::measure() const {
+  CurvePoint c = boundary_point();
+  const World& w = *world_;
+  c.porosity = w.porosity();
+  const SnapshotObservables o = w.observables();
+  c.coordination = o.coordination;
+  c.unbalanced = o.unbalanced_ratio;
+  if (o.contacts > 0) {
+    c.sliding_fraction = static_cast<double>(o.sliding) / o.contacts;
+    c.rolling_fraction = static_cast<double>(o.rolling_plastic) / o.contacts;
+  }
+  return c;
+}
+
+CurvePoint TriaxialTest::boundary_point() const {
   const World& w = *world_;
   const WallSet& ws = w.walls();
   CurvePoint c;
@@ -301,14 +314,6 @@ CurvePoint TriaxialTest::measure() const {
   c.sigma3 = 0.25 * (ws.stress(0) + ws.stress(1) + ws.stress(4) + ws.stress(5));
   c.q = c.sigma1 - c.sigma3;
   c.p = (c.sigma1 + 2 * c.sigma3) / 3;
-  c.porosity = w.porosity();
-  const SnapshotObservables o = w.observables();
-  c.coordination = o.coordination;
-  c.unbalanced = o.unbalanced_ratio;
-  if (o.contacts > 0) {
-    c.sliding_fraction = static_cast<double>(o.sliding) / o.contacts;
-    c.rolling_fraction = static_cast<double>(o.rolling_plastic) / o.contacts;
-  }
   return c;
 }
 
@@ -338,8 +343,8 @@ Progress TriaxialTest::progress() const {
 }
 
 Snapshot TriaxialTest::snapshot() const {
-  Snapshot s = world_->snapshot();
-  const CurvePoint c = measure();
+  Snapshot s = world_->snapshot();  // carries the observables already
+  const CurvePoint c = boundary_point();
   s.test.stage = stage_name(stage_);
   s.test.axial_strain = c.eps1;
   s.test.volumetric_strain = c.epsv;

@@ -95,7 +95,8 @@ class TriaxialTest {
   void step_isotropic();
   void step_shear();
   void servo_wall(int w, double target_stress, double v_max);
-  CurvePoint measure() const;
+  CurvePoint measure() const;         // a full curve point (walls + contact statistics)
+  CurvePoint boundary_point() const;  // strains and stresses from the walls only (cheap)
   void set_stage(Stage s);
   void update_dt();
 
@@ -113,7 +114,6 @@ class TriaxialTest {
   int64_t phase_steps_ = 0, relax_steps_ = 0, growth_cycles_ = 0, stalled_cycles_ = 0;
   double iso_error_ = 1.0;
   std::array<double, 6> servo_integral_{};  // integral term of each wall's servo (m/s)
-  int64_t shear_step0_ = 0;
   // shear reference state
   double h0_ = 0, lx0_ = 0, lz0_ = 0, v0_ = 0;
   double next_record_ = 0, next_snapshot_ = 0;

@@ -1,7 +1,5 @@
 #include "app/cli/progress_line.hpp"
 
-#include <unistd.h>
-
 #include <cstdio>
 
 #include "engine/world.hpp"

@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <sstream>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/config_options.hpp"
@@ -25,13 +24,6 @@ struct SeriesOptions {
   bool quiet = false;
 };
 
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 }  // namespace
 
 void add_series_command(CLI::App& app) {
@@ -105,23 +97,8 @@ void add_series_command(CLI::App& app) {
     const CoulombEnvelope env = fit_envelope(circles);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::ostringstream js;
-    js << "{\n  \"friction_angle_deg\": " << json_number(env.friction_angle_deg)
-       << ",\n  \"rms_misfit_kpa\": " << json_number(env.rms_misfit / 1e3)
-       << ",\n  \"wall_seconds\": " << json_number(wall) << ",\n  \"tests\": [\n";
-    for (size_t k = 0; k < summaries.size(); ++k) {
-      std::string one = summary_json(summaries[k]);
-      // indent the per-test object
-      std::string ind;
-      for (char ch : one) {
-        ind += ch;
-        if (ch == '\n') ind += "    ";
-      }
-      while (!ind.empty() && (ind.back() == ' ' || ind.back() == '\n')) ind.pop_back();
-      js << "    " << ind << (k + 1 < summaries.size() ? ",\n" : "\n");
-    }
-    js << "  ]\n}\n";
-    write_text_file((fs::path(opt->out) / "envelope.json").string(), js.str());
+    write_text_file((fs::path(opt->out) / "envelope.json").string(),
+                    envelope_json(env, wall, summaries));
     std::printf("%10s %10s %8s %10s %10s %12s\n", "sigma3_kPa", "E_MPa", "nu", "phi_deg", "psi_deg",
                 "q_peak_kPa");
     for (const TestSummary& s : summaries)

@@ -669,7 +669,8 @@ void write_curve_csv(const std::string& path, const std::vector<CurvePoint>& cur
   write_text_file(path, out);
 }
 
-std::string summary_json(const TestSummary& s) {
+namespace {
+nlohmann::ordered_json summary_object(const TestSummary& s) {
   const MacroParameters& m = s.macro;
   nlohmann::ordered_json j;
   j["sigma3_kpa"] = number_or_null(s.sigma3 / 1e3);
@@ -687,6 +688,22 @@ std::string summary_json(const TestSummary& s) {
   j["steps"] = s.steps;
   j["wall_seconds"] = number_or_null(s.wall_seconds);
   j["status"] = s.status;
+  return j;
+}
+}  // namespace
+
+std::string summary_json(const TestSummary& s) {
+  return summary_object(s).dump(2) + "\n";
+}
+
+std::string envelope_json(const CoulombEnvelope& e, double wall_seconds,
+                          const std::vector<TestSummary>& tests) {
+  nlohmann::ordered_json j;
+  j["friction_angle_deg"] = number_or_null(e.friction_angle_deg);
+  j["rms_misfit_kpa"] = number_or_null(e.rms_misfit / 1e3);
+  j["wall_seconds"] = number_or_null(wall_seconds);
+  j["tests"] = nlohmann::ordered_json::array();
+  for (const TestSummary& s : tests) j["tests"].push_back(summary_object(s));
   return j.dump(2) + "\n";
 }
 

@@ -18,6 +18,7 @@
 
 #include "engine/curve.hpp"
 #include "engine/fabric.hpp"
+#include "engine/macro.hpp"
 #include "engine/snapshot.hpp"
 #include "engine/triaxial_config.hpp"
 #include "engine/triaxial_test.hpp"
@@ -75,6 +76,9 @@ void write_curve_csv(const std::string& path, const std::vector<CurvePoint>& cur
 // dilatancy_angle_deg, peak_deviator_kpa, axial_strain_at_peak, initial_porosity,
 // particles, steps, wall_seconds (+ status, secant modulus, characteristic state).
 std::string summary_json(const TestSummary& s);
+// envelope.json of a series: the Coulomb envelope and every test's summary object.
+std::string envelope_json(const CoulombEnvelope& e, double wall_seconds,
+                          const std::vector<TestSummary>& tests);
 void write_text_file(const std::string& path, const std::string& text);  // throws ResultsError
 
 }  // namespace triax
