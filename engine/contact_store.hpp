@@ -5,16 +5,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/contact_flags.hpp"
 #include "engine/contact_law.hpp"
 #include "engine/vec.hpp"
 
 namespace triax {
-
-enum ContactFlags : uint8_t {
-  kTouching = 1,
-  kSliding = 2,
-  kRollingPlastic = 4,
-};
 
 struct ContactStore {
   std::vector<uint32_t> i, j;  // slots of the pair, i < j

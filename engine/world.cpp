@@ -8,6 +8,7 @@
 #include <numbers>
 #include <sstream>
 #include <thread>
+#include <type_traits>
 
 #include "engine/error.hpp"
 #include "engine/thread_pool.hpp"
@@ -236,67 +237,34 @@ void World::rebuild() {
 }
 
 void World::compute_contact_forces() {
-  const int64_t np = static_cast<int64_t>(c_.size());
-  const double dt = dt_;
-  const LawParameters law = law_;
-  // Raw restrict pointers: the compiler may not otherwise assume that stores into one
-  // array leave the others (and the vectors' own pointers) untouched.
-  const Vec3* __restrict x = p_.x.data();
-  const Vec3* __restrict v = p_.v.data();
-  const Vec3* __restrict w = p_.w.data();
-  const double* __restrict r = p_.r.data();
-  const uint32_t* __restrict pi = c_.i.data();
-  const uint32_t* __restrict pj = c_.j.data();
-  const PairStiffness* __restrict stiff = c_.stiffness.data();
-  Vec3* __restrict ft = c_.ft.data();
-  Vec3* __restrict theta = c_.theta.data();
-  ContactStore::Contribution* __restrict contrib = c_.contrib.data();
-  const uint32_t* __restrict at_i = c_.at_i.data();
-  const uint32_t* __restrict at_j = c_.at_j.data();
-  double* __restrict fn = c_.fn.data();
-  uint8_t* __restrict flags = c_.flags.data();
+  static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(PairStiffness) == 4 * sizeof(double) &&
+                sizeof(ContactStore::Contribution) == 6 * sizeof(double));
+  const auto as_doubles = [](auto* p) {
+    using D = std::conditional_t<std::is_const_v<std::remove_pointer_t<decltype(p)>>, const double,
+                                 double>;
+    return reinterpret_cast<D*>(p);
+  };
+  ContactKernelArgs a;
+  a.x = as_doubles(p_.x.data());
+  a.v = as_doubles(p_.v.data());
+  a.w = as_doubles(p_.w.data());
+  a.r = p_.r.data();
+  a.pi = c_.i.data();
+  a.pj = c_.j.data();
+  a.stiffness = as_doubles(c_.stiffness.data());
+  a.ft = as_doubles(c_.ft.data());
+  a.theta = as_doubles(c_.theta.data());
+  a.contrib = as_doubles(c_.contrib.data());
+  a.at_i = c_.at_i.data();
+  a.at_j = c_.at_j.data();
+  a.fn = c_.fn.data();
+  a.flags = c_.flags.data();
+  a.tan_mu = law_.tan_mu;
+  a.eta = law_.eta;
+  a.dt = dt_;
+  const ContactKernel kernel = contact_kernel(isa_);
   pool_.get(threads()).for_range(
-      np,
-      [&](int64_t k0, int64_t k1) {
-        for (int64_t k = k0; k < k1; ++k) {
-          const uint32_t i = pi[k], j = pj[k];
-          const Vec3 d = x[j] - x[i];
-          const double dist2 = d.squaredNorm();
-          const double rsum = r[i] + r[j];
-          if (dist2 >= rsum * rsum) {
-            if (flags[k]) {  // separated: the history is dropped
-              flags[k] = 0;
-              ft[k].setZero();
-              theta[k].setZero();
-              contrib[at_i[k]] = {Vec3::Zero(), Vec3::Zero()};
-              contrib[at_j[k]] = {Vec3::Zero(), Vec3::Zero()};
-              fn[k] = 0;
-            }
-            continue;
-          }
-          const double dist = std::sqrt(dist2);
-          ContactKinematics kin;
-          kin.n = d * (1.0 / dist);
-          kin.overlap = rsum - dist;
-          const double ai = r[i] - 0.5 * kin.overlap, aj = r[j] - 0.5 * kin.overlap;
-          const Vec3 vrel = v[j] - v[i] - (ai * w[i] + aj * w[j]).cross(kin.n);
-          kin.dus = (vrel - vrel.dot(kin.n) * kin.n) * dt;
-          const Vec3 wrel = w[j] - w[i];
-          kin.dtheta = (wrel - wrel.dot(kin.n) * kin.n) * dt;
-          kin.twist = 0.5 * dt * (w[i] + w[j]).dot(kin.n);
-          ContactHistory h{ft[k], theta[k]};
-          const ContactOutcome out = evaluate_contact(law, stiff[k], kin, h);
-          ft[k] = h.ft;
-          theta[k] = h.theta;
-          const Vec3 nxft = kin.n.cross(h.ft);
-          contrib[at_i[k]] = {out.force_on_a, ai * nxft + out.moment_on_a};
-          contrib[at_j[k]] = {-out.force_on_a, aj * nxft - out.moment_on_a};
-          fn[k] = out.fn;
-          flags[k] = static_cast<uint8_t>(kTouching | (out.sliding ? kSliding : 0) |
-                                          (out.rolling_plastic ? kRollingPlastic : 0));
-        }
-      },
-      grain_);
+      static_cast<int64_t>(c_.size()), [&](int64_t k0, int64_t k1) { kernel(a, k0, k1); }, grain_);
 }
 
 void World::update_particles() {
@@ -384,13 +352,21 @@ void World::update_particles() {
           w[s] = ws;
           // q' = q + dt/2 (0, w) q, renormalised (first order; spheres need the
           // orientation only to show rotations).
-          const Vec3 u = 0.5 * dt * ws;
-          const Quat qs = q[s];
-          const double qw = qs.w() - u.dot(qs.vec());
-          const Vec3 qv = qs.vec() + qs.w() * u + u.cross(qs.vec());
+          // In plain doubles: Eigen's quaternion temporaries went through the stack and
+          // stalled on store forwarding.
+          const double ux = 0.5 * dt * ws.x(), uy = 0.5 * dt * ws.y(), uz = 0.5 * dt * ws.z();
+          double* qc = q[s].coeffs().data();  // x, y, z, w
+          const double ax = qc[0], ay = qc[1], az = qc[2], aw = qc[3];
+          const double qw = aw - (ux * ax + uy * ay + uz * az);
+          const double qx = ax + aw * ux + (uy * az - uz * ay);
+          const double qy = ay + aw * uy + (uz * ax - ux * az);
+          const double qz = az + aw * uz + (ux * ay - uy * ax);
           // |q|^2 = 1 + O((w dt)^2): one Newton step for 1/sqrt renormalises it.
-          const double inv_len = 0.5 * (3.0 - (qw * qw + qv.squaredNorm()));
-          q[s] = Quat(qw * inv_len, qv.x() * inv_len, qv.y() * inv_len, qv.z() * inv_len);
+          const double inv_len = 0.5 * (3.0 - (qw * qw + (qx * qx + qy * qy + qz * qz)));
+          qc[0] = qx * inv_len;
+          qc[1] = qy * inv_len;
+          qc[2] = qz * inv_len;
+          qc[3] = qw * inv_len;
           max_disp2 = std::max(max_disp2, (x[s] - x0[s]).squaredNorm());
           // Moving more than half a radius in one step, or not a number: blown up.
           const double step2 = vs.squaredNorm() * dt * dt;

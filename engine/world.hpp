@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/contact_kernel.hpp"
 #include "engine/contact_law.hpp"
 #include "engine/contact_store.hpp"
 #include "engine/material.hpp"
@@ -51,6 +52,10 @@ class World {
   // Fewest items (pairs, particles) per thread in a parallel phase; below, it runs inline.
   void set_parallel_grain(int64_t grain) { grain_ = std::max<int64_t>(grain, 1); }
   void set_dt(double dt) { dt_ = dt; }
+  // Instruction set of the force pass (default: the widest this CPU runs). Results do not
+  // depend on it; benchmarks and tests choose it.
+  void set_isa(Isa isa) { isa_ = isa_supported(isa) ? isa : Isa::Baseline; }
+  Isa isa() const { return isa_; }
 
   // -- parameters that may change between steps
   void set_material(const Material& m);  // friction, rolling, damping, density ...
@@ -130,6 +135,7 @@ class World {
   double skin_ = -1;
   int threads_ = 0;
   int64_t grain_ = 2048;
+  Isa isa_ = best_isa();
   int64_t step_ = 0;
   double time_ = 0;
   bool need_rebuild_ = true;

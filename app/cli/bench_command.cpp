@@ -26,7 +26,7 @@ struct BenchOptions {
   std::string stage = "shear";
   double dt = 1e-4;
   int tile = 1;
-  std::string write_tiled;
+  std::string isa = "auto";
 };
 
 // Peak resident memory of this process (kB), from /proc.
@@ -94,7 +94,21 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--tile", opt->tile, "Repeat the packing tile^3 times (scaling runs)")
       ->check(CLI::Range(1, 20))
       ->capture_default_str();
+  cmd->add_option("--isa", opt->isa,
+                  "Instruction set of the force pass: auto (the widest this CPU runs), "
+                  "baseline (SSE2), v3 (AVX2), v4 (AVX-512). Results are the same bits")
+      ->check(CLI::IsMember({"auto", "baseline", "v3", "v4"}))
+      ->capture_default_str();
   cmd->callback([opt]() {
+    Isa isa = best_isa();
+    if (opt->isa != "auto") {
+      isa = *parse_isa(opt->isa);
+      if (!isa_supported(isa)) {
+        std::fprintf(stderr, "triax: --isa %s: this CPU or build does not run it (best: %s)\n",
+                     opt->isa.c_str(), isa_name(best_isa()));
+        throw CLI::RuntimeError(2);
+      }
+    }
     Packing pk;
     try {
       pk = tiled(read_packing(opt->packing), opt->tile);
@@ -119,6 +133,7 @@ void add_bench_command(CLI::App& app) {
     }
     std::remove(tmp.c_str());
     World& w = test->world();
+    w.set_isa(isa);
     if (opt->stage == "shear") {
       test->skip_to_shear();
       // Same wall speed as the single packing (the strain rate of a tile^3 sample would
@@ -143,9 +158,10 @@ void add_bench_command(CLI::App& app) {
       const MemoryUse mem = w.memory_use();
       const double n = static_cast<double>(w.particle_count());
       const double per = 1e3 / opt->steps;
-      std::printf("particles=%zu contacts=%lld candidate_pairs=%zu threads=%d dt=%g stage=%s\n",
-                  w.particle_count(), static_cast<long long>(o.contacts), w.contacts().size(),
-                  w.threads(), w.dt(), opt->stage.c_str());
+      std::printf(
+          "particles=%zu contacts=%lld candidate_pairs=%zu threads=%d dt=%g stage=%s isa=%s\n",
+          w.particle_count(), static_cast<long long>(o.contacts), w.contacts().size(), w.threads(),
+          w.dt(), opt->stage.c_str(), isa_name(w.isa()));
       std::printf(
           "ms_per_step=%.4f detection_ms=%.4f forces_ms=%.4f integration_ms=%.4f "
           "walls_ms=%.4f driver_ms=%.4f rebuilds=%lld\n",

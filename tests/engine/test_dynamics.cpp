@@ -175,13 +175,14 @@ TEST(BlowUp, TenTimesTheCriticalTimeStepIsDetected) {
   }
 }
 
-TEST(Determinism, OneAndTwoThreadsGiveBitwiseEqualStates) {
-  auto run = [](int threads) {
+TEST(Determinism, ThreadCountsAndInstructionSetsGiveBitwiseEqualStates) {
+  auto run = [](int threads, Isa isa) {
     Material m;
     World w = cloud(400, 11, m, 1.5);
     w.set_box(Vec3(0, 0, 0), Vec3(1.5, 1.5, 1.5));
     w.set_gravity(Vec3(0, -9.81, 0));
     w.set_threads(threads);
+    w.set_isa(isa);
     w.set_parallel_grain(1);        // split even this small sample across the threads
     w.walls()[3].velocity = -0.05;  // a moving wall squeezes the cloud
     w.scale_radii(1.25);            // overlaps: many contacts from the first step
@@ -191,9 +192,14 @@ TEST(Determinism, OneAndTwoThreadsGiveBitwiseEqualStates) {
     EXPECT_GT(w.observables().contacts, 0);
     return state_hash(w);
   };
-  const uint64_t h1 = run(1), h2 = run(2), h3 = run(3);
-  EXPECT_EQ(h1, h2);
-  EXPECT_EQ(h1, h3);
+  const uint64_t h1 = run(1, Isa::Baseline);
+  EXPECT_EQ(h1, run(2, Isa::Baseline));
+  EXPECT_EQ(h1, run(3, Isa::Baseline));
+  for (Isa isa : {Isa::V3, Isa::V4}) {
+    if (!isa_supported(isa)) continue;
+    EXPECT_EQ(h1, run(1, isa)) << isa_name(isa);
+    EXPECT_EQ(h1, run(2, isa)) << isa_name(isa);
+  }
 }
 
 TEST(NeighborList, HistorySurvivesRebuildsAndReordering) {

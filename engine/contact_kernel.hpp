@@ -1,0 +1,54 @@
+// The sphere-sphere force pass over a range of candidate pairs, in blocks: pack the
+// touching pairs of a block into lane arrays, evaluate the law (contact_law.hpp, the same
+// arithmetic written lane by lane) over all lanes at once, scatter the results. The lane
+// loop is what the compiler vectorises; it is compiled once per instruction set and the
+// widest one the CPU runs is picked at run time, so the binary stays portable.
+//
+// Every lane is computed with the same IEEE operations in the same order whatever the
+// vector width, and there is no fused multiply-add (-ffp-contract=off): every instruction
+// set gives bitwise the same results, as every thread count does.
+//
+// The interface is plain arrays of doubles (no Eigen): the instruction-set builds must not
+// emit inline library code that the linker could share with the portable build.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+namespace triax {
+
+// Instruction sets the kernel is built for (x86-64 micro-architecture levels).
+enum class Isa : uint8_t {
+  Baseline,  // SSE2, any x86-64 (or the generic build elsewhere)
+  V3,        // x86-64-v3: AVX2
+  V4,        // x86-64-v4: AVX-512
+};
+const char* isa_name(Isa isa);
+std::optional<Isa> parse_isa(std::string_view name);  // "baseline", "v3", "v4"
+bool isa_supported(Isa isa);                          // built, and this CPU runs it
+Isa best_isa();
+
+// What the force pass reads and writes. Vectors are 3 consecutive doubles per slot or pair.
+struct ContactKernelArgs {
+  const double* x;     // positions, per slot
+  const double* v;     // velocities
+  const double* w;     // angular velocities
+  const double* r;     // radii
+  const uint32_t* pi;  // pair k: slots pi[k] < pj[k]
+  const uint32_t* pj;
+  const double* stiffness;  // per pair: kn, ks, kr, r_mean (PairStiffness)
+  double* ft;               // per pair: shear force history
+  double* theta;            // per pair: rolling rotation history
+  double* contrib;          // per entry: force (3), torque (3) (ContactStore::Contribution)
+  const uint32_t* at_i;     // entry of pair k in i's list
+  const uint32_t* at_j;     // entry of pair k in j's list
+  double* fn;               // per pair: normal force magnitude
+  uint8_t* flags;           // per pair: ContactFlags
+  double tan_mu, eta, dt;
+};
+
+// Evaluates pairs [k0, k1).
+using ContactKernel = void (*)(const ContactKernelArgs& a, int64_t k0, int64_t k1);
+ContactKernel contact_kernel(Isa isa);  // falls back to the baseline if isa is unsupported
+
+}  // namespace triax

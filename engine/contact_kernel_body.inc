@@ -1,0 +1,254 @@
+// The body of the blocked force pass (contact_kernel.hpp), included once per instruction
+// set by contact_kernel*.cpp with TRIAX_KERNEL_NS naming the namespace of that build.
+// The lane loop repeats, operation for operation, the sub-models of contact_law.hpp for
+// a contact in touch (tests/engine/test_contact_kernel checks the two agree).
+#ifndef TRIAX_KERNEL_NS
+#error "define TRIAX_KERNEL_NS before including contact_kernel_body.inc"
+#endif
+
+#include <cmath>
+#include <cstring>
+
+#include "engine/contact_flags.hpp"
+#include "engine/contact_kernel.hpp"
+
+namespace triax::TRIAX_KERNEL_NS {
+
+namespace {
+
+constexpr int kBlock = 64;     // candidate pairs gathered per block
+constexpr int kLaneRound = 8;  // lanes are evaluated in multiples of the widest vector
+
+// One block in lane-major arrays (structure of arrays): inputs, then results written over
+// the history they came from.
+struct alignas(64) Block {
+  double dx[kBlock], dy[kBlock], dz[kBlock], d2[kBlock], ri[kBlock], rj[kBlock];
+  double dvx[kBlock], dvy[kBlock], dvz[kBlock];  // v_j - v_i
+  double wix[kBlock], wiy[kBlock], wiz[kBlock], wjx[kBlock], wjy[kBlock], wjz[kBlock];
+  double ftx[kBlock], fty[kBlock], ftz[kBlock];  // shear force history, in and out
+  double thx[kBlock], thy[kBlock], thz[kBlock];  // rolling rotation history, in and out
+  double kn[kBlock], ks[kBlock], kr[kBlock], rm[kBlock];
+  double fx[kBlock], fy[kBlock], fz[kBlock];     // force on i
+  double tix[kBlock], tiy[kBlock], tiz[kBlock];  // torque on i
+  double tjx[kBlock], tjy[kBlock], tjz[kBlock];  // torque on j
+  double fn[kBlock], slide[kBlock], plastic[kBlock];
+  uint32_t k[kBlock];
+};
+
+// A pair that stopped touching loses its history and gives nothing.
+inline void separate(const ContactKernelArgs& a, int64_t k) {
+  a.flags[k] = 0;
+  for (int c = 0; c < 3; ++c) a.ft[3 * k + c] = a.theta[3 * k + c] = 0;
+  for (int c = 0; c < 6; ++c) a.contrib[6 * a.at_i[k] + c] = a.contrib[6 * a.at_j[k] + c] = 0;
+  a.fn[k] = 0;
+}
+
+// carry_in_plane (contact_law.hpp) for one lane: rotate about n by the twist, project on
+// the plane, restore the length to second order.
+inline void carry(double& hx, double& hy, double& hz, double nx, double ny, double nz,
+                  double twist) {
+  const double len2 = hx * hx + hy * hy + hz * hz;
+  double cx = ny * hz - nz * hy, cy = nz * hx - nx * hz, cz = nx * hy - ny * hx;
+  double ux = hx + twist * cx, uy = hy + twist * cy, uz = hz + twist * cz;
+  const double un = ux * nx + uy * ny + uz * nz;
+  ux -= un * nx;
+  uy -= un * ny;
+  uz -= un * nz;
+  const double now2 = ux * ux + uy * uy + uz * uz;
+  const double x = len2 / (now2 > 0 ? now2 : 1.0);
+  const double s = 0.5 * (1.0 + x) - 0.125 * (x - 1.0) * (x - 1.0);
+  // A zero history stays zero (the scalar law returns early; here s is finite).
+  const double keep = now2 > 0 ? s : 1.0;
+  hx = ux * keep;
+  hy = uy * keep;
+  hz = uz * keep;
+}
+
+void evaluate_lanes(Block& b, int lanes, const double tan_mu, const double eta, const double dt) {
+#pragma GCC ivdep
+  for (int l = 0; l < lanes; ++l) {
+    const double dist = std::sqrt(b.d2[l]);
+    const double inv = 1.0 / dist;
+    const double nx = b.dx[l] * inv, ny = b.dy[l] * inv, nz = b.dz[l] * inv;
+    const double overlap = (b.ri[l] + b.rj[l]) - dist;
+    const double ai = b.ri[l] - 0.5 * overlap, aj = b.rj[l] - 0.5 * overlap;
+    // relative velocity of j's contact point w.r.t. i's: dv - (ai wi + aj wj) x n
+    const double cx = ai * b.wix[l] + aj * b.wjx[l];
+    const double cy = ai * b.wiy[l] + aj * b.wjy[l];
+    const double cz = ai * b.wiz[l] + aj * b.wjz[l];
+    const double vx = b.dvx[l] - (cy * nz - cz * ny);
+    const double vy = b.dvy[l] - (cz * nx - cx * nz);
+    const double vz = b.dvz[l] - (cx * ny - cy * nx);
+    const double vn = vx * nx + vy * ny + vz * nz;
+    const double dusx = (vx - vn * nx) * dt, dusy = (vy - vn * ny) * dt, dusz = (vz - vn * nz) * dt;
+    const double rx = b.wjx[l] - b.wix[l], ry = b.wjy[l] - b.wiy[l], rz = b.wjz[l] - b.wiz[l];
+    const double rn = rx * nx + ry * ny + rz * nz;
+    const double dthx = (rx - rn * nx) * dt, dthy = (ry - rn * ny) * dt, dthz = (rz - rn * nz) * dt;
+    const double twist =
+        0.5 * dt *
+        ((b.wix[l] + b.wjx[l]) * nx + (b.wiy[l] + b.wjy[l]) * ny + (b.wiz[l] + b.wjz[l]) * nz);
+    // normal (eq. 5a)
+    const double fn = b.kn[l] * overlap;
+    // tangential (eqs. 5b, 7)
+    double ftx = b.ftx[l], fty = b.fty[l], ftz = b.ftz[l];
+    carry(ftx, fty, ftz, nx, ny, nz, twist);
+    ftx += b.ks[l] * dusx;
+    fty += b.ks[l] * dusy;
+    ftz += b.ks[l] * dusz;
+    const double cap = fn * tan_mu;
+    const double f2 = ftx * ftx + fty * fty + ftz * ftz;
+    const bool slide = f2 > cap * cap;
+    const double fs = slide ? cap / std::sqrt(f2) : 1.0;
+    ftx *= fs;
+    fty *= fs;
+    ftz *= fs;
+    // rolling, the Moment Transfer Law (eqs. 8-14)
+    const double kr = b.kr[l];
+    double thx = b.thx[l], thy = b.thy[l], thz = b.thz[l];
+    carry(thx, thy, thz, nx, ny, nz, twist);
+    thx += dthx;
+    thy += dthy;
+    thz += dthz;
+    const double tn = thx * nx + thy * ny + thz * nz;
+    thx -= tn * nx;
+    thy -= tn * ny;
+    thz -= tn * nz;
+    const double m_pl = eta * b.rm[l] * fn;
+    const double m_el2 = kr * kr * (thx * thx + thy * thy + thz * thz);
+    const bool at_cap = m_el2 >= m_pl * m_pl;
+    const bool moving = m_el2 > 0;
+    const double ts = kr > 0 ? (at_cap ? (moving ? m_pl / std::sqrt(m_el2) : 0.0) : 1.0) : 0.0;
+    thx *= ts;
+    thy *= ts;
+    thz *= ts;
+    const double mx = kr * thx, my = kr * thy, mz = kr * thz;
+    // results: force on i, torques (lever arm times n x ft, plus the rolling moment)
+    const double qx = ny * ftz - nz * fty, qy = nz * ftx - nx * ftz, qz = nx * fty - ny * ftx;
+    b.fx[l] = -fn * nx + ftx;
+    b.fy[l] = -fn * ny + fty;
+    b.fz[l] = -fn * nz + ftz;
+    b.tix[l] = ai * qx + mx;
+    b.tiy[l] = ai * qy + my;
+    b.tiz[l] = ai * qz + mz;
+    b.tjx[l] = aj * qx - mx;
+    b.tjy[l] = aj * qy - my;
+    b.tjz[l] = aj * qz - mz;
+    b.ftx[l] = ftx;
+    b.fty[l] = fty;
+    b.ftz[l] = ftz;
+    b.thx[l] = thx;
+    b.thy[l] = thy;
+    b.thz[l] = thz;
+    b.fn[l] = fn;
+    b.slide[l] = slide ? 1.0 : 0.0;
+    b.plastic[l] = (kr > 0 && at_cap && moving) ? 1.0 : 0.0;
+  }
+}
+
+void run(const ContactKernelArgs& a, int64_t k0, int64_t k1) {
+  Block b;
+  std::memset(static_cast<void*>(&b), 0, sizeof b);  // lanes past the last are finite
+  for (int l = 0; l < kBlock; ++l) b.d2[l] = 1, b.ri[l] = b.rj[l] = 1;
+  const double* __restrict x = a.x;
+  const double* __restrict v = a.v;
+  const double* __restrict w = a.w;
+  const double* __restrict r = a.r;
+  const uint32_t* __restrict pi = a.pi;
+  const uint32_t* __restrict pj = a.pj;
+  for (int64_t kb = k0; kb < k1; kb += kBlock) {
+    const int64_t ke = kb + kBlock < k1 ? kb + kBlock : k1;
+    // 1. Distances; the touching pairs are packed to the front of the lanes. No branch on
+    //    touching (about half the pairs are not, in no predictable order): separations are
+    //    marked in a mask and handled after the loop.
+    int n = 0;
+    uint64_t separated = 0;
+    for (int64_t k = kb; k < ke; ++k) {
+      const uint32_t i = pi[k], j = pj[k];
+      const double* xi = x + 3 * size_t(i);
+      const double* xj = x + 3 * size_t(j);
+      const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      const double rs = r[i] + r[j];
+      b.dx[n] = dx;
+      b.dy[n] = dy;
+      b.dz[n] = dz;
+      b.d2[n] = d2;
+      b.ri[n] = r[i];
+      b.rj[n] = r[j];
+      b.k[n] = static_cast<uint32_t>(k);
+      const bool touch = d2 < rs * rs;
+      separated |= uint64_t(!touch & (a.flags[k] != 0)) << (k - kb);
+      n += touch;
+    }
+    for (; separated; separated &= separated - 1) separate(a, kb + __builtin_ctzll(separated));
+    // 2. The rest of their inputs.
+    for (int l = 0; l < n; ++l) {
+      const size_t k = b.k[l];
+      const double* vi = v + 3 * size_t(pi[k]);
+      const double* vj = v + 3 * size_t(pj[k]);
+      const double* wi = w + 3 * size_t(pi[k]);
+      const double* wj = w + 3 * size_t(pj[k]);
+      b.dvx[l] = vj[0] - vi[0];
+      b.dvy[l] = vj[1] - vi[1];
+      b.dvz[l] = vj[2] - vi[2];
+      b.wix[l] = wi[0];
+      b.wiy[l] = wi[1];
+      b.wiz[l] = wi[2];
+      b.wjx[l] = wj[0];
+      b.wjy[l] = wj[1];
+      b.wjz[l] = wj[2];
+      b.ftx[l] = a.ft[3 * k];
+      b.fty[l] = a.ft[3 * k + 1];
+      b.ftz[l] = a.ft[3 * k + 2];
+      b.thx[l] = a.theta[3 * k];
+      b.thy[l] = a.theta[3 * k + 1];
+      b.thz[l] = a.theta[3 * k + 2];
+      const double* s = a.stiffness + 4 * k;
+      b.kn[l] = s[0];
+      b.ks[l] = s[1];
+      b.kr[l] = s[2];
+      b.rm[l] = s[3];
+    }
+    // 3. The law over whole vectors of lanes (stale lanes hold finite values of earlier
+    //    pairs and are not written back).
+    const int lanes = (n + kLaneRound - 1) / kLaneRound * kLaneRound;
+    evaluate_lanes(b, lanes, a.tan_mu, a.eta, a.dt);
+    // 4. Results back to the pairs and to the two particles' contribution entries.
+    for (int l = 0; l < n; ++l) {
+      const size_t k = b.k[l];
+      double* ft = a.ft + 3 * k;
+      ft[0] = b.ftx[l];
+      ft[1] = b.fty[l];
+      ft[2] = b.ftz[l];
+      double* th = a.theta + 3 * k;
+      th[0] = b.thx[l];
+      th[1] = b.thy[l];
+      th[2] = b.thz[l];
+      double* ci = a.contrib + 6 * size_t(a.at_i[k]);
+      double* cj = a.contrib + 6 * size_t(a.at_j[k]);
+      ci[0] = b.fx[l];
+      ci[1] = b.fy[l];
+      ci[2] = b.fz[l];
+      ci[3] = b.tix[l];
+      ci[4] = b.tiy[l];
+      ci[5] = b.tiz[l];
+      cj[0] = -b.fx[l];
+      cj[1] = -b.fy[l];
+      cj[2] = -b.fz[l];
+      cj[3] = b.tjx[l];
+      cj[4] = b.tjy[l];
+      cj[5] = b.tjz[l];
+      a.fn[k] = b.fn[l];
+      a.flags[k] = static_cast<uint8_t>(kTouching | (b.slide[l] != 0 ? kSliding : 0) |
+                                        (b.plastic[l] != 0 ? kRollingPlastic : 0));
+    }
+  }
+}
+
+}  // namespace
+
+ContactKernel kernel() {
+  return &run;
+}
+
+}  // namespace triax::TRIAX_KERNEL_NS

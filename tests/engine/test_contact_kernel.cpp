@@ -1,0 +1,175 @@
+// The blocked force pass (contact_kernel) against the composed law of contact_law.hpp, and
+// its instruction-set builds against each other.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "engine/contact_kernel.hpp"
+#include "engine/contact_law.hpp"
+#include "engine/contact_store.hpp"
+#include "engine/state_hash.hpp"
+#include "engine/world.hpp"
+
+using namespace triax;
+
+namespace {
+
+// Random pairs: some apart, some touching with random velocities and histories, some at
+// the Coulomb cap or the rolling cap, some with no rolling stiffness.
+struct PairSet {
+  std::vector<Vec3> x, v, w;
+  std::vector<double> r;
+  ContactStore c;
+  LawParameters law;
+  double dt = 1e-5;
+
+  explicit PairSet(int pairs, uint32_t seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-1, 1), pos(0, 1);
+    law.tan_mu = std::tan(0.5);
+    law.beta = 0.12;
+    law.eta = 0.3;
+    c.resize(pairs);
+    for (int k = 0; k < pairs; ++k) {
+      const double ri = 1e-3 * (1 + pos(rng)), rj = 1e-3 * (1 + pos(rng));
+      const Vec3 n = Vec3(u(rng), u(rng), u(rng)).normalized();
+      // 20 % apart, the rest overlapping by up to 2 % of the radii
+      const double gap = pos(rng) < 0.2 ? 1e-5 * pos(rng) : -0.02 * pos(rng) * (ri + rj);
+      const Vec3 xi(u(rng), u(rng), u(rng));
+      x.push_back(xi);
+      x.push_back(xi + (ri + rj + gap) * n);
+      r.push_back(ri);
+      r.push_back(rj);
+      for (int s = 0; s < 2; ++s) {
+        v.push_back(0.1 * Vec3(u(rng), u(rng), u(rng)));
+        w.push_back(50.0 * Vec3(u(rng), u(rng), u(rng)));
+      }
+      c.i[k] = 2 * k;
+      c.j[k] = 2 * k + 1;
+      const double kn = 1e8 * (1 + pos(rng));
+      c.stiffness[k] = pair_stiffness(law, kn, kn, 0.3 * kn, 0.3 * kn, ri, rj);
+      if (k % 7 == 3) c.stiffness[k].kr = 0;
+      const double scale = std::pow(10.0, 4 * pos(rng) - 2);  // from below to above the caps
+      c.ft[k] = scale * Vec3(u(rng), u(rng), u(rng));
+      c.theta[k] = 3e-2 * scale * Vec3(u(rng), u(rng), u(rng));
+      c.flags[k] = pos(rng) < 0.7 ? kTouching : 0;
+    }
+    c.build_adjacency(2 * pairs);  // entry 2k: pair k on i; 2k + 1: on j
+    c.contrib.assign(2 * pairs, {Vec3::Constant(7), Vec3::Constant(7)});
+  }
+
+  void run(Isa isa, int64_t k0, int64_t k1) {
+    ContactKernelArgs a;
+    a.x = x[0].data();
+    a.v = v[0].data();
+    a.w = w[0].data();
+    a.r = r.data();
+    a.pi = c.i.data();
+    a.pj = c.j.data();
+    a.stiffness = &c.stiffness[0].kn;
+    a.ft = c.ft[0].data();
+    a.theta = c.theta[0].data();
+    a.contrib = c.contrib[0].f.data();
+    a.at_i = c.at_i.data();
+    a.at_j = c.at_j.data();
+    a.fn = c.fn.data();
+    a.flags = c.flags.data();
+    a.tan_mu = law.tan_mu;
+    a.eta = law.eta;
+    a.dt = dt;
+    contact_kernel(isa)(a, k0, k1);
+  }
+};
+
+double rel(const Vec3& a, const Vec3& b) {
+  return (a - b).norm() / std::max(1e-300, std::max(a.norm(), b.norm()));
+}
+
+}  // namespace
+
+TEST(ContactKernel, AgreesWithTheComposedLawPairByPair) {
+  PairSet s(5000, 42);
+  const PairSet before = s;
+  s.run(Isa::Baseline, 0, 5000);
+  int touching = 0, sliding = 0, plastic = 0;
+  for (int k = 0; k < 5000; ++k) {
+    const uint32_t i = before.c.i[k], j = before.c.j[k];
+    const Vec3 d = before.x[j] - before.x[i];
+    const double dist = d.norm();
+    if (dist >= before.r[i] + before.r[j]) {
+      // apart: a contact that touched loses its history and gives nothing
+      EXPECT_EQ(s.c.flags[k], 0);
+      if (before.c.flags[k]) {
+        EXPECT_TRUE(s.c.ft[k].isZero(0));
+        EXPECT_TRUE(s.c.theta[k].isZero(0));
+        EXPECT_TRUE(s.c.contrib[2 * k].f.isZero(0));
+        EXPECT_TRUE(s.c.contrib[2 * k + 1].t.isZero(0));
+      } else {
+        EXPECT_EQ(s.c.ft[k], before.c.ft[k]);
+      }
+      continue;
+    }
+    ++touching;
+    // The same kinematics as World::compute_contact_forces had before the kernel.
+    ContactKinematics kin;
+    kin.n = d / dist;
+    kin.overlap = before.r[i] + before.r[j] - dist;
+    const double ai = before.r[i] - 0.5 * kin.overlap, aj = before.r[j] - 0.5 * kin.overlap;
+    const Vec3 vrel =
+        before.v[j] - before.v[i] - (ai * before.w[i] + aj * before.w[j]).cross(kin.n);
+    kin.dus = (vrel - vrel.dot(kin.n) * kin.n) * s.dt;
+    const Vec3 wrel = before.w[j] - before.w[i];
+    kin.dtheta = (wrel - wrel.dot(kin.n) * kin.n) * s.dt;
+    kin.twist = 0.5 * s.dt * (before.w[i] + before.w[j]).dot(kin.n);
+    ContactHistory h{before.c.ft[k], before.c.theta[k]};
+    const ContactOutcome out = evaluate_contact(s.law, before.c.stiffness[k], kin, h);
+    EXPECT_NEAR(s.c.fn[k], out.fn, 1e-13 * out.fn);
+    EXPECT_LT(rel(s.c.ft[k], h.ft), 1e-12) << k;
+    EXPECT_LT(rel(s.c.theta[k], h.theta), 1e-12) << k;
+    EXPECT_LT(rel(s.c.contrib[2 * k].f, out.force_on_a), 1e-12) << k;
+    EXPECT_LT(rel(s.c.contrib[2 * k + 1].f, -out.force_on_a), 1e-12) << k;
+    EXPECT_LT(rel(s.c.contrib[2 * k].t, ai * kin.n.cross(h.ft) + out.moment_on_a), 1e-12) << k;
+    EXPECT_LT(rel(s.c.contrib[2 * k + 1].t, aj * kin.n.cross(h.ft) - out.moment_on_a), 1e-12) << k;
+    EXPECT_EQ(bool(s.c.flags[k] & kSliding), out.sliding) << k;
+    EXPECT_EQ(bool(s.c.flags[k] & kRollingPlastic), out.rolling_plastic) << k;
+    sliding += out.sliding;
+    plastic += out.rolling_plastic;
+  }
+  // the set exercises every branch of the law
+  EXPECT_GT(touching, 3500);
+  EXPECT_GT(sliding, 500);
+  EXPECT_GT(plastic, 500);
+  EXPECT_LT(sliding, touching - 500);
+  EXPECT_LT(plastic, touching - 500);
+}
+
+TEST(ContactKernel, EveryInstructionSetAndEverySplitGivesTheSameBits) {
+  PairSet ref(3001, 7);
+  ref.run(Isa::Baseline, 0, 3001);
+  for (Isa isa : {Isa::Baseline, Isa::V3, Isa::V4}) {
+    if (!isa_supported(isa)) {
+      std::printf("  %s: not run by this CPU or build\n", isa_name(isa));
+      continue;
+    }
+    PairSet s(3001, 7);
+    for (int64_t k0 = 0; k0 < 3001; k0 += 333) s.run(isa, k0, std::min<int64_t>(k0 + 333, 3001));
+    for (int k = 0; k < 3001; ++k) {
+      ASSERT_EQ(std::memcmp(s.c.ft[k].data(), ref.c.ft[k].data(), sizeof(Vec3)), 0)
+          << isa_name(isa) << " pair " << k;
+      ASSERT_EQ(std::memcmp(s.c.theta[k].data(), ref.c.theta[k].data(), sizeof(Vec3)), 0);
+      ASSERT_EQ(s.c.fn[k], ref.c.fn[k]);
+      ASSERT_EQ(s.c.flags[k], ref.c.flags[k]);
+    }
+    ASSERT_EQ(std::memcmp(s.c.contrib.data(), ref.c.contrib.data(),
+                          s.c.contrib.size() * sizeof(ContactStore::Contribution)),
+              0)
+        << isa_name(isa);
+  }
+}
+
+TEST(ContactKernel, ParseAndNameRoundTrip) {
+  for (Isa isa : {Isa::Baseline, Isa::V3, Isa::V4}) EXPECT_EQ(parse_isa(isa_name(isa)), isa);
+  EXPECT_FALSE(parse_isa("avx9").has_value());
+  EXPECT_TRUE(isa_supported(best_isa()));
+}
