@@ -14,16 +14,18 @@ packing="$here/../shared/data/packing_10648.txt"
 
 field() { grep -o "$1=[^ ]*" | head -1 | cut -d= -f2; }
 row() {  # label, bench output
-  printf '%-34s %10s %14s %10s %8s %9s\n' "$1" "$(echo "$2" | field ms_per_step)" \
+  printf '%-38s %10s %14s %10s %8s %9s\n' "$1" "$(echo "$2" | field ms_per_step)" \
     "$(echo "$2" | field particle_steps_per_s)" "$(echo "$2" | field contacts)" \
     "$(echo "$2" | field bytes_per_particle)" "$(echo "$2" | field peak_rss_mb)"
 }
 echo "load: $(cut -d' ' -f1-3 /proc/loadavg)   cores: $(nproc)   steps: $steps"
-printf '%-34s %10s %14s %10s %8s %9s\n' "run" "ms/step" "part-steps/s" "contacts" "B/part" "RSS MB"
+printf '%-38s %10s %14s %10s %8s %9s\n' "run" "ms/step" "part-steps/s" "contacts" "B/part" "RSS MB"
+t0=$("$triax" bench --packing "$packing" --steps "$steps" --threads 1 --isa baseline)
+row "triax 10,648, 1 thr, SSE2 build" "$t0"
 t1=$("$triax" bench --packing "$packing" --steps "$steps" --threads 1)
-row "triax 10,648, 1 thread" "$t1"
+row "triax 10,648, 1 thread ($(echo "$t1" | field isa))" "$t1"
 t2=$("$triax" bench --packing "$packing" --steps "$steps" --threads 2)
-row "triax 10,648, 2 threads" "$t2"
+row "triax 10,648, 2 threads ($(echo "$t2" | field isa))" "$t2"
 big=$("$triax" bench --packing "$packing" --steps $((steps / 20 > 20 ? steps / 20 : 20)) --warmup 10 --threads 2 --tile 5)
 row "triax 1,331,000 (tile 5), 2 thr" "$big"
 echo "$t2" | grep -E "ms_per_step" | sed 's/^/  split (2 threads): /'

@@ -1,14 +1,14 @@
 # The simulation core: Eigen and std::thread only (no GL, no ImGui, no HDF5). Its own thread
 # pool (thread_pool.hpp) replaced OpenMP: see the comment there.
 file(GLOB TRIAX_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# The force pass is also built for the x86-64-v3 (AVX2) and v4 (AVX-512) levels and picked
-# at run time (contact_kernel.hpp): the binary stays portable. No FMA contraction in any of
-# them (-ffp-contract=off, top level), so all give the same bits.
+# The step kernels (force pass, integration) are also built for the x86-64-v3 (AVX2) and v4
+# (AVX-512) levels and picked at run time (isa.hpp): the binary stays portable. No FMA
+# contraction in any of them (-ffp-contract=off, top level), so all give the same bits.
 # Nothing in them reads errno or traps: without those the compiler may vectorise sqrt and
 # evaluate both sides of a select (neither changes a result).
-set(TRIAX_KERNEL_BASE ${CMAKE_CURRENT_SOURCE_DIR}/contact_kernel.cpp)
-set(TRIAX_KERNEL_V3 ${CMAKE_CURRENT_SOURCE_DIR}/contact_kernel_v3.cpp)
-set(TRIAX_KERNEL_V4 ${CMAKE_CURRENT_SOURCE_DIR}/contact_kernel_v4.cpp)
+set(TRIAX_KERNEL_BASE ${CMAKE_CURRENT_SOURCE_DIR}/kernels.cpp)
+set(TRIAX_KERNEL_V3 ${CMAKE_CURRENT_SOURCE_DIR}/kernels_v3.cpp)
+set(TRIAX_KERNEL_V4 ${CMAKE_CURRENT_SOURCE_DIR}/kernels_v4.cpp)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set(TRIAX_X86_LEVELS ON)
   set_source_files_properties(${TRIAX_KERNEL_V3} PROPERTIES COMPILE_OPTIONS

@@ -1,8 +1,7 @@
 // The sphere-sphere force pass over a range of candidate pairs, in blocks: pack the
 // touching pairs of a block into lane arrays, evaluate the law (contact_law.hpp, the same
 // arithmetic written lane by lane) over all lanes at once, scatter the results. The lane
-// loop is what the compiler vectorises; it is compiled once per instruction set and the
-// widest one the CPU runs is picked at run time, so the binary stays portable.
+// loop is what the compiler vectorises; it is compiled once per instruction set (isa.hpp).
 //
 // Every lane is computed with the same IEEE operations in the same order whatever the
 // vector width, and there is no fused multiply-add (-ffp-contract=off): every instruction
@@ -12,21 +11,10 @@
 // emit inline library code that the linker could share with the portable build.
 #pragma once
 #include <cstdint>
-#include <optional>
-#include <string_view>
+
+#include "engine/isa.hpp"
 
 namespace triax {
-
-// Instruction sets the kernel is built for (x86-64 micro-architecture levels).
-enum class Isa : uint8_t {
-  Baseline,  // SSE2, any x86-64 (or the generic build elsewhere)
-  V3,        // x86-64-v3: AVX2
-  V4,        // x86-64-v4: AVX-512
-};
-const char* isa_name(Isa isa);
-std::optional<Isa> parse_isa(std::string_view name);  // "baseline", "v3", "v4"
-bool isa_supported(Isa isa);                          // built, and this CPU runs it
-Isa best_isa();
 
 // What the force pass reads and writes. Vectors are 3 consecutive doubles per slot or pair.
 struct ContactKernelArgs {

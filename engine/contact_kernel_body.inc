@@ -247,7 +247,7 @@ void run(const ContactKernelArgs& a, int64_t k0, int64_t k1) {
 
 }  // namespace
 
-ContactKernel kernel() {
+ContactKernel contact_kernel_entry() {
   return &run;
 }
 

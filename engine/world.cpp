@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include "engine/error.hpp"
+#include "engine/integration_kernel.hpp"
 #include "engine/thread_pool.hpp"
 
 namespace triax {
@@ -24,17 +25,6 @@ double seconds_since(Clock::time_point t0) {
 
 double sphere_mass(double density, double r) {
   return density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
-}
-
-// Cundall's local non-viscous damping: each component of the resultant is reduced by
-// damping * |F| against the direction of motion.
-inline Vec3 damped(const Vec3& f, const Vec3& v, double damping) {
-  Vec3 out;
-  for (int k = 0; k < 3; ++k) {
-    const double s = static_cast<double>((v[k] > 0) - (v[k] < 0));  // branch-free sign
-    out[k] = f[k] - damping * std::abs(f[k]) * s;
-  }
-  return out;
 }
 
 uint64_t pair_key(uint32_t a, uint32_t b) {
@@ -269,122 +259,116 @@ void World::compute_contact_forces() {
 
 void World::update_particles() {
   const int64_t n = static_cast<int64_t>(p_.size());
-  const double dt = dt_, damping = material_.damping;
-  const Vec3 g = gravity_;
-  const bool gravity = !g.isZero();
+  const double dt = dt_;
   const LawParameters wall_law = wall_law_;
   ThreadPool& pool = pool_.get(threads());
-  Vec3* __restrict x = p_.x.data();
-  Vec3* __restrict v = p_.v.data();
-  Vec3* __restrict w = p_.w.data();
-  Quat* __restrict q = p_.q.data();
+  const Vec3* __restrict x = p_.x.data();
+  const Vec3* __restrict v = p_.v.data();
+  const Vec3* __restrict w = p_.w.data();
   Vec3* __restrict f_out = p_.f.data();
   Vec3* __restrict t_out = p_.t.data();
-  const Vec3* __restrict x0 = p_.x_rebuild.data();
-  const double* __restrict inv_m = p_.inv_m.data();
-  const double* __restrict inv_i = p_.inv_i.data();
   const double* __restrict r = p_.r.data();
   const uint32_t* __restrict start = c_.adj_start.data();
   const ContactStore::Contribution* __restrict contrib = c_.contrib.data();
   const uint32_t* __restrict wstart = wc_.start.data();
-  // Per-block partial results; max and min do not depend on the combination order.
+  IntegrationArgs ia;
+  ia.x = p_.x[0].data();
+  ia.v = p_.v[0].data();
+  ia.w = p_.w[0].data();
+  ia.q = p_.q[0].coeffs().data();
+  ia.f = p_.f[0].data();
+  ia.t = p_.t[0].data();
+  ia.x0 = p_.x_rebuild[0].data();
+  ia.inv_m = p_.inv_m.data();
+  ia.inv_i = p_.inv_i.data();
+  ia.r = p_.r.data();
+  ia.dt = dt;
+  ia.damping = material_.damping;
+  for (int k = 0; k < 3; ++k) ia.g[k] = gravity_[k];
+  ia.gravity = !gravity_.isZero();
+  const IntegrationKernel integrate = integration_kernel(isa_);
+  static_assert(sizeof(Quat) == 4 * sizeof(double));
+  // Per-block partial results; max and any do not depend on the combination order.
   std::array<double, 64> disp_part{};
-  std::array<int64_t, 64> bad_part;
-  bad_part.fill(std::numeric_limits<int64_t>::max());
+  std::array<bool, 64> bad_part{};
   std::atomic<int> block{0};
   pool.for_range(
       n,
       [&](int64_t s0, int64_t s1) {
         const int b = block.fetch_add(1, std::memory_order_relaxed);
-        double max_disp2 = 0;
-        int64_t bad = std::numeric_limits<int64_t>::max();
+        // 1. Pair forces in each particle's fixed adjacency order.
         for (int64_t s = s0; s < s1; ++s) {
-          // 1. Pair forces in the particle's fixed adjacency order.
-          Vec3 fs = Vec3::Zero(), ts = Vec3::Zero();
+          double f0 = 0, f1 = 0, f2 = 0, t0 = 0, t1 = 0, t2 = 0;
           for (uint32_t e = start[s]; e < start[s + 1]; ++e) {
-            fs += contrib[e].f;
-            ts += contrib[e].t;
+            const double* c = contrib[e].f.data();  // f then t, 6 doubles
+            f0 += c[0];
+            f1 += c[1];
+            f2 += c[2];
+            t0 += c[3];
+            t1 += c[4];
+            t2 += c[5];
           }
-          // 2. Its wall contacts: the wall acts as a sphere of the particle's own
-          //    stiffness and radius, with the same sub-models.
-          for (uint32_t e = wstart[s]; e < wstart[s + 1]; ++e) {
-            const Wall& wall = walls_[wc_.wall[e]];
-            const double d = wall.inward() * (x[s][wall.axis] - wall.position);
-            const double overlap = r[s] - d;
-            if (overlap <= 0) {
-              if (wc_.flags[e]) {
-                wc_.flags[e] = 0;
-                wc_.ft[e].setZero();
-                wc_.theta[e].setZero();
-                wc_.fn[e] = 0;
-              }
-              continue;
-            }
-            ContactKinematics kin;
-            kin.n = -wall.inward() * Vec3::Unit(wall.axis);
-            kin.overlap = overlap;
-            const Vec3 vrel = wall.velocity * Vec3::Unit(wall.axis) - v[s] - d * w[s].cross(kin.n);
-            kin.dus = (vrel - vrel.dot(kin.n) * kin.n) * dt;
-            const Vec3 wrel = -w[s];
-            kin.dtheta = (wrel - wrel.dot(kin.n) * kin.n) * dt;
-            kin.twist = 0.5 * dt * w[s].dot(kin.n);
-            const PairStiffness st =
-                pair_stiffness(wall_law, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], r[s], r[s]);
-            ContactHistory h{wc_.ft[e], wc_.theta[e]};
-            const ContactOutcome out = evaluate_contact(wall_law, st, kin, h);
-            wc_.ft[e] = h.ft;
-            wc_.theta[e] = h.theta;
-            wc_.fn[e] = out.fn;
-            wc_.kn[e] = st.kn;
-            wc_.flags[e] = static_cast<uint8_t>(kTouching | (out.sliding ? kSliding : 0) |
-                                                (out.rolling_plastic ? kRollingPlastic : 0));
-            fs += out.force_on_a;
-            ts += d * kin.n.cross(h.ft) + out.moment_on_a;
-          }
-          f_out[s] = fs;
-          t_out[s] = ts;
-          // 3. Leapfrog with Cundall damping.
-          if (gravity) fs += g / inv_m[s];
-          const Vec3 vs = v[s] + (dt * inv_m[s]) * damped(fs, v[s], damping);
-          v[s] = vs;
-          x[s] += dt * vs;
-          const Vec3 ws = w[s] + (dt * inv_i[s]) * damped(ts, w[s], damping);
-          w[s] = ws;
-          // q' = q + dt/2 (0, w) q, renormalised (first order; spheres need the
-          // orientation only to show rotations).
-          // In plain doubles: Eigen's quaternion temporaries went through the stack and
-          // stalled on store forwarding.
-          const double ux = 0.5 * dt * ws.x(), uy = 0.5 * dt * ws.y(), uz = 0.5 * dt * ws.z();
-          double* qc = q[s].coeffs().data();  // x, y, z, w
-          const double ax = qc[0], ay = qc[1], az = qc[2], aw = qc[3];
-          const double qw = aw - (ux * ax + uy * ay + uz * az);
-          const double qx = ax + aw * ux + (uy * az - uz * ay);
-          const double qy = ay + aw * uy + (uz * ax - ux * az);
-          const double qz = az + aw * uz + (ux * ay - uy * ax);
-          // |q|^2 = 1 + O((w dt)^2): one Newton step for 1/sqrt renormalises it.
-          const double inv_len = 0.5 * (3.0 - (qw * qw + (qx * qx + qy * qy + qz * qz)));
-          qc[0] = qx * inv_len;
-          qc[1] = qy * inv_len;
-          qc[2] = qz * inv_len;
-          qc[3] = qw * inv_len;
-          max_disp2 = std::max(max_disp2, (x[s] - x0[s]).squaredNorm());
-          // Moving more than half a radius in one step, or not a number: blown up.
-          const double step2 = vs.squaredNorm() * dt * dt;
-          if (!(step2 < 0.25 * r[s] * r[s]) || !(ws.squaredNorm() * dt * dt < 0.25))
-            bad = std::min<int64_t>(bad, s);
+          f_out[s] = Vec3(f0, f1, f2);
+          t_out[s] = Vec3(t0, t1, t2);
         }
-        disp_part[b] = max_disp2;
-        bad_part[b] = bad;
+        // 2. Then the wall contacts of these particles (entries sorted by slot): the wall
+        //    acts as a sphere of the particle's own stiffness and radius, same sub-models.
+        for (uint32_t e = wstart[s0]; e < wstart[s1]; ++e) {
+          const uint32_t s = wc_.slot[e];
+          const Wall& wall = walls_[wc_.wall[e]];
+          const double d = wall.inward() * (x[s][wall.axis] - wall.position);
+          const double overlap = r[s] - d;
+          if (overlap <= 0) {
+            if (wc_.flags[e]) {
+              wc_.flags[e] = 0;
+              wc_.ft[e].setZero();
+              wc_.theta[e].setZero();
+              wc_.fn[e] = 0;
+            }
+            continue;
+          }
+          ContactKinematics kin;
+          kin.n = -wall.inward() * Vec3::Unit(wall.axis);
+          kin.overlap = overlap;
+          const Vec3 vrel = wall.velocity * Vec3::Unit(wall.axis) - v[s] - d * w[s].cross(kin.n);
+          kin.dus = (vrel - vrel.dot(kin.n) * kin.n) * dt;
+          const Vec3 wrel = -w[s];
+          kin.dtheta = (wrel - wrel.dot(kin.n) * kin.n) * dt;
+          kin.twist = 0.5 * dt * w[s].dot(kin.n);
+          const PairStiffness st =
+              pair_stiffness(wall_law, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], r[s], r[s]);
+          ContactHistory h{wc_.ft[e], wc_.theta[e]};
+          const ContactOutcome out = evaluate_contact(wall_law, st, kin, h);
+          wc_.ft[e] = h.ft;
+          wc_.theta[e] = h.theta;
+          wc_.fn[e] = out.fn;
+          wc_.kn[e] = st.kn;
+          wc_.flags[e] = static_cast<uint8_t>(kTouching | (out.sliding ? kSliding : 0) |
+                                              (out.rolling_plastic ? kRollingPlastic : 0));
+          f_out[s] += out.force_on_a;
+          t_out[s] += d * kin.n.cross(h.ft) + out.moment_on_a;
+        }
+        // 3. Leapfrog with Cundall damping (integration_kernel.hpp).
+        const IntegrationResult res = integrate(ia, s0, s1);
+        disp_part[b] = res.max_disp2;
+        bad_part[b] = res.blown_up;
       },
       grain_);
   const int blocks = block.load();
   double max_disp2 = 0;
-  int64_t bad = std::numeric_limits<int64_t>::max();
+  bool bad = false;
   for (int b = 0; b < blocks; ++b) {
     max_disp2 = std::max(max_disp2, disp_part[b]);
-    bad = std::min(bad, bad_part[b]);
+    bad = bad || bad_part[b];
   }
-  if (bad != std::numeric_limits<int64_t>::max()) check_blowup(bad, "runaway velocity");
+  if (bad) {  // name the first culprit (the same one whatever the thread count)
+    for (int64_t s = 0; s < n; ++s) {
+      const double step2 = p_.v[s].squaredNorm() * dt * dt;
+      if (!(step2 < 0.25 * r[s] * r[s]) || !(p_.w[s].squaredNorm() * dt * dt < 0.25))
+        check_blowup(s, "runaway velocity");
+    }
+    check_blowup(0, "runaway velocity");
+  }
   max_disp2_ = std::max(max_disp2_, max_disp2);
 }
 

@@ -1,17 +1,25 @@
+// The step kernels' portable build, and the choice among the instruction-set builds.
 #include "engine/contact_kernel.hpp"
+#include "engine/integration_kernel.hpp"
+#include "engine/isa.hpp"
 
 #define TRIAX_KERNEL_NS isa_baseline
 #include "engine/contact_kernel_body.inc"
+#include "engine/integration_kernel_body.inc"
 #undef TRIAX_KERNEL_NS
 
 namespace triax {
 
-namespace isa_v3 {
-ContactKernel kernel();  // contact_kernel_v3.cpp, built with -march=x86-64-v3
-}
-namespace isa_v4 {
-ContactKernel kernel();  // contact_kernel_v4.cpp, built with -march=x86-64-v4
-}
+#if defined(TRIAX_X86_LEVELS)
+namespace isa_v3 {  // kernels_v3.cpp, built with -march=x86-64-v3
+ContactKernel contact_kernel_entry();
+IntegrationKernel integration_kernel_entry();
+}  // namespace isa_v3
+namespace isa_v4 {  // kernels_v4.cpp, built with -march=x86-64-v4
+ContactKernel contact_kernel_entry();
+IntegrationKernel integration_kernel_entry();
+}  // namespace isa_v4
+#endif
 
 const char* isa_name(Isa isa) {
   switch (isa) {
@@ -57,11 +65,20 @@ Isa best_isa() {
 
 ContactKernel contact_kernel(Isa isa) {
 #if defined(TRIAX_X86_LEVELS)
-  if (isa == Isa::V4 && isa_supported(isa)) return isa_v4::kernel();
-  if (isa == Isa::V3 && isa_supported(isa)) return isa_v3::kernel();
+  if (isa == Isa::V4 && isa_supported(isa)) return isa_v4::contact_kernel_entry();
+  if (isa == Isa::V3 && isa_supported(isa)) return isa_v3::contact_kernel_entry();
 #endif
   (void)isa;
-  return isa_baseline::kernel();
+  return isa_baseline::contact_kernel_entry();
+}
+
+IntegrationKernel integration_kernel(Isa isa) {
+#if defined(TRIAX_X86_LEVELS)
+  if (isa == Isa::V4 && isa_supported(isa)) return isa_v4::integration_kernel_entry();
+  if (isa == Isa::V3 && isa_supported(isa)) return isa_v3::integration_kernel_entry();
+#endif
+  (void)isa;
+  return isa_baseline::integration_kernel_entry();
 }
 
 }  // namespace triax
