@@ -131,7 +131,7 @@ void World::rebuild() {
     skin_ = p_.size() ? 0.1 * rmin : 0.0;
   }
   // 1. The new slot order (by cell, for locality).
-  const std::vector<uint32_t> order = grid_.sort_order(p_, skin_);
+  const std::vector<uint32_t> order = search_.sort_order(p_, skin_);
   std::vector<uint32_t> new_slot(order.size());
   for (size_t s = 0; s < order.size(); ++s) new_slot[order[s]] = static_cast<uint32_t>(s);
 
@@ -166,7 +166,7 @@ void World::rebuild() {
   // 4. New candidate pairs (sorted by (i, j), i < j), history merged in.
   std::vector<uint32_t> pi, pj;
   ThreadPool& pool = pool_.get(nt);
-  grid_.find_pairs(p_, skin_, pool, pi, pj);
+  search_.find(p_, skin_, pool, pi, pj);
   c_.resize(pi.size());
   c_.i.swap(pi);
   c_.j.swap(pj);
@@ -472,7 +472,7 @@ MemoryUse World::memory_use() const {
                bytes(c_.fn) + bytes(c_.flags) + bytes(c_.contrib) + bytes(c_.at_i) + bytes(c_.at_j);
   m.walls = bytes(wc_.slot) + bytes(wc_.wall) + bytes(wc_.ft) + bytes(wc_.theta) + bytes(wc_.fn) +
             bytes(wc_.kn) + bytes(wc_.flags) + bytes(wc_.start);
-  m.grid = grid_.memory_bytes();
+  m.grid = search_.memory_bytes();
   return m;
 }
 

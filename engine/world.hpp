@@ -13,7 +13,7 @@
 #include "engine/contact_law.hpp"
 #include "engine/contact_store.hpp"
 #include "engine/material.hpp"
-#include "engine/neighbor_list.hpp"
+#include "engine/pair_search.hpp"
 #include "engine/particles.hpp"
 #include "engine/snapshot.hpp"
 #include "engine/thread_pool.hpp"
@@ -127,8 +127,8 @@ class World {
   WallContacts wc_;
   std::array<double, 6> wall_pos_rebuild_{};
   WallSet walls_;
-  CellGrid grid_;
-  PoolHandle pool_;  // not part of the state: copies make their own
+  PairSearch search_;  // slot order and candidate pairs
+  PoolHandle pool_;    // not part of the state: copies make their own
   std::vector<uint32_t> slot_of_id_;
   Vec3 gravity_ = Vec3::Zero();
   double dt_ = 1e-5;
