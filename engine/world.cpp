@@ -70,7 +70,7 @@ void World::set_skin(double skin) {
 
 void World::set_material(const Material& m) {
   const bool masses = m.density != material_.density;
-  need_rebuild_ = true;  // the pair stiffness cache depends on kn, alpha, beta
+  stiffness_stale_ = true;  // the pair stiffness cache depends on kn, alpha, beta
   material_ = m;
   law_ = LawParameters::from(material_);
   wall_law_ = LawParameters::for_walls(material_, wall_material_);
@@ -87,12 +87,41 @@ void World::set_material(const Material& m) {
 
 void World::scale_radii(double factor) {
   const double f3 = factor * factor * factor;
+  double r_max = 0;
   for (size_t s = 0; s < p_.size(); ++s) {
     p_.r[s] *= factor;
     p_.inv_m[s] /= f3;
     p_.inv_i[s] /= f3 * factor * factor;
+    r_max = std::max(r_max, p_.r[s]);
   }
-  need_rebuild_ = true;
+  // Growth spends the skin as motion does (a gap shrinks by both radii's growth), so the
+  // list stays valid until the two together exceed it: sample generation grows the radii
+  // every few steps and would otherwise rebuild as often. Only the stiffness cache, which
+  // depends on the radii, is refreshed.
+  grown_ += std::max(0.0, r_max * (1 - 1 / factor));
+  stiffness_stale_ = true;
+  check_skin();
+}
+
+void World::check_skin() {
+  const double disp = std::sqrt(max_disp2_) + grown_;
+  if (2 * disp > skin_ || disp + wall_move_ > skin_) need_rebuild_ = true;
+}
+
+void World::refresh_stiffness() {
+  PairStiffness* __restrict st = c_.stiffness.data();
+  const uint32_t* __restrict pi = c_.i.data();
+  const uint32_t* __restrict pj = c_.j.data();
+  pool_.get(threads()).for_range(
+      static_cast<int64_t>(c_.size()),
+      [&](int64_t k0, int64_t k1) {
+        for (int64_t k = k0; k < k1; ++k) {
+          const uint32_t i = pi[k], j = pj[k];
+          st[k] = pair_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j]);
+        }
+      },
+      grain_);
+  stiffness_stale_ = false;
 }
 
 void World::set_radius(uint32_t id, double r) {
@@ -182,12 +211,7 @@ void World::rebuild() {
     }
   }
   c_.build_adjacency(p_.size());
-  // Pair stiffnesses only change with radii or moduli, which force a rebuild.
-  for (size_t k = 0; k < c_.size(); ++k) {
-    const uint32_t i = c_.i[k], j = c_.j[k];
-    c_.stiffness[k] =
-        pair_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j]);
-  }
+  refresh_stiffness();
 
   // 5. Wall candidates: particles within the skin of each active wall, by slot.
   std::vector<uint32_t> slots;
@@ -221,6 +245,8 @@ void World::rebuild() {
   for (int k = 0; k < 6; ++k) wall_pos_rebuild_[k] = walls_[k].position;
   p_.x_rebuild = p_.x;
   max_disp2_ = 0;
+  grown_ = 0;
+  wall_move_ = 0;
   need_rebuild_ = false;
   ++timings_.rebuilds;
   timings_.detection += seconds_since(t0);
@@ -399,7 +425,11 @@ void World::check_blowup(int64_t slot, const char* what) const {
 }
 
 void World::step() {
-  if (need_rebuild_) rebuild();
+  if (need_rebuild_) {
+    rebuild();
+  } else if (stiffness_stale_) {
+    refresh_stiffness();
+  }
   auto t0 = Clock::now();
   compute_contact_forces();
   timings_.forces += seconds_since(t0);
@@ -408,17 +438,16 @@ void World::step() {
   timings_.integration += seconds_since(t0);
   t0 = Clock::now();
   sum_wall_forces();
-  double wall_move = 0;
+  wall_move_ = 0;
   for (int k = 0; k < 6; ++k) {
     Wall& wall = walls_[k];
     wall.position += wall.velocity * dt_;
-    wall_move = std::max(wall_move, std::abs(wall.position - wall_pos_rebuild_[k]));
+    wall_move_ = std::max(wall_move_, std::abs(wall.position - wall_pos_rebuild_[k]));
   }
   timings_.walls += seconds_since(t0);
   ++step_;
   time_ += dt_;
-  const double disp = std::sqrt(max_disp2_);
-  if (2 * disp > skin_ || disp + wall_move > skin_) need_rebuild_ = true;
+  check_skin();
 }
 
 double World::critical_time_step() const {

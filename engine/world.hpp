@@ -117,6 +117,8 @@ class World {
   // contacts, integrate. Then the wall totals, serially in entry order.
   void update_particles();
   void sum_wall_forces();
+  void check_skin();         // flags a rebuild once motion and growth have used the skin
+  void refresh_stiffness();  // the pair stiffness cache, after radii or moduli changed
   void check_blowup(int64_t slot, const char* what) const;
 
   Material material_;
@@ -140,6 +142,9 @@ class World {
   double time_ = 0;
   bool need_rebuild_ = true;
   double max_disp2_ = 0;  // since the last rebuild
+  double grown_ = 0;      // largest radius growth since the last rebuild (m)
+  double wall_move_ = 0;  // largest wall travel since the last rebuild (m)
+  bool stiffness_stale_ = false;
   StepTimings timings_;
 };
 
