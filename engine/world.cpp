@@ -139,10 +139,18 @@ void World::rebuild() {
     for (double r : p_.r) rmin = std::min(rmin, r);
     skin_ = p_.size() ? 0.1 * rmin : 0.0;
   }
+  auto tp = t0;
+  auto lap = [&tp](double& phase) {
+    const auto now = Clock::now();
+    phase += std::chrono::duration<double>(now - tp).count();
+    tp = now;
+  };
+  StepTimings::Rebuild& tr = timings_.rebuild;
   // 1. The new slot order (by cell, for locality).
   const std::vector<uint32_t> order = grid_.sort_order(p_, skin_);
   std::vector<uint32_t> new_slot(order.size());
   for (size_t s = 0; s < order.size(); ++s) new_slot[order[s]] = static_cast<uint32_t>(s);
+  lap(tr.order);
 
   // 2. The history of touching pairs, keyed by their slots in the new order and oriented
   //    from the smaller slot to the larger (swapping i and j negates force and rotation),
@@ -167,15 +175,18 @@ void World::rebuild() {
           {uint64_t(p_.id[wc_.slot[e]]) * 8 + wc_.wall[e], {wc_.ft[e], wc_.theta[e]}});
   std::sort(kept_wall.begin(), kept_wall.end(),
             [](const auto& l, const auto& r) { return l.first < r.first; });
+  lap(tr.history);
 
   // 3. Reorder.
   p_.permute(order);
   for (size_t s = 0; s < p_.size(); ++s) slot_of_id_[p_.id[s]] = static_cast<uint32_t>(s);
+  lap(tr.permute);
 
   // 4. New candidate pairs (sorted by (i, j), i < j), history merged in.
   std::vector<uint32_t> pi, pj;
   ThreadPool& pool = pool_.get(nt);
   grid_.find_pairs(p_, skin_, pool, pi, pj);
+  lap(tr.pairs);
   c_.resize(pi.size());
   c_.i.swap(pi);
   c_.j.swap(pj);
@@ -190,13 +201,16 @@ void World::rebuild() {
       ++m;
     }
   }
+  lap(tr.history);
   c_.build_adjacency(p_.size());
+  lap(tr.adjacency);
   // Pair stiffnesses only change with radii or moduli, which force a rebuild.
   for (size_t k = 0; k < c_.size(); ++k) {
     const uint32_t i = c_.i[k], j = c_.j[k];
     c_.stiffness[k] =
         pair_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j]);
   }
+  lap(tr.history);
 
   // 5. Wall candidates: particles within the skin of each active wall, by slot.
   std::vector<uint32_t> slots;
@@ -229,6 +243,7 @@ void World::rebuild() {
   }
   for (int k = 0; k < 6; ++k) wall_pos_rebuild_[k] = walls_[k].position;
   p_.x_rebuild = p_.x;
+  lap(tr.walls);
   max_disp2_ = 0;
   need_rebuild_ = false;
   ++timings_.rebuilds;

@@ -31,6 +31,15 @@ struct StepTimings {       // accumulated seconds, for benchmarks
   double integration = 0;  // gather + sphere-wall contacts + leapfrog, per particle
   double walls = 0;        // wall force totals and wall motion
   int64_t rebuilds = 0;
+  // detection split by rebuild phase
+  struct Rebuild {
+    double order = 0;      // cell grid and the new slot order
+    double history = 0;    // contact history carried to the new pairs, pair stiffnesses
+    double permute = 0;    // particle arrays reordered
+    double pairs = 0;      // candidate pairs
+    double adjacency = 0;  // per-particle contribution lists
+    double walls = 0;      // wall candidates and their history
+  } rebuild;
 };
 
 class World {

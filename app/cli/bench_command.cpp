@@ -12,6 +12,7 @@
 #include "app/cli/commands.hpp"
 #include "engine/error.hpp"
 #include "engine/packing_io.hpp"
+#include "engine/state_hash.hpp"
 #include "engine/triaxial_test.hpp"
 #include "engine/world.hpp"
 
@@ -152,6 +153,20 @@ void add_bench_command(CLI::App& app) {
           s * per, t.detection * per, t.forces * per, t.integration * per, t.walls * per,
           s * per - (t.detection + t.forces + t.integration + t.walls) * per,
           static_cast<long long>(t.rebuilds));
+      // Mean time of one rebuild, per phase.
+      const double per_rebuild = t.rebuilds ? 1e3 / t.rebuilds : 0.0;
+      const StepTimings::Rebuild& tr = t.rebuild;
+      std::printf(
+          "rebuild_ms=%.2f order_ms=%.2f history_ms=%.2f permute_ms=%.2f pairs_ms=%.2f "
+          "adjacency_ms=%.2f wall_candidates_ms=%.2f\n",
+          t.detection * per_rebuild, tr.order * per_rebuild, tr.history * per_rebuild,
+          tr.permute * per_rebuild, tr.pairs * per_rebuild, tr.adjacency * per_rebuild,
+          tr.walls * per_rebuild);
+      std::printf("sigma_lateral_kpa=%.2f,%.2f sigma_axial_kpa=%.2f state_hash=%016llx\n",
+                  0.5e-3 * (w.walls().stress(0) + w.walls().stress(1)),
+                  0.5e-3 * (w.walls().stress(4) + w.walls().stress(5)),
+                  0.5e-3 * (w.walls().stress(2) + w.walls().stress(3)),
+                  static_cast<unsigned long long>(state_hash(w)));
       std::printf(
           "memory_bytes=%zu bytes_per_particle=%.1f bytes_per_contact=%.1f "
           "peak_rss_mb=%.1f\n",
