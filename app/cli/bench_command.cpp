@@ -3,11 +3,14 @@
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "app/cli/commands.hpp"
 #include "engine/error.hpp"
@@ -45,28 +48,72 @@ long peak_rss_kb() {
   return value;
 }
 
-// The packing repeated tile^3 times (box and spheres shifted by whole box sizes).
+// Gap between two mirrored faces that gives the force their wall contacts had: a sphere
+// overlapping a wall by d (a contact of two like spheres, Kn ~ r) faces its own image
+// across the interface with an overlap of 2 d - gap. Solves, by bisection,
+//   sum r max(2 d - gap, 0) = sum r d   over the spheres touching that wall.
+double mirror_gap(const std::vector<std::pair<double, double>>& overlaps) {  // (d, r)
+  double target = 0, hi = 0;
+  for (const auto& [d, r] : overlaps) {
+    target += r * d;
+    hi = std::max(hi, 2 * d);
+  }
+  double lo = 0;
+  for (int it = 0; it < 100; ++it) {
+    const double g = 0.5 * (lo + hi);
+    double f = 0;
+    for (const auto& [d, r] : overlaps) f += r * std::max(2 * d - g, 0.0);
+    (f > target ? lo : hi) = g;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// The packing repeated tile^3 times, every other tile mirrored along each axis: each
+// interface then joins a face of the box with its own mirror image, so the spheres that
+// pressed on a wall press about as hard on their images and the copies start close to
+// equilibrium (translated copies meet at free surfaces, which relax for thousands of
+// steps and rebuild the neighbour list several times as often).
 Packing tiled(const Packing& p, int tile) {
   if (tile <= 1) return p;
+  // gap[a][side]: between two min (side 0) or two max (side 1) faces along axis a.
+  double gap[3][2];
+  for (int a = 0; a < 3; ++a)
+    for (int side = 0; side < 2; ++side) {
+      std::vector<std::pair<double, double>> overlaps;
+      for (size_t s = 0; s < p.centers.size(); ++s) {
+        const double dist =
+            side == 0 ? p.centers[s][a] - p.box_lo[a] : p.box_hi[a] - p.centers[s][a];
+        if (p.radii[s] > dist) overlaps.push_back({p.radii[s] - dist, p.radii[s]});
+      }
+      gap[a][side] = mirror_gap(overlaps);
+    }
+  const Vec3 size = p.box_hi - p.box_lo;
+  // offset[i][a]: where tile i starts along axis a, relative to box_lo.
+  std::vector<std::array<double, 3>> offset(tile);
+  for (int a = 0; a < 3; ++a) {
+    offset[0][a] = 0;
+    // Tile i (even: as is, odd: mirrored) meets tile i + 1 at its max face if i is even.
+    for (int i = 0; i + 1 < tile; ++i)
+      offset[i + 1][a] = offset[i][a] + size[a] + gap[a][i % 2 == 0 ? 1 : 0];
+  }
   Packing t;
-  // Spheres press into the walls of the original box: copies are spaced by twice the
-  // deepest penetration so that they meet without overlap (each copy stays in
-  // equilibrium; the interfaces become free surfaces).
-  double pen = 0;
-  for (size_t s = 0; s < p.centers.size(); ++s)
-    for (int a = 0; a < 3; ++a)
-      pen = std::max({pen, p.radii[s] - (p.centers[s][a] - p.box_lo[a]),
-                      p.radii[s] - (p.box_hi[a] - p.centers[s][a])});
-  const Vec3 size = (p.box_hi - p.box_lo).array() + 2 * pen;
   t.box_lo = p.box_lo;
-  t.box_hi = p.box_lo + tile * size - Vec3::Constant(2 * pen);
+  for (int a = 0; a < 3; ++a) t.box_hi[a] = p.box_lo[a] + offset[tile - 1][a] + size[a];
   for (int i = 0; i < tile; ++i)
     for (int j = 0; j < tile; ++j)
-      for (int k = 0; k < tile; ++k)
+      for (int k = 0; k < tile; ++k) {
+        const int at[3] = {i, j, k};
         for (size_t s = 0; s < p.centers.size(); ++s) {
-          t.centers.push_back(p.centers[s] + Vec3(i * size.x(), j * size.y(), k * size.z()));
+          Vec3 x;
+          for (int a = 0; a < 3; ++a) {
+            const double u =
+                at[a] % 2 == 0 ? p.centers[s][a] - p.box_lo[a] : p.box_hi[a] - p.centers[s][a];
+            x[a] = p.box_lo[a] + offset[at[a]][a] + u;
+          }
+          t.centers.push_back(x);
           t.radii.push_back(p.radii[s]);
         }
+      }
   return t;
 }
 }  // namespace
