@@ -1,5 +1,10 @@
 #include "engine/contact_store.hpp"
 
+#include <algorithm>
+#include <array>
+
+#include "engine/thread_pool.hpp"
+
 namespace triax {
 
 void ContactStore::resize(size_t n) {
@@ -12,22 +17,116 @@ void ContactStore::resize(size_t n) {
   flags.assign(n, 0);
 }
 
-void ContactStore::build_adjacency(size_t particles) {
-  adj_start.assign(particles + 1, 0);
-  for (size_t k = 0; k < size(); ++k) {
-    ++adj_start[i[k] + 1];
-    ++adj_start[j[k] + 1];
+void pair_rows(const std::vector<uint32_t>& i, size_t particles, ThreadPool& pool, int64_t grain,
+               std::vector<uint32_t>& rows) {
+  const int64_t np = static_cast<int64_t>(i.size());
+  rows.resize(particles + 1);
+  // Pair k starts the rows of the slots after its predecessor's i up to its own i: each
+  // slot is written once, by the block holding the pair that starts it.
+  pool.for_range(
+      np,
+      [&](int64_t k0, int64_t k1) {
+        int64_t prev = k0 == 0 ? -1 : static_cast<int64_t>(i[k0 - 1]);
+        for (int64_t k = k0; k < k1; ++k) {
+          for (int64_t s = prev + 1; s <= i[k]; ++s) rows[s] = static_cast<uint32_t>(k);
+          prev = i[k];
+        }
+      },
+      grain);
+  const size_t tail = np == 0 ? 0 : i[np - 1] + 1;
+  std::fill(rows.begin() + tail, rows.end(), static_cast<uint32_t>(np));
+}
+
+void ContactStore::build_adjacency(size_t particles, const std::vector<uint32_t>& rows,
+                                   ThreadPool& pool, int64_t grain) {
+  const int64_t np = static_cast<int64_t>(size());
+  const int64_t n = static_cast<int64_t>(particles);
+  // Slot s lists its pairs in pair order: first those where it is j (their i is smaller,
+  // so they come earlier in the list), then its own row, where it is i. Each block of pairs
+  // counts its j's over the span [jlo, jhi] they fall in, a little more than the block's
+  // i range in cell order.
+  const int parts = pool.blocks(np, grain);
+  struct Span {
+    uint32_t lo = 0;
+    std::vector<uint32_t> count;  // per j in [lo, lo + count.size())
+  };
+  std::vector<Span> span(parts);
+  pool.for_blocks(np, parts, [&](int b, int64_t k0, int64_t k1) {
+    if (k0 == k1) return;
+    uint32_t lo = j[k0], hi = j[k0];
+    for (int64_t k = k0; k < k1; ++k) {
+      lo = std::min(lo, j[k]);
+      hi = std::max(hi, j[k]);
+    }
+    span[b].lo = lo;
+    span[b].count.assign(hi - lo + 1, 0);
+    for (int64_t k = k0; k < k1; ++k) ++span[b].count[j[k] - lo];
+  });
+  auto as_j = [&](int b, int64_t s) -> uint32_t {
+    const Span& sp = span[b];
+    return s >= sp.lo && s - sp.lo < static_cast<int64_t>(sp.count.size()) ? sp.count[s - sp.lo]
+                                                                           : 0;
+  };
+  // Degrees, then their exclusive scan (integers: any split gives the same sums).
+  adj_start.resize(n + 1);
+  const int sparts = pool.blocks(n, grain);
+  std::array<uint32_t, 64> base{};
+  pool.for_blocks(n, sparts, [&](int t, int64_t s0, int64_t s1) {
+    uint32_t sum = 0;
+    for (int64_t s = s0; s < s1; ++s) {
+      uint32_t d = rows[s + 1] - rows[s];
+      for (int b = 0; b < parts; ++b) d += as_j(b, s);
+      adj_start[s] = d;
+      sum += d;
+    }
+    base[t] = sum;
+  });
+  uint32_t total = 0;
+  for (int t = 0; t < sparts; ++t) {
+    const uint32_t sum = base[t];
+    base[t] = total;
+    total += sum;
   }
-  for (size_t s = 0; s < particles; ++s) adj_start[s + 1] += adj_start[s];
-  at_i.resize(size());
-  at_j.resize(size());
-  std::vector<uint32_t> fill(adj_start.begin(), adj_start.end() - 1);
-  // Pairs are visited in order, so each particle's entries are in pair order.
-  for (size_t k = 0; k < size(); ++k) {
-    at_i[k] = fill[i[k]]++;
-    at_j[k] = fill[j[k]]++;
-  }
-  contrib.assign(2 * size(), Contribution{Vec3::Zero(), Vec3::Zero()});
+  pool.for_blocks(n, sparts, [&](int t, int64_t s0, int64_t s1) {
+    uint32_t at = base[t];
+    for (int64_t s = s0; s < s1; ++s) {
+      const uint32_t d = adj_start[s];
+      adj_start[s] = at;
+      at += d;
+    }
+  });
+  adj_start[n] = total;
+  at_i.resize(np);
+  at_j.resize(np);
+  // Block b's first entry for slot j follows those of the earlier blocks (counted before
+  // any block starts to fill); its own entries for j then follow in pair order.
+  std::vector<std::vector<uint32_t>> next(parts);
+  pool.for_blocks(np, parts, [&](int b, int64_t, int64_t) {
+    const Span& sp = span[b];
+    next[b].resize(sp.count.size());
+    for (size_t o = 0; o < sp.count.size(); ++o) {
+      const int64_t s = sp.lo + static_cast<int64_t>(o);
+      uint32_t at = adj_start[s];
+      for (int e = 0; e < b; ++e) at += as_j(e, s);
+      next[b][o] = at;
+    }
+  });
+  pool.for_blocks(np, parts, [&](int b, int64_t k0, int64_t k1) {
+    uint32_t* __restrict at = next[b].data();
+    const uint32_t lo = span[b].lo;
+    for (int64_t k = k0; k < k1; ++k) {
+      at_j[k] = at[j[k] - lo]++;
+      at_i[k] = adj_start[i[k] + 1] - (rows[i[k] + 1] - static_cast<uint32_t>(k));
+    }
+  });
+  contrib.resize(2 * np);
+  pool.for_range(
+      2 * np,
+      [&](int64_t e0, int64_t e1) {
+        std::fill(contrib.begin() + e0, contrib.begin() + e1,
+                  Contribution{Vec3::Zero(), Vec3::Zero()});
+      },
+      grain);
 }
 
 void WallContacts::resize(size_t n) {

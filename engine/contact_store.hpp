@@ -10,6 +10,8 @@
 
 namespace triax {
 
+class ThreadPool;
+
 enum ContactFlags : uint8_t {
   kTouching = 1,
   kSliding = 2,
@@ -41,8 +43,16 @@ struct ContactStore {
   Vec3 torque_on_j(size_t k) const { return contrib[at_j[k]].t; }
   size_t size() const { return i.size(); }
   void resize(size_t n);
-  void build_adjacency(size_t particles);
+  // adj_start, at_i and at_j from i and j, and contrib zeroed; `rows` as from pair_rows.
+  // Blocks of `grain` pairs or more run on the pool; the arrays do not depend on it.
+  void build_adjacency(size_t particles, const std::vector<uint32_t>& rows, ThreadPool& pool,
+                       int64_t grain);
 };
+
+// First pair of each slot s < particles in a pair list sorted by i (so the pairs with
+// i == s are [rows[s], rows[s + 1])), for `particles` + 1 entries.
+void pair_rows(const std::vector<uint32_t>& i, size_t particles, ThreadPool& pool, int64_t grain,
+               std::vector<uint32_t>& rows);
 
 // Sphere-wall contact candidates (particles within the skin of an active wall), sorted by
 // particle slot with a CSR index, so each particle's wall contacts are evaluated together

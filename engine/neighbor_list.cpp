@@ -1,20 +1,37 @@
 #include "engine/neighbor_list.hpp"
 
-#include "engine/thread_pool.hpp"
-
 #include <algorithm>
+#include <array>
 #include <cmath>
+
+#include "engine/thread_pool.hpp"
 
 namespace triax {
 
-void CellGrid::setup(const Particles& p, double skin) {
-  const size_t n = p.size();
-  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-  double rmax = 0;
-  for (size_t s = 0; s < n; ++s) {
-    lo = lo.cwiseMin(p.x[s]);
-    hi = hi.cwiseMax(p.x[s]);
-    rmax = std::max(rmax, p.r[s]);
+void CellGrid::setup(const Particles& p, double skin, ThreadPool& pool, int64_t grain) {
+  const int64_t n = static_cast<int64_t>(p.size());
+  // Bounds per block; min and max do not depend on how they are combined.
+  const int parts = pool.blocks(n, grain);
+  std::array<Vec3, 64> lo_b, hi_b;
+  std::array<double, 64> rmax_b{};
+  pool.for_blocks(n, parts, [&](int b, int64_t s0, int64_t s1) {
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    double rmax = 0;
+    for (int64_t s = s0; s < s1; ++s) {
+      lo = lo.cwiseMin(p.x[s]);
+      hi = hi.cwiseMax(p.x[s]);
+      rmax = std::max(rmax, p.r[s]);
+    }
+    lo_b[b] = lo;
+    hi_b[b] = hi;
+    rmax_b[b] = rmax;
+  });
+  Vec3 lo = lo_b[0], hi = hi_b[0];
+  double rmax = rmax_b[0];
+  for (int b = 1; b < parts; ++b) {
+    lo = lo.cwiseMin(lo_b[b]);
+    hi = hi.cwiseMax(hi_b[b]);
+    rmax = std::max(rmax, rmax_b[b]);
   }
   if (n == 0) lo = hi = Vec3::Zero();
   cell_ = 2 * rmax + skin;
@@ -26,30 +43,79 @@ void CellGrid::setup(const Particles& p, double skin) {
   ny_ = std::clamp(static_cast<int>(ext.y() / cell_) + 1, 1, static_cast<int>(cap));
   nz_ = std::clamp(static_cast<int>(ext.z() / cell_) + 1, 1, static_cast<int>(cap));
   cell_of_.resize(n);
-  for (size_t s = 0; s < n; ++s) {
-    const Vec3 u = (p.x[s] - lo_) / cell_;
-    const int cx = std::clamp(static_cast<int>(u.x()), 0, nx_ - 1);
-    const int cy = std::clamp(static_cast<int>(u.y()), 0, ny_ - 1);
-    const int cz = std::clamp(static_cast<int>(u.z()), 0, nz_ - 1);
-    cell_of_[s] = static_cast<uint32_t>((cz * ny_ + cy) * nx_ + cx);
-  }
-  const size_t cells = static_cast<size_t>(nx_) * ny_ * nz_;
-  cell_start_.assign(cells + 1, 0);
-  for (size_t s = 0; s < n; ++s) ++cell_start_[cell_of_[s] + 1];
-  for (size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  pool.for_range(
+      n,
+      [&](int64_t s0, int64_t s1) {
+        for (int64_t s = s0; s < s1; ++s) {
+          const Vec3 u = (p.x[s] - lo_) / cell_;
+          const int cx = std::clamp(static_cast<int>(u.x()), 0, nx_ - 1);
+          const int cy = std::clamp(static_cast<int>(u.y()), 0, ny_ - 1);
+          const int cz = std::clamp(static_cast<int>(u.z()), 0, nz_ - 1);
+          cell_of_[s] = static_cast<uint32_t>((cz * ny_ + cy) * nx_ + cx);
+        }
+      },
+      grain);
 }
 
-std::vector<uint32_t> CellGrid::sort_order(const Particles& p, double skin) {
-  setup(p, skin);
-  std::vector<uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  std::vector<uint32_t> order(p.size());
-  for (size_t s = 0; s < p.size(); ++s) order[fill[cell_of_[s]]++] = static_cast<uint32_t>(s);
-  return order;
+void CellGrid::sort_order(const Particles& p, double skin, ThreadPool& pool, int64_t grain,
+                          std::vector<uint32_t>& order) {
+  setup(p, skin, pool, grain);
+  const int64_t n = static_cast<int64_t>(p.size());
+  const size_t cells = static_cast<size_t>(nx_) * ny_ * nz_;
+  // Counting sort with one histogram per block of slots: block b places its particles of
+  // cell c after those of the earlier blocks, which is the serial stable order.
+  const int parts = pool.blocks(n, grain);
+  std::vector<std::vector<uint32_t>> count(parts);
+  pool.for_blocks(n, parts, [&](int b, int64_t s0, int64_t s1) {
+    count[b].assign(cells, 0);
+    for (int64_t s = s0; s < s1; ++s) ++count[b][cell_of_[s]];
+  });
+  cell_start_.resize(cells + 1);
+  // Exclusive scan over (cell, block), split by cells: first each range's total.
+  std::array<uint32_t, 64> range_base{};
+  pool.for_blocks(static_cast<int64_t>(cells), parts, [&](int b, int64_t c0, int64_t c1) {
+    uint32_t sum = 0;
+    for (int64_t c = c0; c < c1; ++c)
+      for (int t = 0; t < parts; ++t) sum += count[t][c];
+    range_base[b] = sum;
+  });
+  uint32_t total = 0;
+  for (int b = 0; b < parts; ++b) {
+    const uint32_t sum = range_base[b];
+    range_base[b] = total;
+    total += sum;
+  }
+  pool.for_blocks(static_cast<int64_t>(cells), parts, [&](int b, int64_t c0, int64_t c1) {
+    uint32_t at = range_base[b];
+    for (int64_t c = c0; c < c1; ++c) {
+      cell_start_[c] = at;
+      for (int t = 0; t < parts; ++t) {
+        const uint32_t k = count[t][c];
+        count[t][c] = at;  // now where block t writes its first particle of cell c
+        at += k;
+      }
+    }
+  });
+  cell_start_[cells] = static_cast<uint32_t>(n);
+  order.resize(n);
+  pool.for_blocks(n, parts, [&](int b, int64_t s0, int64_t s1) {
+    std::vector<uint32_t>& fill = count[b];
+    for (int64_t s = s0; s < s1; ++s) order[fill[cell_of_[s]]++] = static_cast<uint32_t>(s);
+  });
+  count.clear();
+  // The cells in the new slot order, for find_pairs.
+  std::vector<uint32_t> sorted(n);
+  pool.for_range(
+      n,
+      [&](int64_t s0, int64_t s1) {
+        for (int64_t s = s0; s < s1; ++s) sorted[s] = cell_of_[order[s]];
+      },
+      grain);
+  cell_of_.swap(sorted);
 }
 
 void CellGrid::find_pairs(const Particles& p, double skin, ThreadPool& pool,
                           std::vector<uint32_t>& pi, std::vector<uint32_t>& pj) {
-  setup(p, skin);
   const int threads = pool.size();
   const int64_t n = static_cast<int64_t>(p.size());
   std::vector<std::vector<uint32_t>> bi(threads), bj(threads);
@@ -89,12 +155,16 @@ void CellGrid::find_pairs(const Particles& p, double skin, ThreadPool& pool,
       }
     }
   });
-  pi.clear();
-  pj.clear();
-  for (int t = 0; t < threads; ++t) {
-    pi.insert(pi.end(), bi[t].begin(), bi[t].end());
-    pj.insert(pj.end(), bj[t].begin(), bj[t].end());
-  }
+  std::vector<size_t> base(threads + 1, 0);
+  for (int t = 0; t < threads; ++t) base[t + 1] = base[t] + bi[t].size();
+  pi.resize(base[threads]);
+  pj.resize(base[threads]);
+  pool.for_threads([&](int t) {
+    std::copy(bi[t].begin(), bi[t].end(), pi.begin() + base[t]);
+    std::copy(bj[t].begin(), bj[t].end(), pj.begin() + base[t]);
+    std::vector<uint32_t>().swap(bi[t]);
+    std::vector<uint32_t>().swap(bj[t]);
+  });
 }
 
 }  // namespace triax

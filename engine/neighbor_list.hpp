@@ -1,6 +1,7 @@
 // Broad phase: a uniform cell grid (cell >= 2 r_max + skin) that sorts particles by cell and
 // lists every pair closer than r_i + r_j + skin. Rebuilt only when some particle moved
-// more than half the skin, so detection stays apart from force evaluation.
+// more than half the skin, so detection stays apart from force evaluation. Every phase runs
+// on static blocks of the pool and gives the same arrays for any thread count.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -13,9 +14,12 @@ class ThreadPool;
 
 class CellGrid {
  public:
-  // Slot order that sorts particles by cell (stable, so deterministic).
-  std::vector<uint32_t> sort_order(const Particles& p, double skin);
-  // Candidate pairs (i < j, sorted) for particles already in cell order.
+  // Slot order that sorts particles by cell (stable, so deterministic): new slot s holds old
+  // slot order[s]. The grid is kept, in the new order, for find_pairs.
+  void sort_order(const Particles& p, double skin, ThreadPool& pool, int64_t grain,
+                  std::vector<uint32_t>& order);
+  // Candidate pairs (i < j, sorted) for the particles of the last sort_order, permuted by
+  // its order.
   void find_pairs(const Particles& p, double skin, ThreadPool& pool, std::vector<uint32_t>& pi,
                   std::vector<uint32_t>& pj);
 
@@ -24,7 +28,7 @@ class CellGrid {
   }
 
  private:
-  void setup(const Particles& p, double skin);
+  void setup(const Particles& p, double skin, ThreadPool& pool, int64_t grain);
   Vec3 lo_;
   double cell_ = 1;
   int nx_ = 1, ny_ = 1, nz_ = 1;

@@ -1,13 +1,26 @@
 #include "engine/particles.hpp"
 
+#include "engine/thread_pool.hpp"
+
 namespace triax {
 
 namespace {
+// Gathers a into scratch, then swaps them: scratch comes back holding a's old buffer, of
+// the same size, for the next array of that type (one allocation per type, not per array).
 template <class T>
-void apply(std::vector<T>& a, const std::vector<uint32_t>& order) {
-  std::vector<T> out(order.size());
-  for (size_t s = 0; s < order.size(); ++s) out[s] = a[order[s]];
-  a.swap(out);
+void apply(std::vector<T>& a, std::vector<T>& scratch, const std::vector<uint32_t>& order,
+           ThreadPool& pool, int64_t grain) {
+  scratch.resize(order.size());
+  const T* __restrict in = a.data();
+  T* __restrict out = scratch.data();
+  const uint32_t* __restrict o = order.data();
+  pool.for_range(
+      static_cast<int64_t>(order.size()),
+      [&](int64_t s0, int64_t s1) {
+        for (int64_t s = s0; s < s1; ++s) out[s] = in[o[s]];
+      },
+      grain);
+  a.swap(scratch);
 }
 }  // namespace
 
@@ -27,20 +40,21 @@ void Particles::resize(size_t n) {
   x_rebuild.resize(n, Vec3::Zero());
 }
 
-void Particles::permute(const std::vector<uint32_t>& order) {
-  apply(x, order);
-  apply(v, order);
-  apply(w, order);
-  apply(f, order);
-  apply(t, order);
-  apply(q, order);
-  apply(r, order);
-  apply(inv_m, order);
-  apply(inv_i, order);
-  apply(kn, order);
-  apply(ks, order);
-  apply(id, order);
-  apply(x_rebuild, order);
+void Particles::permute(const std::vector<uint32_t>& order, ThreadPool& pool, int64_t grain) {
+  {
+    std::vector<Vec3> scratch;
+    for (auto* a : {&x, &v, &w, &f, &t, &x_rebuild}) apply(*a, scratch, order, pool, grain);
+  }
+  {
+    std::vector<Quat> scratch;
+    apply(q, scratch, order, pool, grain);
+  }
+  {
+    std::vector<double> scratch;
+    for (auto* a : {&r, &inv_m, &inv_i, &kn, &ks}) apply(*a, scratch, order, pool, grain);
+  }
+  std::vector<uint32_t> scratch;
+  apply(id, scratch, order, pool, grain);
 }
 
 }  // namespace triax

@@ -9,6 +9,8 @@
 
 namespace triax {
 
+class ThreadPool;
+
 struct Particles {
   // hot: read or written every step
   std::vector<Vec3> x;        // position (m)
@@ -28,8 +30,9 @@ struct Particles {
 
   size_t size() const { return x.size(); }
   void resize(size_t n);
-  // Reorders every array: new slot s holds old slot order[s].
-  void permute(const std::vector<uint32_t>& order);
+  // Reorders every array: new slot s holds old slot order[s]. Blocks of `grain` slots or
+  // more run on the pool.
+  void permute(const std::vector<uint32_t>& order, ThreadPool& pool, int64_t grain);
 };
 
 }  // namespace triax

@@ -46,6 +46,26 @@ class ThreadPool {
         &ctx);
   }
 
+  // How many blocks for_blocks splits n items into: one per thread, `grain` items or more
+  // each (1 when n is small).
+  int blocks(int64_t n, int64_t grain = 1) const {
+    return static_cast<int>(std::clamp<int64_t>(n / std::max<int64_t>(grain, 1), 1, size()));
+  }
+
+  // Calls f(b, begin, end) for the static blocks b < parts of [0, n), block b being
+  // [n b / parts, n (b + 1) / parts), for per-block results combined in block order.
+  template <class F>
+  void for_blocks(int64_t n, int parts, F&& f) {
+    parts = std::clamp(parts, 1, size());
+    if (parts == 1) {
+      f(0, int64_t{0}, n);
+      return;
+    }
+    for_threads([&](int t) {
+      if (t < parts) f(t, n * t / parts, n * (t + 1) / parts);
+    });
+  }
+
   // Calls f(thread_index) on every thread.
   template <class F>
   void for_threads(F&& f) {

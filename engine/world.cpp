@@ -36,10 +36,6 @@ inline Vec3 damped(const Vec3& f, const Vec3& v, double damping) {
   return out;
 }
 
-uint64_t pair_key(uint32_t a, uint32_t b) {
-  return a < b ? (uint64_t(a) << 32) | b : (uint64_t(b) << 32) | a;
-}
-
 }  // namespace
 
 World::World(const Material& material, const WallMaterial& wall_material)
@@ -133,12 +129,6 @@ void World::set_position(uint32_t id, const Vec3& x) {
 
 void World::rebuild() {
   const auto t0 = Clock::now();
-  const int nt = threads();
-  if (skin_ < 0) {
-    double rmin = std::numeric_limits<double>::max();
-    for (double r : p_.r) rmin = std::min(rmin, r);
-    skin_ = p_.size() ? 0.1 * rmin : 0.0;
-  }
   auto tp = t0;
   auto lap = [&tp](double& phase) {
     const auto now = Clock::now();
@@ -146,28 +136,24 @@ void World::rebuild() {
     tp = now;
   };
   StepTimings::Rebuild& tr = timings_.rebuild;
-  // 1. The new slot order (by cell, for locality).
-  const std::vector<uint32_t> order = grid_.sort_order(p_, skin_);
-  std::vector<uint32_t> new_slot(order.size());
-  for (size_t s = 0; s < order.size(); ++s) new_slot[order[s]] = static_cast<uint32_t>(s);
+  ThreadPool& pool = pool_.get(threads());
+  const int64_t n = static_cast<int64_t>(p_.size());
+  // Its loops are light (a few loads and stores per item): waking the pool pays off only
+  // for larger blocks than in the step.
+  const int64_t grain = 16 * grain_;
+  if (skin_ < 0) {
+    double rmin = std::numeric_limits<double>::max();
+    for (double r : p_.r) rmin = std::min(rmin, r);
+    skin_ = n ? 0.1 * rmin : 0.0;
+  }
+  // Every phase below runs on static blocks whose results land at fixed places (or are
+  // combined in block order), so the arrays are the same for any thread count.
+  // 1. The new slot order (by cell, for locality): new slot s holds old slot order[s].
+  std::vector<uint32_t> order;
+  grid_.sort_order(p_, skin_, pool, grain, order);
   lap(tr.order);
 
-  // 2. The history of touching pairs, keyed by their slots in the new order and oriented
-  //    from the smaller slot to the larger (swapping i and j negates force and rotation),
-  //    sorted like the new pair list so that one linear merge carries it over.
-  struct Kept {
-    uint64_t key;
-    Vec3 ft, theta;
-  };
-  std::vector<Kept> kept;
-  for (size_t k = 0; k < c_.size(); ++k) {
-    if (!(c_.flags[k] & kTouching)) continue;
-    const uint32_t a = new_slot[c_.i[k]], b = new_slot[c_.j[k]];
-    const double sign = a < b ? 1.0 : -1.0;
-    kept.push_back({pair_key(a, b), sign * c_.ft[k], sign * c_.theta[k]});
-  }
-  std::sort(kept.begin(), kept.end(), [](const Kept& l, const Kept& r) { return l.key < r.key; });
-  // Wall history keyed by id * 8 + wall.
+  // 2. Wall history keyed by id * 8 + wall (few entries: the sample's surface).
   std::vector<std::pair<uint64_t, std::pair<Vec3, Vec3>>> kept_wall;
   for (size_t e = 0; e < wc_.size(); ++e)
     if (wc_.flags[e] & kTouching)
@@ -175,74 +161,139 @@ void World::rebuild() {
           {uint64_t(p_.id[wc_.slot[e]]) * 8 + wc_.wall[e], {wc_.ft[e], wc_.theta[e]}});
   std::sort(kept_wall.begin(), kept_wall.end(),
             [](const auto& l, const auto& r) { return l.first < r.first; });
-  lap(tr.history);
+  lap(tr.walls);
 
   // 3. Reorder.
-  p_.permute(order);
-  for (size_t s = 0; s < p_.size(); ++s) slot_of_id_[p_.id[s]] = static_cast<uint32_t>(s);
+  p_.permute(order, pool, grain);
+  pool.for_range(
+      n,
+      [&](int64_t s0, int64_t s1) {
+        for (int64_t s = s0; s < s1; ++s) slot_of_id_[p_.id[s]] = static_cast<uint32_t>(s);
+      },
+      grain);
   lap(tr.permute);
 
-  // 4. New candidate pairs (sorted by (i, j), i < j), history merged in.
+  // 4. New candidate pairs (sorted by (i, j), i < j). The per-step arrays of the old list
+  //    go first, so that the old and new lists are not held in full at once.
+  std::vector<ContactStore::Contribution>().swap(c_.contrib);
+  std::vector<uint32_t>().swap(c_.at_i);
+  std::vector<uint32_t>().swap(c_.at_j);
+  std::vector<double>().swap(c_.fn);
   std::vector<uint32_t> pi, pj;
-  ThreadPool& pool = pool_.get(nt);
   grid_.find_pairs(p_, skin_, pool, pi, pj);
   lap(tr.pairs);
-  c_.resize(pi.size());
+
+  // 5. History: each new pair looks itself up in the old list, whose pairs of old slot a
+  //    are [rows[a], rows[a + 1]), sorted by j. Touching pairs keep their shear force and
+  //    rolling rotation, oriented from the smaller new slot to the larger (swapping i and
+  //    j negates both).
+  const int64_t np = static_cast<int64_t>(pi.size());
+  std::vector<uint32_t> rows;
+  pair_rows(c_.i, static_cast<size_t>(n), pool, grain, rows);
+  std::vector<Vec3> ft(np), theta(np);
+  std::vector<uint8_t> flags(np);
+  c_.stiffness.resize(np);
+  {
+    const uint32_t* __restrict old_j = c_.j.data();
+    const Vec3* __restrict old_ft = c_.ft.data();
+    const Vec3* __restrict old_theta = c_.theta.data();
+    const uint8_t* __restrict old_flags = c_.flags.data();
+    PairStiffness* __restrict stiffness = c_.stiffness.data();
+    pool.for_range(
+        np,
+        [&](int64_t k0, int64_t k1) {
+          for (int64_t k = k0; k < k1; ++k) {
+            const uint32_t i = pi[k], j = pj[k];
+            const uint32_t a = order[i], b = order[j];
+            const uint32_t lo = std::min(a, b), hi = std::max(a, b);
+            int64_t m = rows[lo + 1];
+            for (int64_t e = rows[lo]; e < rows[lo + 1] && old_j[e] <= hi; ++e)
+              if (old_j[e] == hi) m = e;
+            if (m < rows[lo + 1] && (old_flags[m] & kTouching)) {
+              const double sign = a < b ? 1.0 : -1.0;
+              ft[k] = sign * old_ft[m];
+              theta[k] = sign * old_theta[m];
+              flags[k] = kTouching;
+            } else {
+              ft[k].setZero();
+              theta[k].setZero();
+              flags[k] = 0;
+            }
+            // Pair stiffnesses only change with radii or moduli, which force a rebuild.
+            stiffness[k] =
+                pair_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j]);
+          }
+        },
+        grain);
+  }
   c_.i.swap(pi);
   c_.j.swap(pj);
-  size_t m = 0;
-  for (size_t k = 0; k < c_.size() && m < kept.size(); ++k) {
-    const uint64_t key = (uint64_t(c_.i[k]) << 32) | c_.j[k];
-    while (m < kept.size() && kept[m].key < key) ++m;  // pairs that drifted apart
-    if (m < kept.size() && kept[m].key == key) {
-      c_.ft[k] = kept[m].ft;
-      c_.theta[k] = kept[m].theta;
-      c_.flags[k] = kTouching;
-      ++m;
-    }
-  }
+  c_.ft.swap(ft);
+  c_.theta.swap(theta);
+  c_.flags.swap(flags);
+  std::vector<uint32_t>().swap(pi);
+  std::vector<uint32_t>().swap(pj);
+  std::vector<Vec3>().swap(ft);
+  std::vector<Vec3>().swap(theta);
+  std::vector<uint8_t>().swap(flags);
+  c_.fn.assign(np, 0.0);
   lap(tr.history);
-  c_.build_adjacency(p_.size());
+  pair_rows(c_.i, static_cast<size_t>(n), pool, grain, rows);
+  c_.build_adjacency(static_cast<size_t>(n), rows, pool, grain);
   lap(tr.adjacency);
-  // Pair stiffnesses only change with radii or moduli, which force a rebuild.
-  for (size_t k = 0; k < c_.size(); ++k) {
-    const uint32_t i = c_.i[k], j = c_.j[k];
-    c_.stiffness[k] =
-        pair_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j]);
-  }
-  lap(tr.history);
 
-  // 5. Wall candidates: particles within the skin of each active wall, by slot.
-  std::vector<uint32_t> slots;
-  std::vector<uint8_t> which;
-  wc_.start.assign(p_.size() + 1, 0);
-  for (size_t s = 0; s < p_.size(); ++s) {
-    for (int k = 0; k < 6; ++k) {
-      const Wall& wall = walls_[k];
-      if (!wall.active) continue;
-      const double d = wall.inward() * (p_.x[s][wall.axis] - wall.position);
-      if (d - p_.r[s] < skin_) {
-        slots.push_back(static_cast<uint32_t>(s));
-        which.push_back(static_cast<uint8_t>(k));
+  // 6. Wall candidates: particles within the skin of each active wall, by slot; each
+  //    block lists its own, concatenated in block order.
+  const int parts = pool.blocks(n, grain);
+  std::vector<std::vector<uint32_t>> slots(parts);
+  std::vector<std::vector<uint8_t>> which(parts);
+  wc_.start.resize(n + 1);
+  wc_.start[0] = 0;
+  pool.for_blocks(n, parts, [&](int b, int64_t s0, int64_t s1) {
+    for (int64_t s = s0; s < s1; ++s) {
+      for (int k = 0; k < 6; ++k) {
+        const Wall& wall = walls_[k];
+        if (!wall.active) continue;
+        const double d = wall.inward() * (p_.x[s][wall.axis] - wall.position);
+        if (d - p_.r[s] < skin_) {
+          slots[b].push_back(static_cast<uint32_t>(s));
+          which[b].push_back(static_cast<uint8_t>(k));
+        }
       }
+      wc_.start[s + 1] = static_cast<uint32_t>(slots[b].size());  // block-relative
     }
-    wc_.start[s + 1] = static_cast<uint32_t>(slots.size());
-  }
-  wc_.resize(slots.size());
-  wc_.slot = slots;
-  wc_.wall = which;
-  for (size_t e = 0; e < slots.size(); ++e) {
-    const uint64_t key = uint64_t(p_.id[slots[e]]) * 8 + which[e];
-    auto it = std::lower_bound(kept_wall.begin(), kept_wall.end(), key,
-                               [](const auto& l, uint64_t v) { return l.first < v; });
-    if (it != kept_wall.end() && it->first == key) {
-      wc_.ft[e] = it->second.first;
-      wc_.theta[e] = it->second.second;
-      wc_.flags[e] = kTouching;
-    }
-  }
+  });
+  std::vector<uint32_t> block_base(parts + 1, 0);
+  for (int b = 0; b < parts; ++b) block_base[b + 1] = block_base[b] + slots[b].size();
+  const size_t nw = block_base[parts];
+  wc_.resize(nw);
+  pool.for_blocks(n, parts, [&](int b, int64_t s0, int64_t s1) {
+    for (int64_t s = s0; s < s1; ++s) wc_.start[s + 1] += block_base[b];
+    std::copy(slots[b].begin(), slots[b].end(), wc_.slot.begin() + block_base[b]);
+    std::copy(which[b].begin(), which[b].end(), wc_.wall.begin() + block_base[b]);
+  });
+  pool.for_range(
+      static_cast<int64_t>(nw),
+      [&](int64_t e0, int64_t e1) {
+        for (int64_t e = e0; e < e1; ++e) {
+          const uint64_t key = uint64_t(p_.id[wc_.slot[e]]) * 8 + wc_.wall[e];
+          auto it = std::lower_bound(kept_wall.begin(), kept_wall.end(), key,
+                                     [](const auto& l, uint64_t v) { return l.first < v; });
+          if (it != kept_wall.end() && it->first == key) {
+            wc_.ft[e] = it->second.first;
+            wc_.theta[e] = it->second.second;
+            wc_.flags[e] = kTouching;
+          }
+        }
+      },
+      grain);
   for (int k = 0; k < 6; ++k) wall_pos_rebuild_[k] = walls_[k].position;
-  p_.x_rebuild = p_.x;
+  pool.for_range(
+      n,
+      [&](int64_t s0, int64_t s1) {
+        std::copy(p_.x.begin() + s0, p_.x.begin() + s1, p_.x_rebuild.begin() + s0);
+      },
+      grain);
   lap(tr.walls);
   max_disp2_ = 0;
   need_rebuild_ = false;
