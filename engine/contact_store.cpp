@@ -96,8 +96,10 @@ void ContactStore::build_adjacency(size_t particles, const std::vector<uint32_t>
     }
   });
   adj_start[n] = total;
-  at_i.resize(np);
-  at_j.resize(np);
+  for (auto* v : {&at_i, &at_j}) {  // buffers reused, grown by a little
+    if (static_cast<size_t>(np) > v->capacity()) v->reserve(np + np / 32);
+    v->resize(np);
+  }
   // Block b's first entry for slot j follows those of the earlier blocks (counted before
   // any block starts to fill); its own entries for j then follow in pair order.
   std::vector<std::vector<uint32_t>> next(parts);
@@ -119,6 +121,7 @@ void ContactStore::build_adjacency(size_t particles, const std::vector<uint32_t>
       at_i[k] = adj_start[i[k] + 1] - (rows[i[k] + 1] - static_cast<uint32_t>(k));
     }
   });
+  if (static_cast<size_t>(2 * np) > contrib.capacity()) contrib.reserve(2 * np + np / 16);
   contrib.resize(2 * np);
   pool.for_range(
       2 * np,

@@ -119,9 +119,13 @@ void CellGrid::find_pairs(const Particles& p, double skin, ThreadPool& pool,
   const int threads = pool.size();
   const int64_t n = static_cast<int64_t>(p.size());
   std::vector<std::vector<uint32_t>> bi(threads), bj(threads);
+  // The last list's size, a little more, saves the regrowth of the block buffers.
+  const size_t guess = (pi.size() + pi.size() / 16) / threads;
   // Thread t gets the t-th contiguous block of slots, so concatenating the blocks in
   // thread order gives pairs sorted by (i, j) for any thread count.
   pool.for_threads([&](int t) {
+    bi[t].reserve(guess);
+    bj[t].reserve(guess);
     std::vector<uint32_t> local;
     for (int64_t i = n * t / threads; i < n * (t + 1) / threads; ++i) {
       const uint32_t c = cell_of_[i];
@@ -157,8 +161,12 @@ void CellGrid::find_pairs(const Particles& p, double skin, ThreadPool& pool,
   });
   std::vector<size_t> base(threads + 1, 0);
   for (int t = 0; t < threads; ++t) base[t + 1] = base[t] + bi[t].size();
-  pi.resize(base[threads]);
-  pj.resize(base[threads]);
+  // pi and pj keep their buffers (fresh pages cost more than the copy); growing, they
+  // take a little more than needed rather than double.
+  for (auto* v : {&pi, &pj}) {
+    if (base[threads] > v->capacity()) v->reserve(base[threads] + base[threads] / 32);
+    v->resize(base[threads]);
+  }
   pool.for_threads([&](int t) {
     std::copy(bi[t].begin(), bi[t].end(), pi.begin() + base[t]);
     std::copy(bj[t].begin(), bj[t].end(), pj.begin() + base[t]);

@@ -10,6 +10,7 @@ namespace {
 template <class T>
 void apply(std::vector<T>& a, std::vector<T>& scratch, const std::vector<uint32_t>& order,
            ThreadPool& pool, int64_t grain) {
+  if (scratch.capacity() != order.size()) std::vector<T>(order.size()).swap(scratch);  // exact
   scratch.resize(order.size());
   const T* __restrict in = a.data();
   T* __restrict out = scratch.data();
@@ -40,11 +41,9 @@ void Particles::resize(size_t n) {
   x_rebuild.resize(n, Vec3::Zero());
 }
 
-void Particles::permute(const std::vector<uint32_t>& order, ThreadPool& pool, int64_t grain) {
-  {
-    std::vector<Vec3> scratch;
-    for (auto* a : {&x, &v, &w, &f, &t, &x_rebuild}) apply(*a, scratch, order, pool, grain);
-  }
+void Particles::permute_for_rebuild(const std::vector<uint32_t>& order, ThreadPool& pool,
+                                    int64_t grain) {
+  for (auto* a : {&x, &v, &w, &f, &t}) apply(*a, x_rebuild, order, pool, grain);
   {
     std::vector<Quat> scratch;
     apply(q, scratch, order, pool, grain);

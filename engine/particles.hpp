@@ -30,9 +30,10 @@ struct Particles {
 
   size_t size() const { return x.size(); }
   void resize(size_t n);
-  // Reorders every array: new slot s holds old slot order[s]. Blocks of `grain` slots or
-  // more run on the pool.
-  void permute(const std::vector<uint32_t>& order, ThreadPool& pool, int64_t grain);
+  // Reorders every array but x_rebuild: new slot s holds old slot order[s]. x_rebuild's
+  // buffer is the scratch of the other vectors and its content is left undefined (the
+  // neighbour list resets it). Blocks of `grain` slots or more run on the pool.
+  void permute_for_rebuild(const std::vector<uint32_t>& order, ThreadPool& pool, int64_t grain);
 };
 
 }  // namespace triax

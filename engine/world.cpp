@@ -36,6 +36,14 @@ inline Vec3 damped(const Vec3& f, const Vec3& v, double damping) {
   return out;
 }
 
+// Resizes v to n, reserving a little more when it must grow: a neighbour list grows by a
+// few pairs at a time, and doubling would waste up to half of it.
+template <class T>
+void grow(std::vector<T>& v, size_t n) {
+  if (n > v.capacity()) v.reserve(n + n / 32);
+  v.resize(n);
+}
+
 }  // namespace
 
 World::World(const Material& material, const WallMaterial& wall_material)
@@ -163,8 +171,8 @@ void World::rebuild() {
             [](const auto& l, const auto& r) { return l.first < r.first; });
   lap(tr.walls);
 
-  // 3. Reorder.
-  p_.permute(order, pool, grain);
+  // 3. Reorder (x_rebuild, reset below, lends its buffer to the permutation).
+  p_.permute_for_rebuild(order, pool, grain);
   pool.for_range(
       n,
       [&](int64_t s0, int64_t s1) {
@@ -173,32 +181,35 @@ void World::rebuild() {
       grain);
   lap(tr.permute);
 
-  // 4. New candidate pairs (sorted by (i, j), i < j). The per-step arrays of the old list
-  //    go first, so that the old and new lists are not held in full at once.
-  std::vector<ContactStore::Contribution>().swap(c_.contrib);
-  std::vector<uint32_t>().swap(c_.at_i);
-  std::vector<uint32_t>().swap(c_.at_j);
-  std::vector<double>().swap(c_.fn);
-  std::vector<uint32_t> pi, pj;
-  grid_.find_pairs(p_, skin_, pool, pi, pj);
-  lap(tr.pairs);
-
-  // 5. History: each new pair looks itself up in the old list, whose pairs of old slot a
-  //    are [rows[a], rows[a + 1]), sorted by j. Touching pairs keep their shear force and
-  //    rolling rotation, oriented from the smaller new slot to the larger (swapping i and
-  //    j negates both).
-  const int64_t np = static_cast<int64_t>(pi.size());
+  // 4. New candidate pairs (sorted by (i, j), i < j). The old list's pairs of old slot a
+  //    are [rows[a], rows[a + 1]); with rows known, its i is no longer needed, so the new
+  //    i goes there and the new j into at_j, which is rebuilt last. The buffers of the
+  //    list are reused from rebuild to rebuild: fresh pages cost more than the copies.
   std::vector<uint32_t> rows;
   pair_rows(c_.i, static_cast<size_t>(n), pool, grain, rows);
-  std::vector<Vec3> ft(np), theta(np);
+  grid_.find_pairs(p_, skin_, pool, c_.i, c_.at_j);
+  const int64_t np = static_cast<int64_t>(c_.i.size());
+  lap(tr.pairs);
+
+  // 5. History: each new pair looks itself up in the old list. Touching pairs keep their
+  //    shear force and rolling rotation, oriented from the smaller new slot to the larger
+  //    (swapping i and j negates both). The last step's contributions are dead until the
+  //    next force pass: their buffer holds the new (ft, theta) meanwhile.
+  grow(c_.contrib, std::max<size_t>(c_.contrib.size(), 2 * np));
+  grow(c_.stiffness, np);
+  grow(c_.fn, np);
   std::vector<uint8_t> flags(np);
-  c_.stiffness.resize(np);
   {
+    const uint32_t* __restrict pi = c_.i.data();
+    const uint32_t* __restrict pj = c_.at_j.data();
     const uint32_t* __restrict old_j = c_.j.data();
     const Vec3* __restrict old_ft = c_.ft.data();
     const Vec3* __restrict old_theta = c_.theta.data();
     const uint8_t* __restrict old_flags = c_.flags.data();
+    ContactStore::Contribution* __restrict hist = c_.contrib.data();
     PairStiffness* __restrict stiffness = c_.stiffness.data();
+    double* __restrict fn = c_.fn.data();
+    uint8_t* __restrict new_flags = flags.data();
     pool.for_range(
         np,
         [&](int64_t k0, int64_t k1) {
@@ -211,14 +222,13 @@ void World::rebuild() {
               if (old_j[e] == hi) m = e;
             if (m < rows[lo + 1] && (old_flags[m] & kTouching)) {
               const double sign = a < b ? 1.0 : -1.0;
-              ft[k] = sign * old_ft[m];
-              theta[k] = sign * old_theta[m];
-              flags[k] = kTouching;
+              hist[k] = {sign * old_ft[m], sign * old_theta[m]};
+              new_flags[k] = kTouching;
             } else {
-              ft[k].setZero();
-              theta[k].setZero();
-              flags[k] = 0;
+              hist[k] = {Vec3::Zero(), Vec3::Zero()};
+              new_flags[k] = 0;
             }
+            fn[k] = 0;
             // Pair stiffnesses only change with radii or moduli, which force a rebuild.
             stiffness[k] =
                 pair_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j]);
@@ -226,17 +236,20 @@ void World::rebuild() {
         },
         grain);
   }
-  c_.i.swap(pi);
-  c_.j.swap(pj);
-  c_.ft.swap(ft);
-  c_.theta.swap(theta);
+  c_.j.swap(c_.at_j);
   c_.flags.swap(flags);
-  std::vector<uint32_t>().swap(pi);
-  std::vector<uint32_t>().swap(pj);
-  std::vector<Vec3>().swap(ft);
-  std::vector<Vec3>().swap(theta);
   std::vector<uint8_t>().swap(flags);
-  c_.fn.assign(np, 0.0);
+  grow(c_.ft, np);
+  grow(c_.theta, np);
+  pool.for_range(
+      np,
+      [&](int64_t k0, int64_t k1) {
+        for (int64_t k = k0; k < k1; ++k) {
+          c_.ft[k] = c_.contrib[k].f;
+          c_.theta[k] = c_.contrib[k].t;
+        }
+      },
+      grain);
   lap(tr.history);
   pair_rows(c_.i, static_cast<size_t>(n), pool, grain, rows);
   c_.build_adjacency(static_cast<size_t>(n), rows, pool, grain);
