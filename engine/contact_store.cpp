@@ -96,8 +96,11 @@ void ContactStore::build_adjacency(size_t particles, const std::vector<uint32_t>
     }
   });
   adj_start[n] = total;
-  for (auto* v : {&at_i, &at_j}) {  // buffers reused, grown by a little
-    if (static_cast<size_t>(np) > v->capacity()) v->reserve(np + np / 32);
+  for (auto* v : {&at_i, &at_j}) {  // dead content: buffers reused, or freed and grown a little
+    if (static_cast<size_t>(np) > v->capacity()) {
+      std::vector<uint32_t>().swap(*v);
+      v->reserve(np + np / 64);
+    }
     v->resize(np);
   }
   // Block b's first entry for slot j follows those of the earlier blocks (counted before
@@ -121,7 +124,10 @@ void ContactStore::build_adjacency(size_t particles, const std::vector<uint32_t>
       at_i[k] = adj_start[i[k] + 1] - (rows[i[k] + 1] - static_cast<uint32_t>(k));
     }
   });
-  if (static_cast<size_t>(2 * np) > contrib.capacity()) contrib.reserve(2 * np + np / 16);
+  if (static_cast<size_t>(2 * np) > contrib.capacity()) {
+    std::vector<Contribution>().swap(contrib);
+    contrib.reserve(2 * np + np / 32);
+  }
   contrib.resize(2 * np);
   pool.for_range(
       2 * np,

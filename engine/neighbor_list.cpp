@@ -119,59 +119,66 @@ void CellGrid::find_pairs(const Particles& p, double skin, ThreadPool& pool,
   const int threads = pool.size();
   const int64_t n = static_cast<int64_t>(p.size());
   std::vector<std::vector<uint32_t>> bi(threads), bj(threads);
-  // The last list's size, a little more, saves the regrowth of the block buffers.
-  const size_t guess = (pi.size() + pi.size() / 16) / threads;
   // Thread t gets the t-th contiguous block of slots, so concatenating the blocks in
-  // thread order gives pairs sorted by (i, j) for any thread count.
+  // thread order gives pairs sorted by (i, j) for any thread count. Block 0 is written
+  // straight into pi and pj (less memory held), the others are copied after it.
+  bi[0].swap(pi);
+  bj[0].swap(pj);
+  // The last list's size, a little more, saves the regrowth of the block buffers.
+  const size_t guess = (bi[0].size() + bi[0].size() / 16) / threads;
   pool.for_threads([&](int t) {
-    bi[t].reserve(guess);
-    bj[t].reserve(guess);
-    std::vector<uint32_t> local;
+    bi[t].clear();
+    bj[t].clear();
+    if (bi[t].capacity() < guess) {
+      std::vector<uint32_t>().swap(bi[t]);  // its content is dead: no copy while growing
+      std::vector<uint32_t>().swap(bj[t]);
+      bi[t].reserve(guess);
+      bj[t].reserve(guess);
+    }
+    std::vector<uint32_t>& out_i = bi[t];
+    std::vector<uint32_t>& out_j = bj[t];
     for (int64_t i = n * t / threads; i < n * (t + 1) / threads; ++i) {
       const uint32_t c = cell_of_[i];
       const int cx = static_cast<int>(c % nx_), cy = static_cast<int>((c / nx_) % ny_),
                 cz = static_cast<int>(c / (static_cast<uint32_t>(nx_) * ny_));
-      local.clear();
       const Vec3 xi = p.x[i];
       const double ri = p.r[i];
+      const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, nx_ - 1);
+      // The three cells of a row along x are consecutive in slot order, and the rows are
+      // visited in increasing cell index: the j come out sorted.
       for (int dz = -1; dz <= 1; ++dz) {
         const int z = cz + dz;
         if (z < 0 || z >= nz_) continue;
         for (int dy = -1; dy <= 1; ++dy) {
           const int y = cy + dy;
           if (y < 0 || y >= ny_) continue;
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int x = cx + dx;
-            if (x < 0 || x >= nx_) continue;
-            const uint32_t cc = static_cast<uint32_t>((z * ny_ + y) * nx_ + x);
-            for (uint32_t j = std::max<uint32_t>(cell_start_[cc], static_cast<uint32_t>(i + 1));
-                 j < cell_start_[cc + 1]; ++j) {
-              const double cut = ri + p.r[j] + skin;
-              if ((p.x[j] - xi).squaredNorm() < cut * cut) local.push_back(j);
+          const uint32_t row = static_cast<uint32_t>((z * ny_ + y) * nx_);
+          const uint32_t end = cell_start_[row + x1 + 1];
+          for (uint32_t j = std::max<uint32_t>(cell_start_[row + x0], static_cast<uint32_t>(i + 1));
+               j < end; ++j) {
+            const double cut = ri + p.r[j] + skin;
+            if ((p.x[j] - xi).squaredNorm() < cut * cut) {
+              out_i.push_back(static_cast<uint32_t>(i));
+              out_j.push_back(j);
             }
           }
         }
-      }
-      std::sort(local.begin(), local.end());
-      for (uint32_t j : local) {
-        bi[t].push_back(static_cast<uint32_t>(i));
-        bj[t].push_back(j);
       }
     }
   });
   std::vector<size_t> base(threads + 1, 0);
   for (int t = 0; t < threads; ++t) base[t + 1] = base[t] + bi[t].size();
-  // pi and pj keep their buffers (fresh pages cost more than the copy); growing, they
-  // take a little more than needed rather than double.
+  const size_t total = base[threads];
+  bi[0].swap(pi);
+  bj[0].swap(pj);
   for (auto* v : {&pi, &pj}) {
-    if (base[threads] > v->capacity()) v->reserve(base[threads] + base[threads] / 32);
-    v->resize(base[threads]);
+    if (total > v->capacity()) v->reserve(total + total / 64);  // not doubled
+    v->resize(total);
   }
   pool.for_threads([&](int t) {
+    if (t == 0) return;
     std::copy(bi[t].begin(), bi[t].end(), pi.begin() + base[t]);
     std::copy(bj[t].begin(), bj[t].end(), pj.begin() + base[t]);
-    std::vector<uint32_t>().swap(bi[t]);
-    std::vector<uint32_t>().swap(bj[t]);
   });
 }
 

@@ -43,17 +43,36 @@ void Particles::resize(size_t n) {
 
 void Particles::permute_for_rebuild(const std::vector<uint32_t>& order, ThreadPool& pool,
                                     int64_t grain) {
+  const int64_t n = static_cast<int64_t>(order.size());
   for (auto* a : {&x, &v, &w, &f, &t}) apply(*a, x_rebuild, order, pool, grain);
-  {
-    std::vector<Quat> scratch;
-    apply(q, scratch, order, pool, grain);
-  }
-  {
-    std::vector<double> scratch;
-    for (auto* a : {&r, &inv_m, &inv_i, &kn, &ks}) apply(*a, scratch, order, pool, grain);
-  }
-  std::vector<uint32_t> scratch;
-  apply(id, scratch, order, pool, grain);
+  std::vector<double> scratch;
+  for (auto* a : {&r, &inv_m, &inv_i, &kn, &ks}) apply(*a, scratch, order, pool, grain);
+  // q through the same scratch buffers (vector part, scalar part) rather than a third;
+  // it keeps its own buffer, so drop what it took while growing.
+  q.shrink_to_fit();
+  x_rebuild.resize(n);
+  scratch.resize(n);
+  pool.for_range(
+      n,
+      [&](int64_t s0, int64_t s1) {
+        for (int64_t s = s0; s < s1; ++s) {
+          x_rebuild[s] = q[order[s]].vec();
+          scratch[s] = q[order[s]].w();
+        }
+      },
+      grain);
+  pool.for_range(
+      n,
+      [&](int64_t s0, int64_t s1) {
+        for (int64_t s = s0; s < s1; ++s) {
+          q[s].vec() = x_rebuild[s];
+          q[s].w() = scratch[s];
+        }
+      },
+      grain);
+  std::vector<double>().swap(scratch);
+  std::vector<uint32_t> ids;
+  apply(id, ids, order, pool, grain);
 }
 
 }  // namespace triax

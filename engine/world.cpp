@@ -36,11 +36,16 @@ inline Vec3 damped(const Vec3& f, const Vec3& v, double damping) {
   return out;
 }
 
-// Resizes v to n, reserving a little more when it must grow: a neighbour list grows by a
-// few pairs at a time, and doubling would waste up to half of it.
+// Resizes v, whose content is dead, to n. It keeps its buffer when it can (fresh pages
+// cost more than the writes); growing, it is freed first (no copy, no two buffers held)
+// and takes a little more: a neighbour list grows by a few pairs at a time, and
+// doubling would waste up to half of it.
 template <class T>
-void grow(std::vector<T>& v, size_t n) {
-  if (n > v.capacity()) v.reserve(n + n / 32);
+void regrow(std::vector<T>& v, size_t n) {
+  if (n > v.capacity()) {
+    std::vector<T>().swap(v);
+    v.reserve(n + n / 64);
+  }
   v.resize(n);
 }
 
@@ -195,9 +200,9 @@ void World::rebuild() {
   //    shear force and rolling rotation, oriented from the smaller new slot to the larger
   //    (swapping i and j negates both). The last step's contributions are dead until the
   //    next force pass: their buffer holds the new (ft, theta) meanwhile.
-  grow(c_.contrib, std::max<size_t>(c_.contrib.size(), 2 * np));
-  grow(c_.stiffness, np);
-  grow(c_.fn, np);
+  regrow(c_.contrib, std::max<size_t>(c_.contrib.size(), 2 * np));
+  regrow(c_.stiffness, np);
+  regrow(c_.fn, np);
   std::vector<uint8_t> flags(np);
   {
     const uint32_t* __restrict pi = c_.i.data();
@@ -239,8 +244,8 @@ void World::rebuild() {
   c_.j.swap(c_.at_j);
   c_.flags.swap(flags);
   std::vector<uint8_t>().swap(flags);
-  grow(c_.ft, np);
-  grow(c_.theta, np);
+  regrow(c_.ft, np);
+  regrow(c_.theta, np);
   pool.for_range(
       np,
       [&](int64_t k0, int64_t k1) {

@@ -156,6 +156,8 @@ void add_bench_command(CLI::App& app) {
     cfg.test.snapshot_interval = 0;
     const std::string tmp = "/tmp/triax_bench_packing_" + std::to_string(getpid()) + ".txt";
     write_packing(tmp, pk, "bench");
+    Packing().centers.swap(pk.centers);  // not held while the sample runs (peak_rss_mb)
+    Packing().radii.swap(pk.radii);
     cfg.sample.packing_file = tmp;
     std::unique_ptr<TriaxialTest> test;
     try {
