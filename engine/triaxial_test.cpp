@@ -54,8 +54,9 @@ const char* stage_name(Stage s) {
 
 TriaxialTest::TriaxialTest(const TriaxConfig& cfg) : cfg_(cfg) {
   if (!cfg_.sample.packing_file.empty()) {
-    const Packing pk = read_packing(cfg_.sample.packing_file);
-    world_ = world_from_packing(pk, cfg_.material, cfg_.wall, cfg_.test.threads);
+    // The packing goes before the first step, whose neighbour list sets the peak memory.
+    world_ = world_from_packing(read_packing(cfg_.sample.packing_file), cfg_.material, cfg_.wall,
+                                cfg_.test.threads);
     begin_isotropic();
     return;
   }
