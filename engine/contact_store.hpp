@@ -1,6 +1,6 @@
 // Candidate pairs of the Verlet list with their contact history and per-step results,
 // as parallel arrays indexed by pair. Pairs are sorted by (i, j), i < j (slots).
-// Detection (neighbor_list) fills i, j; force evaluation (World) fills the rest.
+// Detection (pair_search) fills i, j; force evaluation (World) fills the rest.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -10,6 +10,8 @@
 #include "engine/vec.hpp"
 
 namespace triax {
+
+class ThreadPool;
 
 struct ContactStore {
   std::vector<uint32_t> i, j;  // slots of the pair, i < j
@@ -36,8 +38,16 @@ struct ContactStore {
   Vec3 torque_on_j(size_t k) const { return contrib[at_j[k]].t; }
   size_t size() const { return i.size(); }
   void resize(size_t n);
-  void build_adjacency(size_t particles);
+  // adj_start, at_i and at_j from i and j, and contrib zeroed; `rows` as from pair_rows.
+  // Blocks of `grain` pairs or more run on the pool; the arrays do not depend on it.
+  void build_adjacency(size_t particles, const std::vector<uint32_t>& rows, ThreadPool& pool,
+                       int64_t grain);
 };
+
+// First pair of each slot s < particles in a pair list sorted by i (so the pairs with
+// i == s are [rows[s], rows[s + 1])), for `particles` + 1 entries.
+void pair_rows(const std::vector<uint32_t>& i, size_t particles, ThreadPool& pool, int64_t grain,
+               std::vector<uint32_t>& rows);
 
 // Sphere-wall contact candidates (particles within the skin of an active wall), sorted by
 // particle slot with a CSR index, so each particle's wall contacts are evaluated together

@@ -27,8 +27,17 @@ double sphere_mass(double density, double r) {
   return density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
 }
 
-uint64_t pair_key(uint32_t a, uint32_t b) {
-  return a < b ? (uint64_t(a) << 32) | b : (uint64_t(b) << 32) | a;
+// Resizes v, whose content is dead, to n. It keeps its buffer when it can (fresh pages
+// cost more than the writes); growing, it is freed first (no copy, no two buffers held)
+// and takes a little more: a neighbour list grows by a few pairs at a time, and
+// doubling would waste up to half of it.
+template <class T>
+void regrow(std::vector<T>& v, size_t n) {
+  if (n > v.capacity()) {
+    std::vector<T>().swap(v);
+    v.reserve(n + n / 64);
+  }
+  v.resize(n);
 }
 
 }  // namespace
@@ -153,33 +162,30 @@ void World::set_position(uint32_t id, const Vec3& x) {
 
 void World::rebuild() {
   const auto t0 = Clock::now();
-  const int nt = threads();
+  auto tp = t0;
+  auto lap = [&tp](double& phase) {
+    const auto now = Clock::now();
+    phase += std::chrono::duration<double>(now - tp).count();
+    tp = now;
+  };
+  StepTimings::Rebuild& tr = timings_.rebuild;
+  ThreadPool& pool = pool_.get(threads());
+  const int64_t n = static_cast<int64_t>(p_.size());
+  // Its loops are light (a few loads and stores per item): waking the pool pays off only
+  // for larger blocks than in the step.
+  const int64_t grain = 16 * grain_;
   if (skin_ < 0) {
     double rmin = std::numeric_limits<double>::max();
     for (double r : p_.r) rmin = std::min(rmin, r);
-    skin_ = p_.size() ? 0.1 * rmin : 0.0;
+    skin_ = n ? 0.1 * rmin : 0.0;
   }
-  // 1. The new slot order (by cell, for locality).
+  // Every phase below runs on static blocks whose results land at fixed places (or are
+  // combined in block order), so the arrays are the same for any thread count.
+  // 1. The new slot order (by cell, for locality): new slot s holds old slot order[s].
   const std::vector<uint32_t> order = search_.sort_order(p_, skin_);
-  std::vector<uint32_t> new_slot(order.size());
-  for (size_t s = 0; s < order.size(); ++s) new_slot[order[s]] = static_cast<uint32_t>(s);
+  lap(tr.order);
 
-  // 2. The history of touching pairs, keyed by their slots in the new order and oriented
-  //    from the smaller slot to the larger (swapping i and j negates force and rotation),
-  //    sorted like the new pair list so that one linear merge carries it over.
-  struct Kept {
-    uint64_t key;
-    Vec3 ft, theta;
-  };
-  std::vector<Kept> kept;
-  for (size_t k = 0; k < c_.size(); ++k) {
-    if (!(c_.flags[k] & kTouching)) continue;
-    const uint32_t a = new_slot[c_.i[k]], b = new_slot[c_.j[k]];
-    const double sign = a < b ? 1.0 : -1.0;
-    kept.push_back({pair_key(a, b), sign * c_.ft[k], sign * c_.theta[k]});
-  }
-  std::sort(kept.begin(), kept.end(), [](const Kept& l, const Kept& r) { return l.key < r.key; });
-  // Wall history keyed by id * 8 + wall.
+  // 2. Wall history keyed by id * 8 + wall (few entries: the sample's surface).
   std::vector<std::pair<uint64_t, std::pair<Vec3, Vec3>>> kept_wall;
   for (size_t e = 0; e < wc_.size(); ++e)
     if (wc_.flags[e] & kTouching)
@@ -187,63 +193,145 @@ void World::rebuild() {
           {uint64_t(p_.id[wc_.slot[e]]) * 8 + wc_.wall[e], {wc_.ft[e], wc_.theta[e]}});
   std::sort(kept_wall.begin(), kept_wall.end(),
             [](const auto& l, const auto& r) { return l.first < r.first; });
+  lap(tr.walls);
 
-  // 3. Reorder.
-  p_.permute(order);
-  for (size_t s = 0; s < p_.size(); ++s) slot_of_id_[p_.id[s]] = static_cast<uint32_t>(s);
+  // 3. Reorder (x_rebuild, reset below, lends its buffer to the permutation).
+  p_.permute_for_rebuild(order, pool, grain);
+  pool.for_range(
+      n,
+      [&](int64_t s0, int64_t s1) {
+        for (int64_t s = s0; s < s1; ++s) slot_of_id_[p_.id[s]] = static_cast<uint32_t>(s);
+      },
+      grain);
+  lap(tr.permute);
 
-  // 4. New candidate pairs (sorted by (i, j), i < j), history merged in.
-  std::vector<uint32_t> pi, pj;
-  ThreadPool& pool = pool_.get(nt);
-  search_.find(p_, skin_, pool, pi, pj);
-  c_.resize(pi.size());
-  c_.i.swap(pi);
-  c_.j.swap(pj);
-  size_t m = 0;
-  for (size_t k = 0; k < c_.size() && m < kept.size(); ++k) {
-    const uint64_t key = (uint64_t(c_.i[k]) << 32) | c_.j[k];
-    while (m < kept.size() && kept[m].key < key) ++m;  // pairs that drifted apart
-    if (m < kept.size() && kept[m].key == key) {
-      c_.ft[k] = kept[m].ft;
-      c_.theta[k] = kept[m].theta;
-      c_.flags[k] = kTouching;
-      ++m;
-    }
+  // 4. New candidate pairs (sorted by (i, j), i < j). The old list's pairs of old slot a
+  //    are [rows[a], rows[a + 1]); with rows known, its i is no longer needed, so the new
+  //    i goes there and the new j into at_j, which is rebuilt last. The buffers of the
+  //    list are reused from rebuild to rebuild: fresh pages cost more than the copies.
+  std::vector<uint32_t> rows;
+  pair_rows(c_.i, static_cast<size_t>(n), pool, grain, rows);
+  search_.find(p_, skin_, pool, c_.i, c_.at_j);
+  const int64_t np = static_cast<int64_t>(c_.i.size());
+  lap(tr.pairs);
+
+  // 5. History: each new pair looks itself up in the old list. Touching pairs keep their
+  //    shear force and rolling rotation, oriented from the smaller new slot to the larger
+  //    (swapping i and j negates both). The last step's contributions are dead until the
+  //    next force pass: their buffer holds the new (ft, theta) meanwhile.
+  regrow(c_.contrib, std::max<size_t>(c_.contrib.size(), 2 * np));
+  regrow(c_.stiffness, np);
+  regrow(c_.fn, np);
+  std::vector<uint8_t> flags(np);
+  {
+    const uint32_t* __restrict pi = c_.i.data();
+    const uint32_t* __restrict pj = c_.at_j.data();
+    const uint32_t* __restrict old_j = c_.j.data();
+    const Vec3* __restrict old_ft = c_.ft.data();
+    const Vec3* __restrict old_theta = c_.theta.data();
+    const uint8_t* __restrict old_flags = c_.flags.data();
+    ContactStore::Contribution* __restrict hist = c_.contrib.data();
+    PairStiffness* __restrict stiffness = c_.stiffness.data();
+    double* __restrict fn = c_.fn.data();
+    uint8_t* __restrict new_flags = flags.data();
+    pool.for_range(
+        np,
+        [&](int64_t k0, int64_t k1) {
+          for (int64_t k = k0; k < k1; ++k) {
+            const uint32_t i = pi[k], j = pj[k];
+            const uint32_t a = order[i], b = order[j];
+            const uint32_t lo = std::min(a, b), hi = std::max(a, b);
+            int64_t m = rows[lo + 1];
+            for (int64_t e = rows[lo]; e < rows[lo + 1] && old_j[e] <= hi; ++e)
+              if (old_j[e] == hi) m = e;
+            if (m < rows[lo + 1] && (old_flags[m] & kTouching)) {
+              const double sign = a < b ? 1.0 : -1.0;
+              hist[k] = {sign * old_ft[m], sign * old_theta[m]};
+              new_flags[k] = kTouching;
+            } else {
+              hist[k] = {Vec3::Zero(), Vec3::Zero()};
+              new_flags[k] = 0;
+            }
+            fn[k] = 0;
+            stiffness[k] =
+                pair_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j]);
+          }
+        },
+        grain);
   }
-  c_.build_adjacency(p_.size());
-  refresh_stiffness();
+  stiffness_stale_ = false;
+  c_.j.swap(c_.at_j);
+  c_.flags.swap(flags);
+  std::vector<uint8_t>().swap(flags);
+  regrow(c_.ft, np);
+  regrow(c_.theta, np);
+  pool.for_range(
+      np,
+      [&](int64_t k0, int64_t k1) {
+        for (int64_t k = k0; k < k1; ++k) {
+          c_.ft[k] = c_.contrib[k].f;
+          c_.theta[k] = c_.contrib[k].t;
+        }
+      },
+      grain);
+  lap(tr.history);
+  pair_rows(c_.i, static_cast<size_t>(n), pool, grain, rows);
+  c_.build_adjacency(static_cast<size_t>(n), rows, pool, grain);
+  lap(tr.adjacency);
 
-  // 5. Wall candidates: particles within the skin of each active wall, by slot.
-  std::vector<uint32_t> slots;
-  std::vector<uint8_t> which;
-  wc_.start.assign(p_.size() + 1, 0);
-  for (size_t s = 0; s < p_.size(); ++s) {
-    for (int k = 0; k < 6; ++k) {
-      const Wall& wall = walls_[k];
-      if (!wall.active) continue;
-      const double d = wall.inward() * (p_.x[s][wall.axis] - wall.position);
-      if (d - p_.r[s] < skin_) {
-        slots.push_back(static_cast<uint32_t>(s));
-        which.push_back(static_cast<uint8_t>(k));
+  // 6. Wall candidates: particles within the skin of each active wall, by slot; each
+  //    block lists its own, concatenated in block order.
+  const int parts = pool.blocks(n, grain);
+  std::vector<std::vector<uint32_t>> slots(parts);
+  std::vector<std::vector<uint8_t>> which(parts);
+  wc_.start.resize(n + 1);
+  wc_.start[0] = 0;
+  pool.for_blocks(n, parts, [&](int b, int64_t s0, int64_t s1) {
+    for (int64_t s = s0; s < s1; ++s) {
+      for (int k = 0; k < 6; ++k) {
+        const Wall& wall = walls_[k];
+        if (!wall.active) continue;
+        const double d = wall.inward() * (p_.x[s][wall.axis] - wall.position);
+        if (d - p_.r[s] < skin_) {
+          slots[b].push_back(static_cast<uint32_t>(s));
+          which[b].push_back(static_cast<uint8_t>(k));
+        }
       }
+      wc_.start[s + 1] = static_cast<uint32_t>(slots[b].size());  // block-relative
     }
-    wc_.start[s + 1] = static_cast<uint32_t>(slots.size());
-  }
-  wc_.resize(slots.size());
-  wc_.slot = slots;
-  wc_.wall = which;
-  for (size_t e = 0; e < slots.size(); ++e) {
-    const uint64_t key = uint64_t(p_.id[slots[e]]) * 8 + which[e];
-    auto it = std::lower_bound(kept_wall.begin(), kept_wall.end(), key,
-                               [](const auto& l, uint64_t v) { return l.first < v; });
-    if (it != kept_wall.end() && it->first == key) {
-      wc_.ft[e] = it->second.first;
-      wc_.theta[e] = it->second.second;
-      wc_.flags[e] = kTouching;
-    }
-  }
+  });
+  std::vector<uint32_t> block_base(parts + 1, 0);
+  for (int b = 0; b < parts; ++b) block_base[b + 1] = block_base[b] + slots[b].size();
+  const size_t nw = block_base[parts];
+  wc_.resize(nw);
+  pool.for_blocks(n, parts, [&](int b, int64_t s0, int64_t s1) {
+    for (int64_t s = s0; s < s1; ++s) wc_.start[s + 1] += block_base[b];
+    std::copy(slots[b].begin(), slots[b].end(), wc_.slot.begin() + block_base[b]);
+    std::copy(which[b].begin(), which[b].end(), wc_.wall.begin() + block_base[b]);
+  });
+  pool.for_range(
+      static_cast<int64_t>(nw),
+      [&](int64_t e0, int64_t e1) {
+        for (int64_t e = e0; e < e1; ++e) {
+          const uint64_t key = uint64_t(p_.id[wc_.slot[e]]) * 8 + wc_.wall[e];
+          auto it = std::lower_bound(kept_wall.begin(), kept_wall.end(), key,
+                                     [](const auto& l, uint64_t v) { return l.first < v; });
+          if (it != kept_wall.end() && it->first == key) {
+            wc_.ft[e] = it->second.first;
+            wc_.theta[e] = it->second.second;
+            wc_.flags[e] = kTouching;
+          }
+        }
+      },
+      grain);
   for (int k = 0; k < 6; ++k) wall_pos_rebuild_[k] = walls_[k].position;
-  p_.x_rebuild = p_.x;
+  pool.for_range(
+      n,
+      [&](int64_t s0, int64_t s1) {
+        std::copy(p_.x.begin() + s0, p_.x.begin() + s1, p_.x_rebuild.begin() + s0);
+      },
+      grain);
+  lap(tr.walls);
   max_disp2_ = 0;
   grown_ = 0;
   wall_move_ = 0;

@@ -9,6 +9,7 @@
 #include "engine/contact_law.hpp"
 #include "engine/contact_store.hpp"
 #include "engine/state_hash.hpp"
+#include "engine/thread_pool.hpp"
 #include "engine/world.hpp"
 
 using namespace triax;
@@ -55,7 +56,10 @@ struct PairSet {
       c.theta[k] = 3e-2 * scale * Vec3(u(rng), u(rng), u(rng));
       c.flags[k] = pos(rng) < 0.7 ? kTouching : 0;
     }
-    c.build_adjacency(2 * pairs);  // entry 2k: pair k on i; 2k + 1: on j
+    ThreadPool pool(1);
+    std::vector<uint32_t> rows;
+    pair_rows(c.i, 2 * pairs, pool, 1, rows);
+    c.build_adjacency(2 * pairs, rows, pool, 1);  // entry 2k: pair k on i; 2k + 1: on j
     c.contrib.assign(2 * pairs, {Vec3::Constant(7), Vec3::Constant(7)});
   }
 

@@ -53,7 +53,7 @@ TEST(PairSearch, FindsExactlyTheBruteForcePairsInOrderForAnyThreadCount) {
       Particles p = cloud(3000, 0.043, 0.175, scale, seed);
       ThreadPool pool(threads);
       PairSearch search;
-      p.permute(search.sort_order(p, skin));
+      p.permute_for_rebuild(search.sort_order(p, skin), pool, 1);
       const auto want = brute(p, skin);
       std::vector<uint32_t> pi, pj;
       search.find(p, skin, pool, pi, pj);
@@ -72,11 +72,11 @@ TEST(PairSearch, MonodisperseAndTinySamples) {
   std::vector<uint32_t> pi, pj;
   ThreadPool pool(2);
   PairSearch search;
-  p.permute(search.sort_order(p, 0.001));
+  p.permute_for_rebuild(search.sort_order(p, 0.001), pool, 1);
   search.find(p, 0.001, pool, pi, pj);
   EXPECT_EQ(pi.size(), brute(p, 0.001).size());
   Particles one = cloud(1, 0.05, 0.05, 1.0, 9);
-  one.permute(search.sort_order(one, 0.001));
+  one.permute_for_rebuild(search.sort_order(one, 0.001), pool, 1);
   search.find(one, 0.001, pool, pi, pj);
   EXPECT_TRUE(pi.empty());
   Particles none;
