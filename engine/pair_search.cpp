@@ -17,6 +17,12 @@ int PairSearch::Grid::coord(double x, double lo_, int n) const {
   return std::clamp(static_cast<int>((x - lo_) / cell), 0, n - 1);
 }
 
+uint32_t PairSearch::Grid::cell_index(const Vec3& x) const {
+  return static_cast<uint32_t>(
+      (static_cast<size_t>(coord(x.z(), lo.z(), nz)) * ny + coord(x.y(), lo.y(), ny)) * nx +
+      coord(x.x(), lo.x(), nx));
+}
+
 void PairSearch::Grid::bin(const Particles& p, const Vec3& lo_, const Vec3& hi, double cell_,
                            bool large, double r_split) {
   lo = lo_;
@@ -31,19 +37,15 @@ void PairSearch::Grid::bin(const Particles& p, const Vec3& lo_, const Vec3& hi, 
   const size_t cells = static_cast<size_t>(nx) * ny * nz;
   start.assign(cells + 1, 0);
   const size_t n = p.size();
-  cell_of.resize(n);
-  for (size_t s = 0; s < n; ++s) {
-    const Vec3& x = p.x[s];
-    cell_of[s] = static_cast<uint32_t>(
-        (static_cast<size_t>(coord(x.z(), lo.z(), nz)) * ny + coord(x.y(), lo.y(), ny)) * nx +
-        coord(x.x(), lo.x(), nx));
-    if (!large || p.r[s] > r_split) ++start[cell_of[s] + 1];
-  }
+  // The cell index is computed twice rather than stored: n words less at the rebuild's
+  // peak, for a few arithmetic operations per sphere.
+  for (size_t s = 0; s < n; ++s)
+    if (!large || p.r[s] > r_split) ++start[cell_index(p.x[s]) + 1];
   for (size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
   items.resize(start[cells]);
   std::vector<uint32_t> fill(start.begin(), start.end() - 1);
   for (size_t s = 0; s < n; ++s)  // in slot order: each cell's members ascend
-    if (!large || p.r[s] > r_split) items[fill[cell_of[s]]++] = static_cast<uint32_t>(s);
+    if (!large || p.r[s] > r_split) items[fill[cell_index(p.x[s])]++] = static_cast<uint32_t>(s);
 }
 
 // Expected distance tests per sphere for a split at radius r: the fine search (27 cells,
@@ -106,7 +108,8 @@ std::vector<uint32_t> PairSearch::sort_order(const Particles& p, double skin) {
   const Bounds b = bounds(p);
   r_split_ = choose_split(p, skin, b.volume, b.r_max);
   fine_.bin(p, b.lo, b.hi, 2 * r_split_ + skin, false, r_split_);
-  order = fine_.items;  // all spheres, by cell, stable
+  order.swap(fine_.items);  // all spheres, by cell, stable
+  std::vector<uint32_t>().swap(fine_.items);
   return order;
 }
 
@@ -117,9 +120,9 @@ void PairSearch::find(const Particles& p, double skin, ThreadPool& pool, std::ve
   const int64_t n = static_cast<int64_t>(p.size());
   if (n == 0) return;
   const Bounds bd = bounds(p);
-  // The fine grid again, now that the slots are in its order: each cell is a contiguous
-  // run of slots, so the partners j > i of a row of cells are one range from i + 1 on.
-  fine_.bin(p, fine_.lo, bd.hi.cwiseMax(fine_.lo), fine_.cell, false, r_split_);
+  // The fine grid of sort_order still holds: the positions are the same, only permuted
+  // into its order, so each cell is a contiguous run of slots and the partners j > i of a
+  // row of cells are one slot range from i + 1 on.
   coarse_.bin(p, bd.lo, bd.hi, 2 * bd.r_max + skin, true, r_split_);
   const double r_split = r_split_;
   const Grid& fine = fine_;
@@ -131,19 +134,19 @@ void PairSearch::find(const Particles& p, double skin, ThreadPool& pool, std::ve
   // Thread t takes the t-th contiguous block of slots; each sphere's partners are sorted,
   // so the blocks concatenated in thread order are sorted by (i, j) for any thread count.
   pool.for_threads([&](int t) {
-    std::vector<uint32_t>& out_i = bi_[t];
-    std::vector<uint32_t>& out_j = bj_[t];
+    std::vector<uint32_t>& out_i = t == 0 ? pi : bi_[t];
+    std::vector<uint32_t>& out_j = t == 0 ? pj : bj_[t];
     out_i.clear();
     out_j.clear();
     std::vector<uint32_t> local(256);
     size_t found = 0;
-    // Appends the members of items[b, e) that pass `keep`, without branching on it: the
+    // Appends the spheres member(b .. e-1) that pass `keep`, without branching on it: the
     // tests are true for a random part of the members and would be mispredicted as often.
-    auto scan = [&](const uint32_t* b, const uint32_t* e, const Vec3& xi, double ri, auto keep) {
+    auto scan = [&](uint32_t b, uint32_t e, auto member, const Vec3& xi, double ri, auto keep) {
       if (local.size() < found + (e - b)) local.resize(2 * (found + (e - b)));
       uint32_t* out = local.data() + found;
       for (; b != e; ++b) {
-        const uint32_t j = *b;
+        const uint32_t j = member(b);
         const Vec3& xj = p.x[j];
         const double dx = xj.x() - xi.x(), dy = xj.y() - xi.y(), dz = xj.z() - xi.z();
         const double cut = ri + p.r[j] + skin;
@@ -171,16 +174,18 @@ void PairSearch::find(const Particles& p, double skin, ThreadPool& pool, std::ve
       const int reach =
           ri <= r_split ? 1 : static_cast<int>(std::ceil((ri + r_split + skin) / fine.cell));
       cells(fine, xi, reach, [&](uint32_t b, uint32_t e) {
-        b = std::max(b, next);  // slots are the fine grid's items: j > i is a range
+        b = std::max(b, next);  // j > i is a slot range
         if (b < e)
-          scan(fine.items.data() + b, fine.items.data() + e, xi, ri,
-               [&](uint32_t j) { return p.r[j] <= r_split; });
+          scan(
+              b, e, [](uint32_t k) { return k; }, xi, ri,
+              [&](uint32_t j) { return p.r[j] <= r_split; });
       });
       // Large partners.
       if (!coarse.items.empty())
         cells(coarse, xi, 1, [&](uint32_t b, uint32_t e) {
-          scan(coarse.items.data() + b, coarse.items.data() + e, xi, ri,
-               [&](uint32_t j) { return j > i; });
+          scan(
+              b, e, [&](uint32_t k) { return coarse.items[k]; }, xi, ri,
+              [&](uint32_t j) { return j > i; });
         });
       std::sort(local.begin(), local.begin() + found);
       for (size_t k = 0; k < found; ++k) {
@@ -189,19 +194,19 @@ void PairSearch::find(const Particles& p, double skin, ThreadPool& pool, std::ve
       }
     }
   });
-  size_t total = 0;
-  for (int t = 0; t < threads; ++t) total += bi_[t].size();
+  size_t total = pi.size();
+  for (int t = 1; t < threads; ++t) total += bi_[t].size();
   pi.reserve(total);
   pj.reserve(total);
-  for (int t = 0; t < threads; ++t) {
+  for (int t = 1; t < threads; ++t) {
     pi.insert(pi.end(), bi_[t].begin(), bi_[t].end());
     pj.insert(pj.end(), bj_[t].begin(), bj_[t].end());
   }
 }
 
 size_t PairSearch::memory_bytes() const {
-  size_t b = (fine_.start.capacity() + fine_.items.capacity() + fine_.cell_of.capacity() +
-              coarse_.start.capacity() + coarse_.items.capacity() + coarse_.cell_of.capacity()) *
+  size_t b = (fine_.start.capacity() + fine_.items.capacity() + coarse_.start.capacity() +
+              coarse_.items.capacity()) *
              sizeof(uint32_t);
   for (const auto& v : bi_) b += v.capacity() * sizeof(uint32_t);
   for (const auto& v : bj_) b += v.capacity() * sizeof(uint32_t);

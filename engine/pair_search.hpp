@@ -33,15 +33,19 @@ class PairSearch {
     Vec3 lo = Vec3::Zero();
     double cell = 1;
     int nx = 1, ny = 1, nz = 1;
-    std::vector<uint32_t> start, items, cell_of;
+    std::vector<uint32_t> start, items;
     void bin(const Particles& p, const Vec3& lo, const Vec3& hi, double cell, bool large,
              double r_split);
     int coord(double x, double lo_, int n) const;
+    uint32_t cell_index(const Vec3& x) const;
   };
   double choose_split(const Particles& p, double skin, double volume, double r_max);
+  // The fine grid keeps only its cell starts after sort_order: once the slots are in its
+  // order, cell c holds slots [start[c], start[c + 1]) and needs no item list.
   Grid fine_, coarse_;
   double r_split_ = 0;
-  std::vector<std::vector<uint32_t>> bi_, bj_;  // per thread
+  // Pairs found by threads 1.. (thread 0 writes straight into the output).
+  std::vector<std::vector<uint32_t>> bi_, bj_;
 };
 
 }  // namespace triax
