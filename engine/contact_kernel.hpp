@@ -1,6 +1,8 @@
 // The sphere-sphere force pass over a range of candidate pairs, in blocks: pack the
 // touching pairs of a block into lane arrays, evaluate the law (contact_law.hpp, the same
-// arithmetic written lane by lane) over all lanes at once, scatter the results. The lane
+// arithmetic written lane by lane) over all lanes at once, write the results back. The pair
+// stiffnesses are computed in the lanes from the particles' moduli (pair_stiffness): a
+// cache of them cost 32 bytes per pair of memory and of traffic each step. The lane
 // loop is what the compiler vectorises; it is compiled once per instruction set (isa.hpp).
 //
 // Every lane is computed with the same IEEE operations in the same order whatever the
@@ -24,15 +26,18 @@ struct ContactKernelArgs {
   const double* r;     // radii
   const uint32_t* pi;  // pair k: slots pi[k] < pj[k]
   const uint32_t* pj;
-  const double* stiffness;  // per pair: kn, ks, kr, r_mean (PairStiffness)
-  double* ft;               // per pair: shear force history
-  double* theta;            // per pair: rolling rotation history
-  double* contrib;          // per entry: force (3), torque (3) (ContactStore::Contribution)
-  const uint32_t* at_i;     // entry of pair k in i's list
-  const uint32_t* at_j;     // entry of pair k in j's list
-  double* fn;               // per pair: normal force magnitude
-  uint8_t* flags;           // per pair: ContactFlags
+  const double* kn;  // per slot: normal and shear stiffness moduli (Pa), or null:
+  const double* ks;  //   every particle has kn_all and ks_all
+  double kn_all, ks_all;
+  double* ft;                // per pair: shear force history
+  double* theta;             // per pair: rolling rotation history
+  double* contrib;           // per entry: force (3), torque (3) (ContactStore::Contribution)
+  const uint32_t* i_offset;  // entry of pair k in i's list: k + i_offset[i]
+  const uint32_t* at_j;      // entry of pair k in j's list
+  double* fn;                // per pair: normal force magnitude
+  uint8_t* flags;            // per pair: ContactFlags
   double tan_mu, eta, dt;
+  double series_factor, beta;  // LawParameters: the pair stiffnesses (eqs. 6, 9) per lane
 };
 
 // Evaluates pairs [k0, k1).

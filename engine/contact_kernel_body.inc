@@ -27,7 +27,7 @@ struct alignas(64) Block {
   double wix[kBlock], wiy[kBlock], wiz[kBlock], wjx[kBlock], wjy[kBlock], wjz[kBlock];
   double ftx[kBlock], fty[kBlock], ftz[kBlock];  // shear force history, in and out
   double thx[kBlock], thy[kBlock], thz[kBlock];  // rolling rotation history, in and out
-  double kn[kBlock], ks[kBlock], kr[kBlock], rm[kBlock];
+  double kni[kBlock], knj[kBlock], ksi[kBlock], ksj[kBlock];  // moduli
   double fx[kBlock], fy[kBlock], fz[kBlock];     // force on i
   double tix[kBlock], tiy[kBlock], tiz[kBlock];  // torque on i
   double tjx[kBlock], tjy[kBlock], tjz[kBlock];  // torque on j
@@ -39,7 +39,8 @@ struct alignas(64) Block {
 inline void separate(const ContactKernelArgs& a, int64_t k) {
   a.flags[k] = 0;
   for (int c = 0; c < 3; ++c) a.ft[3 * k + c] = a.theta[3 * k + c] = 0;
-  for (int c = 0; c < 6; ++c) a.contrib[6 * a.at_i[k] + c] = a.contrib[6 * a.at_j[k] + c] = 0;
+  const size_t at_i = size_t(k) + a.i_offset[a.pi[k]], at_j = a.at_j[k];
+  for (int c = 0; c < 6; ++c) a.contrib[6 * at_i + c] = a.contrib[6 * at_j + c] = 0;
   a.fn[k] = 0;
 }
 
@@ -64,9 +65,15 @@ inline void carry(double& hx, double& hy, double& hz, double nx, double ny, doub
   hz = uz * keep;
 }
 
-void evaluate_lanes(Block& b, int lanes, const double tan_mu, const double eta, const double dt) {
+void evaluate_lanes(Block& b, int lanes, const double tan_mu, const double eta, const double dt,
+                    const double series_factor, const double beta) {
 #pragma GCC ivdep
   for (int l = 0; l < lanes; ++l) {
+    // pair_stiffness (eqs. 6, 9)
+    const double rm = 0.5 * (b.ri[l] + b.rj[l]);
+    const double kn = series_factor * (b.kni[l] * b.knj[l] / (b.kni[l] + b.knj[l])) * rm;
+    const double ks = series_factor * (b.ksi[l] * b.ksj[l] / (b.ksi[l] + b.ksj[l])) * rm;
+    const double kr = beta * ks * rm * rm;
     const double dist = std::sqrt(b.d2[l]);
     const double inv = 1.0 / dist;
     const double nx = b.dx[l] * inv, ny = b.dy[l] * inv, nz = b.dz[l] * inv;
@@ -88,13 +95,13 @@ void evaluate_lanes(Block& b, int lanes, const double tan_mu, const double eta, 
         0.5 * dt *
         ((b.wix[l] + b.wjx[l]) * nx + (b.wiy[l] + b.wjy[l]) * ny + (b.wiz[l] + b.wjz[l]) * nz);
     // normal (eq. 5a)
-    const double fn = b.kn[l] * overlap;
+    const double fn = kn * overlap;
     // tangential (eqs. 5b, 7)
     double ftx = b.ftx[l], fty = b.fty[l], ftz = b.ftz[l];
     carry(ftx, fty, ftz, nx, ny, nz, twist);
-    ftx += b.ks[l] * dusx;
-    fty += b.ks[l] * dusy;
-    ftz += b.ks[l] * dusz;
+    ftx += ks * dusx;
+    fty += ks * dusy;
+    ftz += ks * dusz;
     const double cap = fn * tan_mu;
     const double f2 = ftx * ftx + fty * fty + ftz * ftz;
     const bool slide = f2 > cap * cap;
@@ -103,7 +110,6 @@ void evaluate_lanes(Block& b, int lanes, const double tan_mu, const double eta, 
     fty *= fs;
     ftz *= fs;
     // rolling, the Moment Transfer Law (eqs. 8-14)
-    const double kr = b.kr[l];
     double thx = b.thx[l], thy = b.thy[l], thz = b.thz[l];
     carry(thx, thy, thz, nx, ny, nz, twist);
     thx += dthx;
@@ -113,7 +119,7 @@ void evaluate_lanes(Block& b, int lanes, const double tan_mu, const double eta, 
     thx -= tn * nx;
     thy -= tn * ny;
     thz -= tn * nz;
-    const double m_pl = eta * b.rm[l] * fn;
+    const double m_pl = eta * rm * fn;
     const double m_el2 = kr * kr * (thx * thx + thy * thy + thz * thz);
     const bool at_cap = m_el2 >= m_pl * m_pl;
     const bool moving = m_el2 > 0;
@@ -148,11 +154,18 @@ void evaluate_lanes(Block& b, int lanes, const double tan_mu, const double eta, 
 void run(const ContactKernelArgs& a, int64_t k0, int64_t k1) {
   Block b;
   std::memset(static_cast<void*>(&b), 0, sizeof b);  // lanes past the last are finite
-  for (int l = 0; l < kBlock; ++l) b.d2[l] = 1, b.ri[l] = b.rj[l] = 1;
+  const bool uniform = a.kn == nullptr;
+  for (int l = 0; l < kBlock; ++l) {
+    b.d2[l] = b.ri[l] = b.rj[l] = 1;
+    b.kni[l] = b.knj[l] = uniform ? a.kn_all : 1.0;
+    b.ksi[l] = b.ksj[l] = uniform ? a.ks_all : 1.0;
+  }
   const double* __restrict x = a.x;
   const double* __restrict v = a.v;
   const double* __restrict w = a.w;
   const double* __restrict r = a.r;
+  const double* __restrict kn = a.kn;
+  const double* __restrict ks = a.ks;
   const uint32_t* __restrict pi = a.pi;
   const uint32_t* __restrict pj = a.pj;
   for (int64_t kb = k0; kb < k1; kb += kBlock) {
@@ -184,10 +197,11 @@ void run(const ContactKernelArgs& a, int64_t k0, int64_t k1) {
     // 2. The rest of their inputs.
     for (int l = 0; l < n; ++l) {
       const size_t k = b.k[l];
-      const double* vi = v + 3 * size_t(pi[k]);
-      const double* vj = v + 3 * size_t(pj[k]);
-      const double* wi = w + 3 * size_t(pi[k]);
-      const double* wj = w + 3 * size_t(pj[k]);
+      const size_t i = pi[k], j = pj[k];
+      const double* vi = v + 3 * i;
+      const double* vj = v + 3 * j;
+      const double* wi = w + 3 * i;
+      const double* wj = w + 3 * j;
       b.dvx[l] = vj[0] - vi[0];
       b.dvy[l] = vj[1] - vi[1];
       b.dvz[l] = vj[2] - vi[2];
@@ -203,17 +217,20 @@ void run(const ContactKernelArgs& a, int64_t k0, int64_t k1) {
       b.thx[l] = a.theta[3 * k];
       b.thy[l] = a.theta[3 * k + 1];
       b.thz[l] = a.theta[3 * k + 2];
-      const double* s = a.stiffness + 4 * k;
-      b.kn[l] = s[0];
-      b.ks[l] = s[1];
-      b.kr[l] = s[2];
-      b.rm[l] = s[3];
     }
+    if (!uniform)
+      for (int l = 0; l < n; ++l) {
+        const size_t i = pi[b.k[l]], j = pj[b.k[l]];
+        b.kni[l] = kn[i];
+        b.knj[l] = kn[j];
+        b.ksi[l] = ks[i];
+        b.ksj[l] = ks[j];
+      }
     // 3. The law over whole vectors of lanes (stale lanes hold finite values of earlier
     //    pairs and are not written back).
     const int lanes = (n + kLaneRound - 1) / kLaneRound * kLaneRound;
-    evaluate_lanes(b, lanes, a.tan_mu, a.eta, a.dt);
-    // 4. Results back to the pairs and to the two particles' contribution entries.
+    evaluate_lanes(b, lanes, a.tan_mu, a.eta, a.dt, a.series_factor, a.beta);
+    // 4. Results back to the pairs and to the two particles' contributions.
     for (int l = 0; l < n; ++l) {
       const size_t k = b.k[l];
       double* ft = a.ft + 3 * k;
@@ -224,7 +241,7 @@ void run(const ContactKernelArgs& a, int64_t k0, int64_t k1) {
       th[0] = b.thx[l];
       th[1] = b.thy[l];
       th[2] = b.thz[l];
-      double* ci = a.contrib + 6 * size_t(a.at_i[k]);
+      double* ci = a.contrib + 6 * (k + a.i_offset[pi[k]]);
       double* cj = a.contrib + 6 * size_t(a.at_j[k]);
       ci[0] = b.fx[l];
       ci[1] = b.fy[l];

@@ -12,7 +12,6 @@ void ContactStore::resize(size_t n) {
   j.resize(n);
   ft.assign(n, Vec3::Zero());
   theta.assign(n, Vec3::Zero());
-  stiffness.assign(n, PairStiffness{});
   fn.assign(n, 0.0);
   flags.assign(n, 0);
 }
@@ -96,13 +95,19 @@ void ContactStore::build_adjacency(size_t particles, const std::vector<uint32_t>
     }
   });
   adj_start[n] = total;
-  for (auto* v : {&at_i, &at_j}) {  // dead content: buffers reused, or freed and grown a little
-    if (static_cast<size_t>(np) > v->capacity()) {
-      std::vector<uint32_t>().swap(*v);
-      v->reserve(np + np / 64);
-    }
-    v->resize(np);
+  i_offset.resize(n);
+  pool.for_range(
+      n,
+      [&](int64_t s0, int64_t s1) {
+        for (int64_t s = s0; s < s1; ++s) i_offset[s] = adj_start[s + 1] - rows[s + 1];
+      },
+      grain);
+  // dead content: the buffer is reused, or freed and grown a little
+  if (static_cast<size_t>(np) > at_j.capacity()) {
+    std::vector<uint32_t>().swap(at_j);
+    at_j.reserve(np + np / 64);
   }
+  at_j.resize(np);
   // Block b's first entry for slot j follows those of the earlier blocks (counted before
   // any block starts to fill); its own entries for j then follow in pair order.
   std::vector<std::vector<uint32_t>> next(parts);
@@ -119,10 +124,7 @@ void ContactStore::build_adjacency(size_t particles, const std::vector<uint32_t>
   pool.for_blocks(np, parts, [&](int b, int64_t k0, int64_t k1) {
     uint32_t* __restrict at = next[b].data();
     const uint32_t lo = span[b].lo;
-    for (int64_t k = k0; k < k1; ++k) {
-      at_j[k] = at[j[k] - lo]++;
-      at_i[k] = adj_start[i[k] + 1] - (rows[i[k] + 1] - static_cast<uint32_t>(k));
-    }
+    for (int64_t k = k0; k < k1; ++k) at_j[k] = at[j[k] - lo]++;
   });
   if (static_cast<size_t>(2 * np) > contrib.capacity()) {
     std::vector<Contribution>().swap(contrib);

@@ -16,30 +16,35 @@ class ThreadPool;
 struct ContactStore {
   std::vector<uint32_t> i, j;  // slots of the pair, i < j
   // history, carried across steps and rebuilds while the pair touches
-  std::vector<Vec3> ft;                  // shear force on i (N)
-  std::vector<Vec3> theta;               // rolling rotation (rad)
-  std::vector<PairStiffness> stiffness;  // eqs. 6 and 9, cached at rebuild
+  std::vector<Vec3> ft;     // shear force on i (N)
+  std::vector<Vec3> theta;  // rolling rotation (rad)
   // results of the last step
   std::vector<double> fn;      // normal force magnitude (N)
   std::vector<uint8_t> flags;  // ContactFlags
   // What each contact gives each of its two particles, stored in per-particle order:
-  // the entries of slot s are contrib[adj_start[s] .. adj_start[s+1]), in pair order. The
-  // force pass scatters into it, the particle pass sums it contiguously, in a fixed order
-  // whatever the thread count.
+  // the entries of slot s are contrib[adj_start[s] .. adj_start[s+1]), in pair order:
+  // first the pairs where s is j (their i is smaller, so they come earlier), then its own
+  // row. The force pass scatters into it (stores wait for nothing; loads would), the
+  // particle pass sums it contiguously, in a fixed order whatever the thread count.
+  // Pair k's entry on its j is at_j[k]; on its i it is k + i_offset[i] (the row is
+  // contiguous), which costs no per-pair index.
   struct Contribution {
     Vec3 f, t;  // force and torque on that particle
   };
   std::vector<Contribution> contrib;
   std::vector<uint32_t> adj_start;
-  std::vector<uint32_t> at_i, at_j;  // entry of pair k in its i's and its j's list
+  std::vector<uint32_t> i_offset;  // per slot s: adj_start[s + 1] - (end of s's row)
+  std::vector<uint32_t> at_j;
 
-  Vec3 force_on_i(size_t k) const { return contrib[at_i[k]].f; }
-  Vec3 torque_on_i(size_t k) const { return contrib[at_i[k]].t; }
+  size_t at_i(size_t k) const { return k + i_offset[i[k]]; }
+  Vec3 force_on_i(size_t k) const { return contrib[at_i(k)].f; }
+  Vec3 torque_on_i(size_t k) const { return contrib[at_i(k)].t; }
   Vec3 torque_on_j(size_t k) const { return contrib[at_j[k]].t; }
   size_t size() const { return i.size(); }
   void resize(size_t n);
-  // adj_start, at_i and at_j from i and j, and contrib zeroed; `rows` as from pair_rows.
-  // Blocks of `grain` pairs or more run on the pool; the arrays do not depend on it.
+  // adj_start, i_offset and at_j from i and j, and contrib zeroed; `rows` as from
+  // pair_rows. Blocks of `grain` pairs or more run on the pool; the arrays do not depend
+  // on it.
   void build_adjacency(size_t particles, const std::vector<uint32_t>& rows, ThreadPool& pool,
                        int64_t grain);
 };

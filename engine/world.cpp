@@ -65,6 +65,7 @@ uint32_t World::add_particle(const Vec3& x, double radius) {
   p_.inv_i[s] = 1.0 / (0.4 * m * radius * radius);
   p_.kn[s] = material_.kn;
   p_.ks[s] = material_.alpha * material_.kn;
+  moduli_known_ = false;
   const uint32_t id = static_cast<uint32_t>(slot_of_id_.size());
   p_.id[s] = id;
   slot_of_id_.push_back(static_cast<uint32_t>(s));
@@ -79,10 +80,10 @@ void World::set_skin(double skin) {
 
 void World::set_material(const Material& m) {
   const bool masses = m.density != material_.density;
-  stiffness_stale_ = true;  // the pair stiffness cache depends on kn, alpha, beta
   material_ = m;
   law_ = LawParameters::from(material_);
   wall_law_ = LawParameters::for_walls(material_, wall_material_);
+  moduli_known_ = false;
   for (size_t s = 0; s < p_.size(); ++s) {
     p_.kn[s] = m.kn;
     p_.ks[s] = m.alpha * m.kn;
@@ -105,32 +106,14 @@ void World::scale_radii(double factor) {
   }
   // Growth spends the skin as motion does (a gap shrinks by both radii's growth), so the
   // list stays valid until the two together exceed it: sample generation grows the radii
-  // every few steps and would otherwise rebuild as often. Only the stiffness cache, which
-  // depends on the radii, is refreshed.
+  // every few steps and would otherwise rebuild as often.
   grown_ += std::max(0.0, r_max * (1 - 1 / factor));
-  stiffness_stale_ = true;
   check_skin();
 }
 
 void World::check_skin() {
   const double disp = std::sqrt(max_disp2_) + grown_;
   if (2 * disp > skin_ || disp + wall_move_ > skin_) need_rebuild_ = true;
-}
-
-void World::refresh_stiffness() {
-  PairStiffness* __restrict st = c_.stiffness.data();
-  const uint32_t* __restrict pi = c_.i.data();
-  const uint32_t* __restrict pj = c_.j.data();
-  pool_.get(threads()).for_range(
-      static_cast<int64_t>(c_.size()),
-      [&](int64_t k0, int64_t k1) {
-        for (int64_t k = k0; k < k1; ++k) {
-          const uint32_t i = pi[k], j = pj[k];
-          st[k] = pair_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j]);
-        }
-      },
-      grain_);
-  stiffness_stale_ = false;
 }
 
 void World::set_radius(uint32_t id, double r) {
@@ -145,8 +128,8 @@ void World::set_radius(uint32_t id, double r) {
 void World::set_stiffness(uint32_t id, double kn, double ks) {
   const uint32_t s = slot_of_id_.at(id);
   p_.kn[s] = kn;
-  p_.ks[s] = ks;
-  need_rebuild_ = true;
+  p_.ks[s] = ks;  // the pair stiffnesses follow (computed each step from the moduli)
+  moduli_known_ = false;
 }
 
 void World::set_velocity(uint32_t id, const Vec3& v, const Vec3& w) {
@@ -217,10 +200,9 @@ void World::rebuild() {
 
   // 5. History: each new pair looks itself up in the old list. Touching pairs keep their
   //    shear force and rolling rotation, oriented from the smaller new slot to the larger
-  //    (swapping i and j negates both). The last step's contributions are dead until the
-  //    next force pass: their buffer holds the new (ft, theta) meanwhile.
+  //    (swapping i and j negates both). The last step's results are dead until the next
+  //    force pass: their buffer holds the new (ft, theta) meanwhile.
   regrow(c_.contrib, std::max<size_t>(c_.contrib.size(), 2 * np));
-  regrow(c_.stiffness, np);
   regrow(c_.fn, np);
   std::vector<uint8_t> flags(np);
   {
@@ -231,7 +213,6 @@ void World::rebuild() {
     const Vec3* __restrict old_theta = c_.theta.data();
     const uint8_t* __restrict old_flags = c_.flags.data();
     ContactStore::Contribution* __restrict hist = c_.contrib.data();
-    PairStiffness* __restrict stiffness = c_.stiffness.data();
     double* __restrict fn = c_.fn.data();
     uint8_t* __restrict new_flags = flags.data();
     pool.for_range(
@@ -253,13 +234,10 @@ void World::rebuild() {
               new_flags[k] = 0;
             }
             fn[k] = 0;
-            stiffness[k] =
-                pair_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j]);
           }
         },
         grain);
   }
-  stiffness_stale_ = false;
   c_.j.swap(c_.at_j);
   c_.flags.swap(flags);
   std::vector<uint8_t>().swap(flags);
@@ -341,7 +319,7 @@ void World::rebuild() {
 }
 
 void World::compute_contact_forces() {
-  static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(PairStiffness) == 4 * sizeof(double) &&
+  static_assert(sizeof(Vec3) == 3 * sizeof(double) &&
                 sizeof(ContactStore::Contribution) == 6 * sizeof(double));
   const auto as_doubles = [](auto* p) {
     using D = std::conditional_t<std::is_const_v<std::remove_pointer_t<decltype(p)>>, const double,
@@ -355,17 +333,31 @@ void World::compute_contact_forces() {
   a.r = p_.r.data();
   a.pi = c_.i.data();
   a.pj = c_.j.data();
-  a.stiffness = as_doubles(c_.stiffness.data());
+  // One sample, one material is the common case: the kernel then needs no per-particle
+  // moduli (two fewer gathers per pair) and computes the same bits from the two scalars.
+  if (!moduli_known_) {
+    moduli_uniform_ = true;
+    for (size_t s = 1; s < p_.size() && moduli_uniform_; ++s)
+      moduli_uniform_ = p_.kn[s] == p_.kn[0] && p_.ks[s] == p_.ks[0];
+    moduli_known_ = true;
+  }
+  const bool uniform = moduli_uniform_ && !p_.kn.empty();
+  a.kn = uniform ? nullptr : p_.kn.data();
+  a.ks = uniform ? nullptr : p_.ks.data();
+  a.kn_all = uniform ? p_.kn[0] : 0.0;
+  a.ks_all = uniform ? p_.ks[0] : 0.0;
   a.ft = as_doubles(c_.ft.data());
   a.theta = as_doubles(c_.theta.data());
   a.contrib = as_doubles(c_.contrib.data());
-  a.at_i = c_.at_i.data();
+  a.i_offset = c_.i_offset.data();
   a.at_j = c_.at_j.data();
   a.fn = c_.fn.data();
   a.flags = c_.flags.data();
   a.tan_mu = law_.tan_mu;
   a.eta = law_.eta;
   a.dt = dt_;
+  a.series_factor = law_.series_factor;
+  a.beta = law_.beta;
   const ContactKernel kernel = contact_kernel(isa_);
   pool_.get(threads()).for_range(
       static_cast<int64_t>(c_.size()), [&](int64_t k0, int64_t k1) { kernel(a, k0, k1); }, grain_);
@@ -513,11 +505,7 @@ void World::check_blowup(int64_t slot, const char* what) const {
 }
 
 void World::step() {
-  if (need_rebuild_) {
-    rebuild();
-  } else if (stiffness_stale_) {
-    refresh_stiffness();
-  }
+  if (need_rebuild_) rebuild();
   auto t0 = Clock::now();
   compute_contact_forces();
   timings_.forces += seconds_since(t0);
@@ -584,9 +572,10 @@ MemoryUse World::memory_use() const {
   MemoryUse m;
   m.particles = bytes(p_.x) + bytes(p_.v) + bytes(p_.w) + bytes(p_.f) + bytes(p_.t) + bytes(p_.q) +
                 bytes(p_.r) + bytes(p_.inv_m) + bytes(p_.inv_i) + bytes(p_.kn) + bytes(p_.ks) +
-                bytes(p_.id) + bytes(p_.x_rebuild) + bytes(slot_of_id_) + bytes(c_.adj_start);
-  m.contacts = bytes(c_.i) + bytes(c_.j) + bytes(c_.ft) + bytes(c_.theta) + bytes(c_.stiffness) +
-               bytes(c_.fn) + bytes(c_.flags) + bytes(c_.contrib) + bytes(c_.at_i) + bytes(c_.at_j);
+                bytes(p_.id) + bytes(p_.x_rebuild) + bytes(slot_of_id_) + bytes(c_.adj_start) +
+                bytes(c_.i_offset);
+  m.contacts = bytes(c_.i) + bytes(c_.j) + bytes(c_.ft) + bytes(c_.theta) + bytes(c_.fn) +
+               bytes(c_.flags) + bytes(c_.contrib) + bytes(c_.at_j);
   m.walls = bytes(wc_.slot) + bytes(wc_.wall) + bytes(wc_.ft) + bytes(wc_.theta) + bytes(wc_.fn) +
             bytes(wc_.kn) + bytes(wc_.flags) + bytes(wc_.start);
   m.grid = search_.memory_bytes();

@@ -35,10 +35,10 @@ struct StepTimings {       // accumulated seconds, for benchmarks
   // detection split by rebuild phase
   struct Rebuild {
     double order = 0;      // cell grid and the new slot order
-    double history = 0;    // contact history carried to the new pairs, pair stiffnesses
+    double history = 0;    // contact history carried to the new pairs
     double permute = 0;    // particle arrays reordered
     double pairs = 0;      // candidate pairs
-    double adjacency = 0;  // per-particle contribution lists
+    double adjacency = 0;  // each particle's pairs (rows, pairs where it is j)
     double walls = 0;      // wall candidates and their history
   } rebuild;
 };
@@ -126,8 +126,7 @@ class World {
   // contacts, integrate. Then the wall totals, serially in entry order.
   void update_particles();
   void sum_wall_forces();
-  void check_skin();         // flags a rebuild once motion and growth have used the skin
-  void refresh_stiffness();  // the pair stiffness cache, after radii or moduli changed
+  void check_skin();  // flags a rebuild once motion and growth have used the skin
   void check_blowup(int64_t slot, const char* what) const;
 
   Material material_;
@@ -153,7 +152,7 @@ class World {
   double max_disp2_ = 0;  // since the last rebuild
   double grown_ = 0;      // largest radius growth since the last rebuild (m)
   double wall_move_ = 0;  // largest wall travel since the last rebuild (m)
-  bool stiffness_stale_ = false;
+  bool moduli_known_ = false, moduli_uniform_ = false;  // all particles' kn and ks equal
   StepTimings timings_;
 };
 

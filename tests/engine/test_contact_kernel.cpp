@@ -17,19 +17,20 @@ using namespace triax;
 namespace {
 
 // Random pairs: some apart, some touching with random velocities and histories, some at
-// the Coulomb cap or the rolling cap, some with no rolling stiffness.
+// the Coulomb cap or the rolling cap (beta = 0: no rolling stiffness); the particles'
+// moduli vary, so every pair has its own stiffnesses.
 struct PairSet {
   std::vector<Vec3> x, v, w;
-  std::vector<double> r;
+  std::vector<double> r, kn, ks;
   ContactStore c;
   LawParameters law;
   double dt = 1e-5;
 
-  explicit PairSet(int pairs, uint32_t seed) {
+  PairSet(int pairs, uint32_t seed, double beta = 0.12) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(-1, 1), pos(0, 1);
     law.tan_mu = std::tan(0.5);
-    law.beta = 0.12;
+    law.beta = beta;
     law.eta = 0.3;
     c.resize(pairs);
     for (int k = 0; k < pairs; ++k) {
@@ -48,9 +49,10 @@ struct PairSet {
       }
       c.i[k] = 2 * k;
       c.j[k] = 2 * k + 1;
-      const double kn = 1e8 * (1 + pos(rng));
-      c.stiffness[k] = pair_stiffness(law, kn, kn, 0.3 * kn, 0.3 * kn, ri, rj);
-      if (k % 7 == 3) c.stiffness[k].kr = 0;
+      for (int s = 0; s < 2; ++s) {
+        kn.push_back(1e8 * (1 + pos(rng)));
+        ks.push_back(0.3 * kn.back());
+      }
       const double scale = std::pow(10.0, 4 * pos(rng) - 2);  // from below to above the caps
       c.ft[k] = scale * Vec3(u(rng), u(rng), u(rng));
       c.theta[k] = 3e-2 * scale * Vec3(u(rng), u(rng), u(rng));
@@ -59,11 +61,19 @@ struct PairSet {
     ThreadPool pool(1);
     std::vector<uint32_t> rows;
     pair_rows(c.i, 2 * pairs, pool, 1, rows);
-    c.build_adjacency(2 * pairs, rows, pool, 1);  // entry 2k: pair k on i; 2k + 1: on j
+    c.build_adjacency(2 * pairs, rows, pool, 1);
+    // entry 2k: pair k on i; 2k + 1: on j
     c.contrib.assign(2 * pairs, {Vec3::Constant(7), Vec3::Constant(7)});
   }
 
-  void run(Isa isa, int64_t k0, int64_t k1) {
+  // Every particle the moduli of the first (the one-material sample).
+  void make_moduli_uniform() {
+    std::fill(kn.begin(), kn.end(), kn[0]);
+    std::fill(ks.begin(), ks.end(), ks[0]);
+  }
+
+  // as_scalars: pass uniform moduli as kn_all / ks_all (no per-particle arrays).
+  void run(Isa isa, int64_t k0, int64_t k1, bool as_scalars = false) {
     ContactKernelArgs a;
     a.x = x[0].data();
     a.v = v[0].data();
@@ -71,17 +81,22 @@ struct PairSet {
     a.r = r.data();
     a.pi = c.i.data();
     a.pj = c.j.data();
-    a.stiffness = &c.stiffness[0].kn;
+    a.kn = as_scalars ? nullptr : kn.data();
+    a.ks = as_scalars ? nullptr : ks.data();
+    a.kn_all = kn[0];
+    a.ks_all = ks[0];
     a.ft = c.ft[0].data();
     a.theta = c.theta[0].data();
     a.contrib = c.contrib[0].f.data();
-    a.at_i = c.at_i.data();
+    a.i_offset = c.i_offset.data();
     a.at_j = c.at_j.data();
     a.fn = c.fn.data();
     a.flags = c.flags.data();
     a.tan_mu = law.tan_mu;
     a.eta = law.eta;
     a.dt = dt;
+    a.series_factor = law.series_factor;
+    a.beta = law.beta;
     contact_kernel(isa)(a, k0, k1);
   }
 };
@@ -92,8 +107,10 @@ double rel(const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
-TEST(ContactKernel, AgreesWithTheComposedLawPairByPair) {
-  PairSet s(5000, 42);
+namespace {
+
+void expect_the_composed_law(double beta) {
+  PairSet s(5000, 42, beta);
   const PairSet before = s;
   s.run(Isa::Baseline, 0, 5000);
   int touching = 0, sliding = 0, plastic = 0;
@@ -107,8 +124,10 @@ TEST(ContactKernel, AgreesWithTheComposedLawPairByPair) {
       if (before.c.flags[k]) {
         EXPECT_TRUE(s.c.ft[k].isZero(0));
         EXPECT_TRUE(s.c.theta[k].isZero(0));
-        EXPECT_TRUE(s.c.contrib[2 * k].f.isZero(0));
-        EXPECT_TRUE(s.c.contrib[2 * k + 1].t.isZero(0));
+        for (int e : {0, 1}) {
+          EXPECT_TRUE(s.c.contrib[2 * k + e].f.isZero(0));
+          EXPECT_TRUE(s.c.contrib[2 * k + e].t.isZero(0));
+        }
       } else {
         EXPECT_EQ(s.c.ft[k], before.c.ft[k]);
       }
@@ -127,14 +146,17 @@ TEST(ContactKernel, AgreesWithTheComposedLawPairByPair) {
     kin.dtheta = (wrel - wrel.dot(kin.n) * kin.n) * s.dt;
     kin.twist = 0.5 * s.dt * (before.w[i] + before.w[j]).dot(kin.n);
     ContactHistory h{before.c.ft[k], before.c.theta[k]};
-    const ContactOutcome out = evaluate_contact(s.law, before.c.stiffness[k], kin, h);
+    const PairStiffness st = pair_stiffness(s.law, before.kn[i], before.kn[j], before.ks[i],
+                                            before.ks[j], before.r[i], before.r[j]);
+    const ContactOutcome out = evaluate_contact(s.law, st, kin, h);
     EXPECT_NEAR(s.c.fn[k], out.fn, 1e-13 * out.fn);
     EXPECT_LT(rel(s.c.ft[k], h.ft), 1e-12) << k;
     EXPECT_LT(rel(s.c.theta[k], h.theta), 1e-12) << k;
-    EXPECT_LT(rel(s.c.contrib[2 * k].f, out.force_on_a), 1e-12) << k;
-    EXPECT_LT(rel(s.c.contrib[2 * k + 1].f, -out.force_on_a), 1e-12) << k;
-    EXPECT_LT(rel(s.c.contrib[2 * k].t, ai * kin.n.cross(h.ft) + out.moment_on_a), 1e-12) << k;
-    EXPECT_LT(rel(s.c.contrib[2 * k + 1].t, aj * kin.n.cross(h.ft) - out.moment_on_a), 1e-12) << k;
+    const ContactStore::Contribution &on_i = s.c.contrib[2 * k], &on_j = s.c.contrib[2 * k + 1];
+    EXPECT_LT(rel(on_i.f, out.force_on_a), 1e-12) << k;
+    EXPECT_LT(rel(on_j.f, -out.force_on_a), 1e-12) << k;
+    EXPECT_LT(rel(on_i.t, ai * kin.n.cross(h.ft) + out.moment_on_a), 1e-12) << k;
+    EXPECT_LT(rel(on_j.t, aj * kin.n.cross(h.ft) - out.moment_on_a), 1e-12) << k;
     EXPECT_EQ(bool(s.c.flags[k] & kSliding), out.sliding) << k;
     EXPECT_EQ(bool(s.c.flags[k] & kRollingPlastic), out.rolling_plastic) << k;
     sliding += out.sliding;
@@ -143,9 +165,23 @@ TEST(ContactKernel, AgreesWithTheComposedLawPairByPair) {
   // the set exercises every branch of the law
   EXPECT_GT(touching, 3500);
   EXPECT_GT(sliding, 500);
-  EXPECT_GT(plastic, 500);
   EXPECT_LT(sliding, touching - 500);
-  EXPECT_LT(plastic, touching - 500);
+  if (beta > 0) {
+    EXPECT_GT(plastic, 500);
+    EXPECT_LT(plastic, touching - 500);
+  } else {
+    EXPECT_EQ(plastic, 0);  // no rolling stiffness, no rolling moment
+  }
+}
+
+}  // namespace
+
+TEST(ContactKernel, AgreesWithTheComposedLawPairByPair) {
+  expect_the_composed_law(0.12);
+}
+
+TEST(ContactKernel, AgreesWithTheComposedLawWithoutRollingStiffness) {
+  expect_the_composed_law(0.0);
 }
 
 TEST(ContactKernel, EveryInstructionSetAndEverySplitGivesTheSameBits) {
@@ -170,6 +206,23 @@ TEST(ContactKernel, EveryInstructionSetAndEverySplitGivesTheSameBits) {
               0)
         << isa_name(isa);
   }
+}
+
+TEST(ContactKernel, UniformModuliAsScalarsGiveTheBitsOfThePerParticleOnes) {
+  PairSet ref(2000, 11), s(2000, 11);
+  ref.make_moduli_uniform();
+  s.make_moduli_uniform();
+  ref.run(best_isa(), 0, 2000);
+  s.run(best_isa(), 0, 2000, true);
+  for (int k = 0; k < 2000; ++k) {
+    ASSERT_EQ(std::memcmp(s.c.ft[k].data(), ref.c.ft[k].data(), sizeof(Vec3)), 0) << k;
+    ASSERT_EQ(std::memcmp(s.c.theta[k].data(), ref.c.theta[k].data(), sizeof(Vec3)), 0) << k;
+    ASSERT_EQ(s.c.fn[k], ref.c.fn[k]) << k;
+    ASSERT_EQ(s.c.flags[k], ref.c.flags[k]) << k;
+  }
+  EXPECT_EQ(std::memcmp(s.c.contrib.data(), ref.c.contrib.data(),
+                        s.c.contrib.size() * sizeof(ContactStore::Contribution)),
+            0);
 }
 
 TEST(ContactKernel, ParseAndNameRoundTrip) {

@@ -50,7 +50,7 @@ TEST(Rebuild, ArraysDoNotDependOnTheThreadCount) {
     EXPECT_EQ(ca.i, cb.i) << threads;
     EXPECT_EQ(ca.j, cb.j) << threads;
     EXPECT_EQ(ca.adj_start, cb.adj_start) << threads;
-    EXPECT_EQ(ca.at_i, cb.at_i) << threads;
+    EXPECT_EQ(ca.i_offset, cb.i_offset) << threads;
     EXPECT_EQ(ca.at_j, cb.at_j) << threads;
     EXPECT_EQ(ca.flags, cb.flags) << threads;
     ASSERT_EQ(ca.ft.size(), cb.ft.size());
@@ -82,7 +82,7 @@ TEST(Rebuild, AdjacencyListsEachParticlesPairsInPairOrder) {
   EXPECT_EQ(c.adj_start, start);
   std::vector<uint32_t> fill(start.begin(), start.end() - 1);
   for (size_t k = 0; k < c.size(); ++k) {
-    EXPECT_EQ(c.at_i[k], fill[c.i[k]]++) << k;
+    EXPECT_EQ(c.at_i(k), fill[c.i[k]]++) << k;
     EXPECT_EQ(c.at_j[k], fill[c.j[k]]++) << k;
   }
 }
