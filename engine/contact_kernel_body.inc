@@ -18,6 +18,9 @@ namespace {
 
 constexpr int kBlock = 64;     // candidate pairs gathered per block
 constexpr int kLaneRound = 8;  // lanes are evaluated in multiples of the widest vector
+// Pairs between a prefetch and its use: one block (32 to 64 measured best at 1.3 M spheres,
+// 128 and more lose it again; no cost at 10,648).
+constexpr int kAhead = kBlock;
 
 // One block in lane-major arrays (structure of arrays): inputs, then results written over
 // the history they came from.
@@ -28,9 +31,9 @@ struct alignas(64) Block {
   double ftx[kBlock], fty[kBlock], ftz[kBlock];  // shear force history, in and out
   double thx[kBlock], thy[kBlock], thz[kBlock];  // rolling rotation history, in and out
   double kni[kBlock], knj[kBlock], ksi[kBlock], ksj[kBlock];  // moduli
-  double fx[kBlock], fy[kBlock], fz[kBlock];     // force on i
-  double tix[kBlock], tiy[kBlock], tiz[kBlock];  // torque on i
-  double tjx[kBlock], tjy[kBlock], tjz[kBlock];  // torque on j
+  double fx[kBlock], fy[kBlock], fz[kBlock];                  // force on i
+  double tix[kBlock], tiy[kBlock], tiz[kBlock];               // torque on i
+  double tjx[kBlock], tjy[kBlock], tjz[kBlock];               // torque on j
   double fn[kBlock], slide[kBlock], plastic[kBlock];
   uint32_t k[kBlock];
 };
@@ -176,6 +179,18 @@ void run(const ContactKernelArgs& a, int64_t k0, int64_t k1) {
     int n = 0;
     uint64_t separated = 0;
     for (int64_t k = kb; k < ke; ++k) {
+      // What the pair one block ahead reads and writes on its j. In slot (cell row) order
+      // the partners of consecutive spheres form a dozen streams, one per neighbour row
+      // and array: more than the hardware follows once they leave the cache (large
+      // samples), so they are asked for here.
+      if (k + kAhead < k1) {
+        const size_t jp = pj[k + kAhead];
+        __builtin_prefetch(x + 3 * jp, 0, 2);
+        __builtin_prefetch(r + jp, 0, 2);
+        __builtin_prefetch(v + 3 * jp, 0, 2);
+        __builtin_prefetch(w + 3 * jp, 0, 2);
+        __builtin_prefetch(a.contrib + 6 * size_t(a.at_j[k + kAhead]), 1, 2);
+      }
       const uint32_t i = pi[k], j = pj[k];
       const double* xi = x + 3 * size_t(i);
       const double* xj = x + 3 * size_t(j);
