@@ -3,7 +3,8 @@
 # on a quiet machine, `uptime` load well below the core count).
 #   bench/run_all.sh [STEPS]          (default 2000)
 # Prints: triax bench at 1 and 2 threads on the shared packing (shear stage, dt = 1e-4 s),
-# the 1.33 M-sphere tiled packing, the render benchmark, and (if installed) the peers.
+# the packing tiled 5 x 5 x 4 (1,064,800 spheres) at 1 and 2 threads, the render benchmark,
+# and (if installed) the peers.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 steps="${1:-2000}"
@@ -26,15 +27,20 @@ t1=$("$triax" bench --packing "$packing" --steps "$steps" --threads 1)
 row "triax 10,648, 1 thread ($(echo "$t1" | field isa))" "$t1"
 t2=$("$triax" bench --packing "$packing" --steps "$steps" --threads 2)
 row "triax 10,648, 2 threads ($(echo "$t2" | field isa))" "$t2"
-big=$("$triax" bench --packing "$packing" --steps $((steps / 20 > 20 ? steps / 20 : 20)) --warmup 10 --threads 2 --tile 5)
-row "triax 1,331,000 (tile 5), 2 thr" "$big"
+bigsteps=$((steps / 40 > 20 ? steps / 40 : 20))
+big1=$("$triax" bench --packing "$packing" --steps "$bigsteps" --warmup 10 --threads 1 --tile 5,5,4)
+row "triax 1,064,800 (tile 5,5,4), 1 thr" "$big1"
+big=$("$triax" bench --packing "$packing" --steps "$bigsteps" --warmup 10 --threads 2 --tile 5,5,4)
+row "triax 1,064,800 (tile 5,5,4), 2 thr" "$big"
 echo "$t2" | grep -E "ms_per_step" | sed 's/^/  split (2 threads): /'
-echo "$big" | grep -E "memory_bytes" | sed 's/^/  1.33 M: /'
-python3 - "$t2" "$big" <<'PY'
+echo "$big" | grep -E "ms_per_step" | sed 's/^/  split (1.06 M, 2 threads): /'
+echo "$big" | grep -E "memory_bytes" | sed 's/^/  1.06 M: /'
+python3 - "$t1" "$big1" "$t2" "$big" <<'PY'
 import re, sys
 def f(s, k): return float(re.search(k + r"=([0-9.e+-]+)", s).group(1))
-small, big = f(sys.argv[1], "particle_steps_per_s"), f(sys.argv[2], "particle_steps_per_s")
-print(f"  scaling: 1.33 M keeps {100 * big / small:.0f} % of the per-particle throughput")
+for t, (small, big) in ((1, sys.argv[1:3]), (2, sys.argv[3:5])):
+    r = f(big, "particle_steps_per_s") / f(small, "particle_steps_per_s")
+    print(f"  scaling, {t} thread(s): 1.06 M keeps {100 * r:.0f} % of the per-particle throughput")
 PY
 if [ -x "$here/build/bin/triax-render-bench" ]; then
   echo "render (OSMesa, 1280x720, LP_NUM_THREADS=2):"

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,7 +30,7 @@ struct BenchOptions {
   int threads = 0;
   std::string stage = "shear";
   double dt = 1e-4;
-  int tile = 1;
+  std::string tile = "1";  // N or NX,NY,NZ
   std::string isa = "auto";
 };
 
@@ -68,13 +69,39 @@ double mirror_gap(const std::vector<std::pair<double, double>>& overlaps) {  // 
   return 0.5 * (lo + hi);
 }
 
-// The packing repeated tile^3 times, every other tile mirrored along each axis: each
+// "N" or "NX,NY,NZ" (each 1..20), or nullopt.
+std::optional<std::array<int, 3>> parse_tiles(const std::string& s) {
+  std::array<int, 3> t{};
+  int n = 0;
+  size_t at = 0;
+  while (n < 3) {
+    size_t used = 0;
+    int v = 0;
+    try {
+      v = std::stoi(s.substr(at), &used);
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+    if (used == 0 || v < 1 || v > 20) return std::nullopt;
+    t[n++] = v;
+    at += used;
+    if (at == s.size()) break;
+    if (s[at] != ',') return std::nullopt;
+    ++at;
+  }
+  if (at != s.size()) return std::nullopt;
+  if (n == 1) return std::array<int, 3>{t[0], t[0], t[0]};
+  if (n == 3) return t;
+  return std::nullopt;
+}
+
+// The packing repeated tile[a] times along each axis a, every other tile mirrored: each
 // interface then joins a face of the box with its own mirror image, so the spheres that
 // pressed on a wall press about as hard on their images and the copies start close to
 // equilibrium (translated copies meet at free surfaces, which relax for thousands of
 // steps and rebuild the neighbour list several times as often).
-Packing tiled(const Packing& p, int tile) {
-  if (tile <= 1) return p;
+Packing tiled(const Packing& p, const std::array<int, 3>& tile) {
+  if (tile[0] * tile[1] * tile[2] == 1) return p;
   // gap[a][side]: between two min (side 0) or two max (side 1) faces along axis a.
   double gap[3][2];
   for (int a = 0; a < 3; ++a)
@@ -89,19 +116,20 @@ Packing tiled(const Packing& p, int tile) {
     }
   const Vec3 size = p.box_hi - p.box_lo;
   // offset[i][a]: where tile i starts along axis a, relative to box_lo.
-  std::vector<std::array<double, 3>> offset(tile);
+  const int most = std::max({tile[0], tile[1], tile[2]});
+  std::vector<std::array<double, 3>> offset(most);
   for (int a = 0; a < 3; ++a) {
     offset[0][a] = 0;
     // Tile i (even: as is, odd: mirrored) meets tile i + 1 at its max face if i is even.
-    for (int i = 0; i + 1 < tile; ++i)
+    for (int i = 0; i + 1 < tile[a]; ++i)
       offset[i + 1][a] = offset[i][a] + size[a] + gap[a][i % 2 == 0 ? 1 : 0];
   }
   Packing t;
   t.box_lo = p.box_lo;
-  for (int a = 0; a < 3; ++a) t.box_hi[a] = p.box_lo[a] + offset[tile - 1][a] + size[a];
-  for (int i = 0; i < tile; ++i)
-    for (int j = 0; j < tile; ++j)
-      for (int k = 0; k < tile; ++k) {
+  for (int a = 0; a < 3; ++a) t.box_hi[a] = p.box_lo[a] + offset[tile[a] - 1][a] + size[a];
+  for (int i = 0; i < tile[0]; ++i)
+    for (int j = 0; j < tile[1]; ++j)
+      for (int k = 0; k < tile[2]; ++k) {
         const int at[3] = {i, j, k};
         for (size_t s = 0; s < p.centers.size(); ++s) {
           Vec3 x;
@@ -139,8 +167,16 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--dt", opt->dt, "Time step (s)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--tile", opt->tile, "Repeat the packing tile^3 times (scaling runs)")
-      ->check(CLI::Range(1, 20))
+  cmd->add_option("--tile", opt->tile,
+                  "Repeat the packing N times along each axis, or NX,NY,NZ times (scaling "
+                  "runs: 5 gives 1,331,000 spheres, 5,5,4 gives 1,064,800), each 1..20")
+      ->check(
+          [](const std::string& s) {
+            return parse_tiles(s)
+                       ? std::string()
+                       : "expected N or NX,NY,NZ with each in 1..20, got '" + s + "'";
+          },
+          "N or NX,NY,NZ")
       ->capture_default_str();
   cmd->add_option("--isa", opt->isa,
                   "Instruction set of the force pass: auto (the widest this CPU runs), "
@@ -159,7 +195,7 @@ void add_bench_command(CLI::App& app) {
     }
     Packing pk;
     try {
-      pk = tiled(read_packing(opt->packing), opt->tile);
+      pk = tiled(read_packing(opt->packing), *parse_tiles(opt->tile));
     } catch (const PackingError& e) {
       std::fprintf(stderr, "triax: %s\n", e.what());
       throw CLI::RuntimeError(2);
@@ -186,9 +222,9 @@ void add_bench_command(CLI::App& app) {
     w.set_isa(isa);
     if (opt->stage == "shear") {
       test->skip_to_shear();
-      // Same wall speed as the single packing (the strain rate of a tile^3 sample would
-      // move its walls tile times faster and rebuild the neighbour list that much more).
-      test->set_strain_rate(test->strain_rate() / opt->tile);
+      // Same wall speed as the single packing (the strain rate of a sample NY tiles high would
+      // move its walls NY times faster and rebuild the neighbour list that much more).
+      test->set_strain_rate(test->strain_rate() / (*parse_tiles(opt->tile))[1]);  // y: axial
     }
     auto run = [&](int64_t n) {
       if (opt->stage == "shear") {
