@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "engine/huge_pages.hpp"
 #include "engine/thread_pool.hpp"
 
 namespace triax {
@@ -105,7 +106,7 @@ void ContactStore::build_adjacency(size_t particles, const std::vector<uint32_t>
   // dead content: the buffer is reused, or freed and grown a little
   if (static_cast<size_t>(np) > at_j.capacity()) {
     std::vector<uint32_t>().swap(at_j);
-    at_j.reserve(np + np / 64);
+    reserve_huge(at_j, np + np / 64);
   }
   at_j.resize(np);
   // Block b's first entry for slot j follows those of the earlier blocks (counted before
@@ -128,7 +129,7 @@ void ContactStore::build_adjacency(size_t particles, const std::vector<uint32_t>
   });
   if (static_cast<size_t>(2 * np) > contrib.capacity()) {
     std::vector<Contribution>().swap(contrib);
-    contrib.reserve(2 * np + np / 32);
+    reserve_huge(contrib, 2 * np + np / 32);
   }
   contrib.resize(2 * np);
   pool.for_range(

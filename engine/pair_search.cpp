@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "engine/huge_pages.hpp"
 #include "engine/thread_pool.hpp"
 
 namespace triax {
@@ -196,8 +197,8 @@ void PairSearch::find(const Particles& p, double skin, ThreadPool& pool, std::ve
   });
   size_t total = pi.size();
   for (int t = 1; t < threads; ++t) total += bi_[t].size();
-  pi.reserve(total);
-  pj.reserve(total);
+  reserve_huge(pi, total);
+  reserve_huge(pj, total);
   for (int t = 1; t < threads; ++t) {
     pi.insert(pi.end(), bi_[t].begin(), bi_[t].end());
     pj.insert(pj.end(), bj_[t].begin(), bj_[t].end());

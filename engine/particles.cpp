@@ -1,5 +1,8 @@
 #include "engine/particles.hpp"
 
+#include <algorithm>
+
+#include "engine/huge_pages.hpp"
 #include "engine/thread_pool.hpp"
 
 namespace triax {
@@ -10,7 +13,10 @@ namespace {
 template <class T>
 void apply(std::vector<T>& a, std::vector<T>& scratch, const std::vector<uint32_t>& order,
            ThreadPool& pool, int64_t grain) {
-  if (scratch.capacity() != order.size()) std::vector<T>(order.size()).swap(scratch);  // exact
+  if (scratch.capacity() != order.size()) {  // exact
+    std::vector<T>().swap(scratch);
+    reserve_huge(scratch, order.size());
+  }
   scratch.resize(order.size());
   const T* __restrict in = a.data();
   T* __restrict out = scratch.data();
@@ -26,6 +32,13 @@ void apply(std::vector<T>& a, std::vector<T>& scratch, const std::vector<uint32_
 }  // namespace
 
 void Particles::resize(size_t n) {
+  if (n > x.capacity()) {  // grow geometrically (one sphere at a time while a sample loads)
+    const size_t cap = std::max(n, 2 * x.capacity());
+    for (auto* a : {&x, &v, &w, &f, &t, &x_rebuild}) reserve_huge(*a, cap);
+    reserve_huge(q, cap);
+    for (auto* a : {&r, &inv_m, &inv_i, &kn, &ks}) reserve_huge(*a, cap);
+    reserve_huge(id, cap);
+  }
   x.resize(n, Vec3::Zero());
   v.resize(n, Vec3::Zero());
   w.resize(n, Vec3::Zero());

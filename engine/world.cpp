@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include "engine/error.hpp"
+#include "engine/huge_pages.hpp"
 #include "engine/integration_kernel.hpp"
 #include "engine/thread_pool.hpp"
 
@@ -35,7 +36,7 @@ template <class T>
 void regrow(std::vector<T>& v, size_t n) {
   if (n > v.capacity()) {
     std::vector<T>().swap(v);
-    v.reserve(n + n / 64);
+    reserve_huge(v, n + n / 64);
   }
   v.resize(n);
 }
