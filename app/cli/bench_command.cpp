@@ -172,9 +172,8 @@ void add_bench_command(CLI::App& app) {
                   "runs: 5 gives 1,331,000 spheres, 5,5,4 gives 1,064,800), each 1..20")
       ->check(
           [](const std::string& s) {
-            return parse_tiles(s)
-                       ? std::string()
-                       : "expected N or NX,NY,NZ with each in 1..20, got '" + s + "'";
+            return parse_tiles(s) ? std::string()
+                                  : "expected N or NX,NY,NZ with each in 1..20, got '" + s + "'";
           },
           "N or NX,NY,NZ")
       ->capture_default_str();
