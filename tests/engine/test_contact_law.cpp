@@ -48,6 +48,21 @@ TEST(NormalLaw, ForceIsKnTimesOverlapWithSeriesStiffness) {
   EXPECT_NEAR(w.particles().f[w.slot_of_id()[1]].x(), kn * un, 1e-12 * kn * un);
 }
 
+TEST(NormalLaw, ModuliChangedBetweenStepsTakeEffectAtTheNextStep) {
+  // One material first (the kernel's scalar path), then one particle's moduli changed.
+  const double r = 0.1, un = 1e-4;
+  World w = pressed_pair(r, r, un);
+  w.step();
+  const double fn_same = w.contacts().fn[0];
+  EXPECT_NEAR(fn_same / (0.5 * 9.6e8 * r * un), 1.0, 1e-9);  // kn r / 2 for like spheres
+  w.set_stiffness(1, 4.0e8, 0.04 * 4.0e8);
+  w.step();
+  const double kn = (9.6e8 * 4.0e8 / (9.6e8 + 4.0e8)) * r;
+  const Vec3 d = w.particles().x[w.slot_of_id()[1]] - w.particles().x[w.slot_of_id()[0]];
+  EXPECT_NEAR(w.contacts().fn[0] / (kn * (2 * r - d.norm())), 1.0, 1e-9);
+  EXPECT_LT(w.contacts().fn[0], 0.8 * fn_same);
+}
+
 TEST(NormalLaw, FullReadingDoublesTheStiffness) {
   Material m = table2();
   m.stiffness_reading = StiffnessReading::Full;
