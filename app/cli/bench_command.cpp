@@ -178,7 +178,8 @@ void add_bench_command(CLI::App& app) {
           "N or NX,NY,NZ")
       ->capture_default_str();
   cmd->add_option("--isa", opt->isa,
-                  "Instruction set of the force pass: auto (the widest this CPU runs), "
+                  "Instruction set of the step kernels (force and integration passes): auto (the "
+                  "widest this CPU runs), "
                   "baseline (SSE2), v3 (AVX2), v4 (AVX-512). Results are the same bits")
       ->check(CLI::IsMember({"auto", "baseline", "v3", "v4"}))
       ->capture_default_str();
