@@ -29,19 +29,20 @@ struct ContactKernelArgs {
   const double* kn;  // per slot: normal and shear stiffness moduli (Pa), or null:
   const double* ks;  //   every particle has kn_all and ks_all
   double kn_all, ks_all;
-  double* ft;                // per pair: shear force history
-  double* theta;             // per pair: rolling rotation history
-  double* contrib;           // per entry: force (3), torque (3) (ContactStore::Contribution)
-  const uint32_t* i_offset;  // entry of pair k in i's list: k + i_offset[i]
-  const uint32_t* at_j;      // entry of pair k in j's list
-  double* fn;                // per pair: normal force magnitude
-  uint8_t* flags;            // per pair: ContactFlags
+  double* ft;            // per pair: shear force history
+  double* theta;         // per pair: rolling rotation history
+  const uint32_t* row;   // pairs of slot s as i: [row[s], row[s + 1])
+  double* row_sum;       // per slot: force (3), torque (3) of its row
+  double* contrib;       // per j entry: force (3), torque (3) (ContactStore::Contribution)
+  const uint32_t* at_j;  // entry of pair k in j's list
+  double* fn;            // per pair: normal force magnitude
+  uint8_t* flags;        // per pair: ContactFlags
   double tan_mu, eta, dt;
   double series_factor, beta;  // LawParameters: the pair stiffnesses (eqs. 6, 9) per lane
 };
 
-// Evaluates pairs [k0, k1).
-using ContactKernel = void (*)(const ContactKernelArgs& a, int64_t k0, int64_t k1);
+// Evaluates the rows of slots [s0, s1): their pairs, and their row sums.
+using ContactKernel = void (*)(const ContactKernelArgs& a, int64_t s0, int64_t s1);
 ContactKernel contact_kernel(Isa isa);  // falls back to the baseline if isa is unsupported
 
 }  // namespace triax

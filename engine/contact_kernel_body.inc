@@ -42,8 +42,7 @@ struct alignas(64) Block {
 inline void separate(const ContactKernelArgs& a, int64_t k) {
   a.flags[k] = 0;
   for (int c = 0; c < 3; ++c) a.ft[3 * k + c] = a.theta[3 * k + c] = 0;
-  const size_t at_i = size_t(k) + a.i_offset[a.pi[k]], at_j = a.at_j[k];
-  for (int c = 0; c < 6; ++c) a.contrib[6 * at_i + c] = a.contrib[6 * at_j + c] = 0;
+  for (int c = 0; c < 6; ++c) a.contrib[6 * size_t(a.at_j[k]) + c] = 0;
   a.fn[k] = 0;
 }
 
@@ -154,7 +153,14 @@ void evaluate_lanes(Block& b, int lanes, const double tan_mu, const double eta, 
   }
 }
 
-void run(const ContactKernelArgs& a, int64_t k0, int64_t k1) {
+void run(const ContactKernelArgs& a, int64_t s0, int64_t s1) {
+  const int64_t k0 = a.row[s0], k1 = a.row[s1];
+  // Row sums, in pair order. All start at zero (rows without a touching pair stay so);
+  // each touching pair then adds to its i's sum in memory: no branch on where a row starts
+  // (about every other pair, in no predictable pattern), and no dependency from one row to
+  // the next (a register sum reset by a select would chain all of them).
+  std::memset(static_cast<void*>(a.row_sum + 6 * size_t(s0)), 0,
+              6 * sizeof(double) * size_t(s1 - s0));
   Block b;
   std::memset(static_cast<void*>(&b), 0, sizeof b);  // lanes past the last are finite
   const bool uniform = a.kn == nullptr;
@@ -245,7 +251,7 @@ void run(const ContactKernelArgs& a, int64_t k0, int64_t k1) {
     //    pairs and are not written back).
     const int lanes = (n + kLaneRound - 1) / kLaneRound * kLaneRound;
     evaluate_lanes(b, lanes, a.tan_mu, a.eta, a.dt, a.series_factor, a.beta);
-    // 4. Results back to the pairs and to the two particles' contributions.
+    // 4. Results back to the pairs, into the row sum of i and the entry of j.
     for (int l = 0; l < n; ++l) {
       const size_t k = b.k[l];
       double* ft = a.ft + 3 * k;
@@ -256,14 +262,14 @@ void run(const ContactKernelArgs& a, int64_t k0, int64_t k1) {
       th[0] = b.thx[l];
       th[1] = b.thy[l];
       th[2] = b.thz[l];
-      double* ci = a.contrib + 6 * (k + a.i_offset[pi[k]]);
+      double* sum = a.row_sum + 6 * size_t(pi[k]);
+      sum[0] += b.fx[l];
+      sum[1] += b.fy[l];
+      sum[2] += b.fz[l];
+      sum[3] += b.tix[l];
+      sum[4] += b.tiy[l];
+      sum[5] += b.tiz[l];
       double* cj = a.contrib + 6 * size_t(a.at_j[k]);
-      ci[0] = b.fx[l];
-      ci[1] = b.fy[l];
-      ci[2] = b.fz[l];
-      ci[3] = b.tix[l];
-      ci[4] = b.tiy[l];
-      ci[5] = b.tiz[l];
       cj[0] = -b.fx[l];
       cj[1] = -b.fy[l];
       cj[2] = -b.fz[l];

@@ -37,14 +37,13 @@ void pair_rows(const std::vector<uint32_t>& i, size_t particles, ThreadPool& poo
   std::fill(rows.begin() + tail, rows.end(), static_cast<uint32_t>(np));
 }
 
-void ContactStore::build_adjacency(size_t particles, const std::vector<uint32_t>& rows,
-                                   ThreadPool& pool, int64_t grain) {
+void ContactStore::build_adjacency(size_t particles, std::vector<uint32_t>& rows, ThreadPool& pool,
+                                   int64_t grain) {
   const int64_t np = static_cast<int64_t>(size());
   const int64_t n = static_cast<int64_t>(particles);
-  // Slot s lists its pairs in pair order: first those where it is j (their i is smaller,
-  // so they come earlier in the list), then its own row, where it is i. Each block of pairs
-  // counts its j's over the span [jlo, jhi] they fall in, a little more than the block's
-  // i range in cell order.
+  row.swap(rows);
+  // Slot s lists its pairs as j in pair order. Each block of pairs counts its j's over the
+  // span [jlo, jhi] they fall in, a little more than the block's i range in cell order.
   const int parts = pool.blocks(np, grain);
   struct Span {
     uint32_t lo = 0;
@@ -68,15 +67,15 @@ void ContactStore::build_adjacency(size_t particles, const std::vector<uint32_t>
                                                                            : 0;
   };
   // Degrees, then their exclusive scan (integers: any split gives the same sums).
-  adj_start.resize(n + 1);
+  j_start.resize(n + 1);
   const int sparts = pool.blocks(n, grain);
   std::array<uint32_t, 64> base{};
   pool.for_blocks(n, sparts, [&](int t, int64_t s0, int64_t s1) {
     uint32_t sum = 0;
     for (int64_t s = s0; s < s1; ++s) {
-      uint32_t d = rows[s + 1] - rows[s];
+      uint32_t d = 0;
       for (int b = 0; b < parts; ++b) d += as_j(b, s);
-      adj_start[s] = d;
+      j_start[s] = d;
       sum += d;
     }
     base[t] = sum;
@@ -90,19 +89,12 @@ void ContactStore::build_adjacency(size_t particles, const std::vector<uint32_t>
   pool.for_blocks(n, sparts, [&](int t, int64_t s0, int64_t s1) {
     uint32_t at = base[t];
     for (int64_t s = s0; s < s1; ++s) {
-      const uint32_t d = adj_start[s];
-      adj_start[s] = at;
+      const uint32_t d = j_start[s];
+      j_start[s] = at;
       at += d;
     }
   });
-  adj_start[n] = total;
-  i_offset.resize(n);
-  pool.for_range(
-      n,
-      [&](int64_t s0, int64_t s1) {
-        for (int64_t s = s0; s < s1; ++s) i_offset[s] = adj_start[s + 1] - rows[s + 1];
-      },
-      grain);
+  j_start[n] = total;
   // dead content: the buffer is reused, or freed and grown a little
   if (static_cast<size_t>(np) > at_j.capacity()) {
     std::vector<uint32_t>().swap(at_j);
@@ -117,7 +109,7 @@ void ContactStore::build_adjacency(size_t particles, const std::vector<uint32_t>
     next[b].resize(sp.count.size());
     for (size_t o = 0; o < sp.count.size(); ++o) {
       const int64_t s = sp.lo + static_cast<int64_t>(o);
-      uint32_t at = adj_start[s];
+      uint32_t at = j_start[s];
       for (int e = 0; e < b; ++e) at += as_j(e, s);
       next[b][o] = at;
     }
@@ -127,18 +119,20 @@ void ContactStore::build_adjacency(size_t particles, const std::vector<uint32_t>
     const uint32_t lo = span[b].lo;
     for (int64_t k = k0; k < k1; ++k) at_j[k] = at[j[k] - lo]++;
   });
-  if (static_cast<size_t>(2 * np) > contrib.capacity()) {
+  if (static_cast<size_t>(np) > contrib.capacity()) {
     std::vector<Contribution>().swap(contrib);
-    reserve_huge(contrib, 2 * np + np / 32);
+    reserve_huge(contrib, np + np / 64);
   }
-  contrib.resize(2 * np);
-  pool.for_range(
-      2 * np,
-      [&](int64_t e0, int64_t e1) {
-        std::fill(contrib.begin() + e0, contrib.begin() + e1,
-                  Contribution{Vec3::Zero(), Vec3::Zero()});
-      },
-      grain);
+  contrib.resize(np);
+  reserve_huge(row_sum, particles);
+  row_sum.resize(particles);
+  for (auto* v : {&contrib, &row_sum})
+    pool.for_range(
+        static_cast<int64_t>(v->size()),
+        [&](int64_t e0, int64_t e1) {
+          std::fill(v->begin() + e0, v->begin() + e1, Contribution{Vec3::Zero(), Vec3::Zero()});
+        },
+        grain);
 }
 
 void WallContacts::resize(size_t n) {

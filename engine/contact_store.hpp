@@ -21,31 +21,28 @@ struct ContactStore {
   // results of the last step
   std::vector<double> fn;      // normal force magnitude (N)
   std::vector<uint8_t> flags;  // ContactFlags
-  // What each contact gives each of its two particles, stored in per-particle order:
-  // the entries of slot s are contrib[adj_start[s] .. adj_start[s+1]), in pair order:
-  // first the pairs where s is j (their i is smaller, so they come earlier), then its own
-  // row. The force pass scatters into it (stores wait for nothing; loads would), the
-  // particle pass sums it contiguously, in a fixed order whatever the thread count.
-  // Pair k's entry on its j is at_j[k]; on its i it is k + i_offset[i] (the row is
-  // contiguous), which costs no per-pair index.
+  // What the contacts give the particles, each step, for a sum in a fixed order whatever
+  // the thread count. On i: the force pass walks each particle's row (its pairs as i,
+  // consecutive, never split between threads) and writes their sum, row_sum[s]. On j:
+  // an entry per pair in per-particle order, the entries of slot s at
+  // contrib[j_start[s] .. j_start[s+1]), in pair order, pair k's at at_j[k] (the force
+  // pass scatters these: stores wait for nothing; loads in the particle pass would).
+  // Particle s adds its j entries, then its row sum.
   struct Contribution {
     Vec3 f, t;  // force and torque on that particle
   };
-  std::vector<Contribution> contrib;
-  std::vector<uint32_t> adj_start;
-  std::vector<uint32_t> i_offset;  // per slot s: adj_start[s + 1] - (end of s's row)
-  std::vector<uint32_t> at_j;
+  std::vector<Contribution> contrib, row_sum;
+  std::vector<uint32_t> row;  // pairs with i == s: [row[s], row[s + 1])
+  std::vector<uint32_t> j_start, at_j;
 
-  size_t at_i(size_t k) const { return k + i_offset[i[k]]; }
-  Vec3 force_on_i(size_t k) const { return contrib[at_i(k)].f; }
-  Vec3 torque_on_i(size_t k) const { return contrib[at_i(k)].t; }
+  Vec3 force_on_i(size_t k) const { return -contrib[at_j[k]].f; }
   Vec3 torque_on_j(size_t k) const { return contrib[at_j[k]].t; }
   size_t size() const { return i.size(); }
   void resize(size_t n);
-  // adj_start, i_offset and at_j from i and j, and contrib zeroed; `rows` as from
-  // pair_rows. Blocks of `grain` pairs or more run on the pool; the arrays do not depend
-  // on it.
-  void build_adjacency(size_t particles, const std::vector<uint32_t>& rows, ThreadPool& pool,
+  // row (taken from `rows`, as pair_rows gives it; `rows` gets the old buffer), j_start and
+  // at_j from i and j, contrib and row_sum zeroed. Blocks of `grain` pairs or more run on
+  // the pool; the arrays do not depend on it.
+  void build_adjacency(size_t particles, std::vector<uint32_t>& rows, ThreadPool& pool,
                        int64_t grain);
 };
 

@@ -194,6 +194,7 @@ void World::rebuild() {
   //    i goes there and the new j into at_j, which is rebuilt last. The buffers of the
   //    list are reused from rebuild to rebuild: fresh pages cost more than the copies.
   std::vector<uint32_t> rows;
+  rows.swap(c_.row);  // its buffer
   pair_rows(c_.i, static_cast<size_t>(n), pool, grain, rows);
   search_.find(p_, skin_, pool, c_.i, c_.at_j);
   const int64_t np = static_cast<int64_t>(c_.i.size());
@@ -203,7 +204,7 @@ void World::rebuild() {
   //    shear force and rolling rotation, oriented from the smaller new slot to the larger
   //    (swapping i and j negates both). The last step's results are dead until the next
   //    force pass: their buffer holds the new (ft, theta) meanwhile.
-  regrow(c_.contrib, std::max<size_t>(c_.contrib.size(), 2 * np));
+  regrow(c_.contrib, np);
   regrow(c_.fn, np);
   std::vector<uint8_t> flags(np);
   {
@@ -349,8 +350,9 @@ void World::compute_contact_forces() {
   a.ks_all = uniform ? p_.ks[0] : 0.0;
   a.ft = as_doubles(c_.ft.data());
   a.theta = as_doubles(c_.theta.data());
+  a.row = c_.row.data();
+  a.row_sum = as_doubles(c_.row_sum.data());
   a.contrib = as_doubles(c_.contrib.data());
-  a.i_offset = c_.i_offset.data();
   a.at_j = c_.at_j.data();
   a.fn = c_.fn.data();
   a.flags = c_.flags.data();
@@ -360,8 +362,10 @@ void World::compute_contact_forces() {
   a.series_factor = law_.series_factor;
   a.beta = law_.beta;
   const ContactKernel kernel = contact_kernel(isa_);
+  // By particles, whole rows to a block (a row sum is never split).
+  const int64_t n = static_cast<int64_t>(p_.size());
   pool_.get(threads()).for_range(
-      static_cast<int64_t>(c_.size()), [&](int64_t k0, int64_t k1) { kernel(a, k0, k1); }, grain_);
+      n, [&](int64_t s0, int64_t s1) { kernel(a, s0, s1); }, grain_);
 }
 
 void World::update_particles() {
@@ -375,8 +379,9 @@ void World::update_particles() {
   Vec3* __restrict f_out = p_.f.data();
   Vec3* __restrict t_out = p_.t.data();
   const double* __restrict r = p_.r.data();
-  const uint32_t* __restrict start = c_.adj_start.data();
+  const uint32_t* __restrict start = c_.j_start.data();
   const ContactStore::Contribution* __restrict contrib = c_.contrib.data();
+  const ContactStore::Contribution* __restrict row_sum = c_.row_sum.data();
   const uint32_t* __restrict wstart = wc_.start.data();
   IntegrationArgs ia;
   ia.x = p_.x[0].data();
@@ -403,7 +408,7 @@ void World::update_particles() {
       n,
       [&](int64_t s0, int64_t s1) {
         const int b = block.fetch_add(1, std::memory_order_relaxed);
-        // 1. Pair forces in each particle's fixed adjacency order.
+        // 1. Pair forces in each particle's fixed order: its entries as j, then its row sum.
         for (int64_t s = s0; s < s1; ++s) {
           double f0 = 0, f1 = 0, f2 = 0, t0 = 0, t1 = 0, t2 = 0;
           for (uint32_t e = start[s]; e < start[s + 1]; ++e) {
@@ -415,6 +420,13 @@ void World::update_particles() {
             t1 += c[4];
             t2 += c[5];
           }
+          const double* c = row_sum[s].f.data();
+          f0 += c[0];
+          f1 += c[1];
+          f2 += c[2];
+          t0 += c[3];
+          t1 += c[4];
+          t2 += c[5];
           f_out[s] = Vec3(f0, f1, f2);
           t_out[s] = Vec3(t0, t1, t2);
         }
@@ -573,8 +585,8 @@ MemoryUse World::memory_use() const {
   MemoryUse m;
   m.particles = bytes(p_.x) + bytes(p_.v) + bytes(p_.w) + bytes(p_.f) + bytes(p_.t) + bytes(p_.q) +
                 bytes(p_.r) + bytes(p_.inv_m) + bytes(p_.inv_i) + bytes(p_.kn) + bytes(p_.ks) +
-                bytes(p_.id) + bytes(p_.x_rebuild) + bytes(slot_of_id_) + bytes(c_.adj_start) +
-                bytes(c_.i_offset);
+                bytes(p_.id) + bytes(p_.x_rebuild) + bytes(slot_of_id_) + bytes(c_.row) +
+                bytes(c_.j_start) + bytes(c_.row_sum);
   m.contacts = bytes(c_.i) + bytes(c_.j) + bytes(c_.ft) + bytes(c_.theta) + bytes(c_.fn) +
                bytes(c_.flags) + bytes(c_.contrib) + bytes(c_.at_j);
   m.walls = bytes(wc_.slot) + bytes(wc_.wall) + bytes(wc_.ft) + bytes(wc_.theta) + bytes(wc_.fn) +

@@ -62,8 +62,9 @@ struct PairSet {
     std::vector<uint32_t> rows;
     pair_rows(c.i, 2 * pairs, pool, 1, rows);
     c.build_adjacency(2 * pairs, rows, pool, 1);
-    // entry 2k: pair k on i; 2k + 1: on j
-    c.contrib.assign(2 * pairs, {Vec3::Constant(7), Vec3::Constant(7)});
+    // slot 2k: pair k's i (row sum 2k); 2k + 1: its j (entry k)
+    c.contrib.assign(pairs, {Vec3::Constant(7), Vec3::Constant(7)});
+    c.row_sum.assign(2 * pairs, {Vec3::Constant(7), Vec3::Constant(7)});
   }
 
   // Every particle the moduli of the first (the one-material sample).
@@ -72,7 +73,8 @@ struct PairSet {
     std::fill(ks.begin(), ks.end(), ks[0]);
   }
 
-  // as_scalars: pass uniform moduli as kn_all / ks_all (no per-particle arrays).
+  // Pairs [k0, k1), that is the rows of slots [2 k0, 2 k1). as_scalars: pass uniform
+  // moduli as kn_all / ks_all (no per-particle arrays).
   void run(Isa isa, int64_t k0, int64_t k1, bool as_scalars = false) {
     ContactKernelArgs a;
     a.x = x[0].data();
@@ -87,8 +89,9 @@ struct PairSet {
     a.ks_all = ks[0];
     a.ft = c.ft[0].data();
     a.theta = c.theta[0].data();
+    a.row = c.row.data();
+    a.row_sum = c.row_sum[0].f.data();
     a.contrib = c.contrib[0].f.data();
-    a.i_offset = c.i_offset.data();
     a.at_j = c.at_j.data();
     a.fn = c.fn.data();
     a.flags = c.flags.data();
@@ -97,7 +100,7 @@ struct PairSet {
     a.dt = dt;
     a.series_factor = law.series_factor;
     a.beta = law.beta;
-    contact_kernel(isa)(a, k0, k1);
+    contact_kernel(isa)(a, 2 * k0, 2 * k1);
   }
 };
 
@@ -124,9 +127,9 @@ void expect_the_composed_law(double beta) {
       if (before.c.flags[k]) {
         EXPECT_TRUE(s.c.ft[k].isZero(0));
         EXPECT_TRUE(s.c.theta[k].isZero(0));
-        for (int e : {0, 1}) {
-          EXPECT_TRUE(s.c.contrib[2 * k + e].f.isZero(0));
-          EXPECT_TRUE(s.c.contrib[2 * k + e].t.isZero(0));
+        for (const auto& e : {s.c.row_sum[2 * k], s.c.row_sum[2 * k + 1], s.c.contrib[k]}) {
+          EXPECT_TRUE(e.f.isZero(0));
+          EXPECT_TRUE(e.t.isZero(0));
         }
       } else {
         EXPECT_EQ(s.c.ft[k], before.c.ft[k]);
@@ -152,7 +155,9 @@ void expect_the_composed_law(double beta) {
     EXPECT_NEAR(s.c.fn[k], out.fn, 1e-13 * out.fn);
     EXPECT_LT(rel(s.c.ft[k], h.ft), 1e-12) << k;
     EXPECT_LT(rel(s.c.theta[k], h.theta), 1e-12) << k;
-    const ContactStore::Contribution &on_i = s.c.contrib[2 * k], &on_j = s.c.contrib[2 * k + 1];
+    const ContactStore::Contribution &on_i = s.c.row_sum[2 * k], &on_j = s.c.contrib[k];
+    EXPECT_EQ(s.c.at_j[k], k);
+    EXPECT_TRUE(s.c.row_sum[2 * k + 1].f.isZero(0));  // no pairs as i: its row sum is zero
     EXPECT_LT(rel(on_i.f, out.force_on_a), 1e-12) << k;
     EXPECT_LT(rel(on_j.f, -out.force_on_a), 1e-12) << k;
     EXPECT_LT(rel(on_i.t, ai * kin.n.cross(h.ft) + out.moment_on_a), 1e-12) << k;
@@ -205,6 +210,10 @@ TEST(ContactKernel, EveryInstructionSetAndEverySplitGivesTheSameBits) {
                           s.c.contrib.size() * sizeof(ContactStore::Contribution)),
               0)
         << isa_name(isa);
+    ASSERT_EQ(std::memcmp(s.c.row_sum.data(), ref.c.row_sum.data(),
+                          s.c.row_sum.size() * sizeof(ContactStore::Contribution)),
+              0)
+        << isa_name(isa);
   }
 }
 
@@ -222,6 +231,9 @@ TEST(ContactKernel, UniformModuliAsScalarsGiveTheBitsOfThePerParticleOnes) {
   }
   EXPECT_EQ(std::memcmp(s.c.contrib.data(), ref.c.contrib.data(),
                         s.c.contrib.size() * sizeof(ContactStore::Contribution)),
+            0);
+  EXPECT_EQ(std::memcmp(s.c.row_sum.data(), ref.c.row_sum.data(),
+                        s.c.row_sum.size() * sizeof(ContactStore::Contribution)),
             0);
 }
 

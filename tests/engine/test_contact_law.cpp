@@ -224,7 +224,9 @@ TEST(RollingLaw, MomentIsOppositeOnTheTwoSpheresAndActsOnRotationsOnly) {
   const ContactStore& c = w.contacts();
   // Counter-rotating equal spheres roll without slip: no shear force, only a moment.
   EXPECT_LT(c.ft[0].norm(), 1e-9 * c.fn[0]);
-  const Vec3 ti = c.torque_on_i(0), tj = c.torque_on_j(0);
+  // one contact: the particles' torques are its two torques
+  const Vec3 ti = w.particles().t[c.i[0]], tj = w.particles().t[c.j[0]];
+  EXPECT_EQ(tj, c.torque_on_j(0));
   EXPECT_GT(ti.norm(), 0.0);
   EXPECT_NEAR((ti + tj).norm(), 0.0, 1e-12 * ti.norm());
   // Translational forces stay along the normal.

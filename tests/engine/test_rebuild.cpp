@@ -49,8 +49,8 @@ TEST(Rebuild, ArraysDoNotDependOnTheThreadCount) {
     EXPECT_EQ(a.slot_of_id(), b.slot_of_id()) << threads;
     EXPECT_EQ(ca.i, cb.i) << threads;
     EXPECT_EQ(ca.j, cb.j) << threads;
-    EXPECT_EQ(ca.adj_start, cb.adj_start) << threads;
-    EXPECT_EQ(ca.i_offset, cb.i_offset) << threads;
+    EXPECT_EQ(ca.row, cb.row) << threads;
+    EXPECT_EQ(ca.j_start, cb.j_start) << threads;
     EXPECT_EQ(ca.at_j, cb.at_j) << threads;
     EXPECT_EQ(ca.flags, cb.flags) << threads;
     ASSERT_EQ(ca.ft.size(), cb.ft.size());
@@ -61,28 +61,29 @@ TEST(Rebuild, ArraysDoNotDependOnTheThreadCount) {
   }
 }
 
-TEST(Rebuild, AdjacencyListsEachParticlesPairsInPairOrder) {
+TEST(Rebuild, EachParticleFindsItsRowAndItsPairsAsJInPairOrder) {
   const World w = squeezed(3);
   const ContactStore& c = w.contacts();
   const size_t n = w.particle_count();
   ASSERT_GT(c.size(), 2 * n);
-  ASSERT_EQ(c.adj_start.size(), n + 1);
-  ASSERT_EQ(c.contrib.size(), 2 * c.size());
-  // Serial reference: visit the pairs in order, append to each particle's list.
-  std::vector<uint32_t> start(n + 1, 0);
-  for (size_t k = 0; k < c.size(); ++k) {
+  ASSERT_EQ(c.row.size(), n + 1);
+  ASSERT_EQ(c.j_start.size(), n + 1);
+  ASSERT_EQ(c.contrib.size(), c.size());
+  ASSERT_EQ(c.row_sum.size(), n);
+  // Serial reference: visit the pairs in order, append each to its j's list; the row of s
+  // starts at its first pair with i >= s.
+  std::vector<uint32_t> start(n + 1, 0), row(n + 1, static_cast<uint32_t>(c.size()));
+  for (size_t k = c.size(); k-- > 0;) {
     ASSERT_LT(c.i[k], c.j[k]);
     if (k) {
       ASSERT_TRUE(c.i[k - 1] < c.i[k] || (c.i[k - 1] == c.i[k] && c.j[k - 1] < c.j[k]));
     }
-    ++start[c.i[k] + 1];
+    for (size_t s = k ? c.i[k - 1] + 1 : 0; s <= c.i[k]; ++s) row[s] = static_cast<uint32_t>(k);
     ++start[c.j[k] + 1];
   }
   for (size_t s = 0; s < n; ++s) start[s + 1] += start[s];
-  EXPECT_EQ(c.adj_start, start);
+  EXPECT_EQ(c.row, row);
+  EXPECT_EQ(c.j_start, start);
   std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-  for (size_t k = 0; k < c.size(); ++k) {
-    EXPECT_EQ(c.at_i(k), fill[c.i[k]]++) << k;
-    EXPECT_EQ(c.at_j[k], fill[c.j[k]]++) << k;
-  }
+  for (size_t k = 0; k < c.size(); ++k) EXPECT_EQ(c.at_j[k], fill[c.j[k]]++) << k;
 }
