@@ -21,14 +21,17 @@ row() {  # label, bench output
 }
 # The machine is shared: each triax row is the median (by particle-steps/s) of REPEAT runs.
 repeat="${REPEAT:-3}"
-median() {  # bench arguments...; prints the median run's output
-  local outs=() k
-  for ((k = 0; k < repeat; ++k)); do outs+=("$("$triax" bench "$@")"); done
-  python3 - "${outs[@]}" <<'PY'
+pick_median() {  # bench outputs...; prints the median one (by particle-steps/s)
+  python3 - "$@" <<'PY'
 import re, sys
 runs = sorted(sys.argv[1:], key=lambda s: float(re.search(r"particle_steps_per_s=([0-9.e+-]+)", s).group(1)))
 print(runs[len(runs) // 2])
 PY
+}
+median() {  # bench arguments...; prints the median run's output
+  local outs=() k
+  for ((k = 0; k < repeat; ++k)); do outs+=("$("$triax" bench "$@")"); done
+  pick_median "${outs[@]}"
 }
 echo "load: $(cut -d' ' -f1-3 /proc/loadavg)   cores: $(nproc)   steps: $steps   median of $repeat runs"
 printf '%-38s %10s %14s %10s %8s %9s\n' "run" "ms/step" "part-steps/s" "contacts" "B/part" "RSS MB"
@@ -41,14 +44,22 @@ row "triax 10,648, 2 threads ($(echo "$t2" | field isa))" "$t2"
 # Scaling at equal state: the tiled sample runs few steps (its contacts per sphere are those
 # of the packing, ~2.3), so the 10,648 reference runs the same steps from the same start
 # (after 2000 steps of shear it has lost a quarter of its contacts, and work with them).
+# The small and the large runs alternate, so that both see the same state of the machine.
 bigsteps=$((steps / 40 > 20 ? steps / 40 : 20))
-s1=$(REPEAT=$((repeat + 2)) median --packing "$packing" --steps "$bigsteps" --warmup 10 --threads 1)
+small1=() small2=() large1=() large2=()
+for ((k = 0; k < repeat; ++k)); do
+  small1+=("$("$triax" bench --packing "$packing" --steps "$bigsteps" --warmup 10 --threads 1)")
+  large1+=("$("$triax" bench --packing "$packing" --steps "$bigsteps" --warmup 10 --threads 1 --tile 5,5,4)")
+  small2+=("$("$triax" bench --packing "$packing" --steps "$bigsteps" --warmup 10 --threads 2)")
+  large2+=("$("$triax" bench --packing "$packing" --steps "$bigsteps" --warmup 10 --threads 2 --tile 5,5,4)")
+done
+s1=$(pick_median "${small1[@]}")
 row "triax 10,648, 1 thr, $bigsteps steps" "$s1"
-s2=$(REPEAT=$((repeat + 2)) median --packing "$packing" --steps "$bigsteps" --warmup 10 --threads 2)
+s2=$(pick_median "${small2[@]}")
 row "triax 10,648, 2 thr, $bigsteps steps" "$s2"
-big1=$(median --packing "$packing" --steps "$bigsteps" --warmup 10 --threads 1 --tile 5,5,4)
+big1=$(pick_median "${large1[@]}")
 row "triax 1,064,800 (tile 5,5,4), 1 thr" "$big1"
-big=$(median --packing "$packing" --steps "$bigsteps" --warmup 10 --threads 2 --tile 5,5,4)
+big=$(pick_median "${large2[@]}")
 row "triax 1,064,800 (tile 5,5,4), 2 thr" "$big"
 echo "$t2" | grep -E "ms_per_step" | sed 's/^/  split (2 threads): /'
 echo "$big" | grep -E "ms_per_step" | sed 's/^/  split (1.06 M, 2 threads): /'
