@@ -411,22 +411,16 @@ void World::update_particles() {
         // 1. Pair forces in each particle's fixed order: its entries as j, then its row sum.
         for (int64_t s = s0; s < s1; ++s) {
           double f0 = 0, f1 = 0, f2 = 0, t0 = 0, t1 = 0, t2 = 0;
-          for (uint32_t e = start[s]; e < start[s + 1]; ++e) {
-            const double* c = contrib[e].f.data();  // f then t, 6 doubles
-            f0 += c[0];
-            f1 += c[1];
-            f2 += c[2];
-            t0 += c[3];
-            t1 += c[4];
-            t2 += c[5];
-          }
-          const double* c = row_sum[s].f.data();
-          f0 += c[0];
-          f1 += c[1];
-          f2 += c[2];
-          t0 += c[3];
-          t1 += c[4];
-          t2 += c[5];
+          auto add = [&](const ContactStore::Contribution& c) {  // f then t, 6 doubles
+            f0 += c.f[0];
+            f1 += c.f[1];
+            f2 += c.f[2];
+            t0 += c.t[0];
+            t1 += c.t[1];
+            t2 += c.t[2];
+          };
+          for (uint32_t e = start[s]; e < start[s + 1]; ++e) add(contrib[e]);
+          add(row_sum[s]);
           f_out[s] = Vec3(f0, f1, f2);
           t_out[s] = Vec3(t0, t1, t2);
         }
