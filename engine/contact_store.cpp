@@ -95,12 +95,7 @@ void ContactStore::build_adjacency(size_t particles, std::vector<uint32_t>& rows
     }
   });
   j_start[n] = total;
-  // dead content: the buffer is reused, or freed and grown a little
-  if (static_cast<size_t>(np) > at_j.capacity()) {
-    std::vector<uint32_t>().swap(at_j);
-    reserve_huge(at_j, np + np / 64);
-  }
-  at_j.resize(np);
+  regrow(at_j, np);
   // Block b's first entry for slot j follows those of the earlier blocks (counted before
   // any block starts to fill); its own entries for j then follow in pair order.
   std::vector<std::vector<uint32_t>> next(parts);
@@ -119,20 +114,17 @@ void ContactStore::build_adjacency(size_t particles, std::vector<uint32_t>& rows
     const uint32_t lo = span[b].lo;
     for (int64_t k = k0; k < k1; ++k) at_j[k] = at[j[k] - lo]++;
   });
-  if (static_cast<size_t>(np) > contrib.capacity()) {
-    std::vector<Contribution>().swap(contrib);
-    reserve_huge(contrib, np + np / 64);
-  }
-  contrib.resize(np);
-  reserve_huge(row_sum, particles);
-  row_sum.resize(particles);
-  for (auto* v : {&contrib, &row_sum})
-    pool.for_range(
-        static_cast<int64_t>(v->size()),
-        [&](int64_t e0, int64_t e1) {
-          std::fill(v->begin() + e0, v->begin() + e1, Contribution{Vec3::Zero(), Vec3::Zero()});
-        },
-        grain);
+  // The entries of pairs that do not touch stay zero; the row sums are written whole by
+  // every force pass.
+  regrow(contrib, np);
+  pool.for_range(
+      np,
+      [&](int64_t e0, int64_t e1) {
+        std::fill(contrib.begin() + e0, contrib.begin() + e1,
+                  Contribution{Vec3::Zero(), Vec3::Zero()});
+      },
+      grain);
+  regrow(row_sum, particles);
 }
 
 void WallContacts::resize(size_t n) {

@@ -40,8 +40,8 @@ struct ContactStore {
   size_t size() const { return i.size(); }
   void resize(size_t n);
   // row (taken from `rows`, as pair_rows gives it; `rows` gets the old buffer), j_start and
-  // at_j from i and j, contrib and row_sum zeroed. Blocks of `grain` pairs or more run on
-  // the pool; the arrays do not depend on it.
+  // at_j from i and j, contrib zeroed, row_sum sized. Blocks of `grain` pairs or more run
+  // on the pool; the arrays do not depend on it.
   void build_adjacency(size_t particles, std::vector<uint32_t>& rows, ThreadPool& pool,
                        int64_t grain);
 };

@@ -25,4 +25,17 @@ void reserve_huge(std::vector<T>& v, size_t n) {
   v.swap(fresh);
 }
 
+// Resizes v, whose content is dead, to n. It keeps its buffer when it can (fresh pages
+// cost more than the writes); growing, it is freed first (no copy, no two buffers held)
+// and takes a little more: a neighbour list grows by a few pairs at a time, and doubling
+// would waste up to half of it.
+template <class T>
+void regrow(std::vector<T>& v, size_t n) {
+  if (n > v.capacity()) {
+    std::vector<T>().swap(v);
+    reserve_huge(v, n + n / 64);
+  }
+  v.resize(n);
+}
+
 }  // namespace triax

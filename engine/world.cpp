@@ -28,19 +28,6 @@ double sphere_mass(double density, double r) {
   return density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
 }
 
-// Resizes v, whose content is dead, to n. It keeps its buffer when it can (fresh pages
-// cost more than the writes); growing, it is freed first (no copy, no two buffers held)
-// and takes a little more: a neighbour list grows by a few pairs at a time, and
-// doubling would waste up to half of it.
-template <class T>
-void regrow(std::vector<T>& v, size_t n) {
-  if (n > v.capacity()) {
-    std::vector<T>().swap(v);
-    reserve_huge(v, n + n / 64);
-  }
-  v.resize(n);
-}
-
 }  // namespace
 
 World::World(const Material& material, const WallMaterial& wall_material)
@@ -194,8 +181,9 @@ void World::rebuild() {
   //    i goes there and the new j into at_j, which is rebuilt last. The buffers of the
   //    list are reused from rebuild to rebuild: fresh pages cost more than the copies.
   std::vector<uint32_t> rows;
-  rows.swap(c_.row);  // its buffer
-  pair_rows(c_.i, static_cast<size_t>(n), pool, grain, rows);
+  rows.swap(c_.row);  // the old list's rows, unless particles came since
+  if (rows.size() != static_cast<size_t>(n) + 1)
+    pair_rows(c_.i, static_cast<size_t>(n), pool, grain, rows);
   search_.find(p_, skin_, pool, c_.i, c_.at_j);
   const int64_t np = static_cast<int64_t>(c_.i.size());
   lap(tr.pairs);
