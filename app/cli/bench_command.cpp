@@ -193,9 +193,10 @@ void add_bench_command(CLI::App& app) {
         throw CLI::RuntimeError(2);
       }
     }
+    const std::array<int, 3> tiles = *parse_tiles(opt->tile);  // checked by the option
     Packing pk;
     try {
-      pk = tiled(read_packing(opt->packing), *parse_tiles(opt->tile));
+      pk = tiled(read_packing(opt->packing), tiles);
     } catch (const PackingError& e) {
       std::fprintf(stderr, "triax: %s\n", e.what());
       throw CLI::RuntimeError(2);
@@ -224,7 +225,7 @@ void add_bench_command(CLI::App& app) {
       test->skip_to_shear();
       // Same wall speed as the single packing (the strain rate of a sample NY tiles high would
       // move its walls NY times faster and rebuild the neighbour list that much more).
-      test->set_strain_rate(test->strain_rate() / (*parse_tiles(opt->tile))[1]);  // y: axial
+      test->set_strain_rate(test->strain_rate() / tiles[1]);  // y: axial
     }
     auto run = [&](int64_t n) {
       if (opt->stage == "shear") {
