@@ -86,10 +86,9 @@ std::optional<std::array<int, 3>> parse_tiles(const std::string& s) {
     t[n++] = v;
     at += used;
     if (at == s.size()) break;
-    if (s[at] != ',') return std::nullopt;
+    if (n == 3 || s[at] != ',') return std::nullopt;  // more after the third, or no comma
     ++at;
   }
-  if (at != s.size()) return std::nullopt;
   if (n == 1) return std::array<int, 3>{t[0], t[0], t[0]};
   if (n == 3) return t;
   return std::nullopt;

@@ -33,7 +33,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int code = app.exit(e);  // prints the message (or the help)
+    // Our commands choose their codes (2 bad input, 3 stopped early); every error of the
+    // command line itself (an option out of range, a missing file) is bad input: 2, not
+    // CLI11's own numbers (105, 106, ...).
+    if (dynamic_cast<const CLI::RuntimeError*>(&e) != nullptr || code == 0) return code;
+    return 2;
   }
   return 0;
 }

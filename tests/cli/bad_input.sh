@@ -14,4 +14,7 @@ expect2 "expected a number" run --set test.sigma3_kpa=abc --out "$work/a"
 printf 'box 0 1 0 1 0 1\n0.5 0.5 0.5 0.1\n0.2 x 0.2 0.1\n' >"$work/bad.txt"
 expect2 ":3:" run --set "sample.packing_file=$work/bad.txt" --out "$work/a"
 expect2 "bad.txt:3:" bench --packing "$work/bad.txt"
+for tile in 0 21 5,4 5,0,4 5,5,4, x; do
+  expect2 "expected N or NX,NY,NZ with each in 1..20, got '$tile'" bench --packing "$work/bad.txt" --tile "$tile"
+done
 echo "cli bad input: ok"
