@@ -18,6 +18,9 @@
 
 namespace triax {
 
+// at_j of a pair whose j sums its contributions in the caller's ring (contact_kernel_body).
+inline constexpr uint32_t kInRing = 0xffffffffu;
+
 // What the force pass reads and writes. Vectors are 3 consecutive doubles per slot or pair.
 struct ContactKernelArgs {
   const double* x;     // positions, per slot
@@ -32,17 +35,34 @@ struct ContactKernelArgs {
   double* ft;            // per pair: shear force history
   double* theta;         // per pair: rolling rotation history
   const uint32_t* row;   // pairs of slot s as i: [row[s], row[s + 1])
-  double* row_sum;       // per slot: force (3), torque (3) of its row
-  double* contrib;       // per j entry: force (3), torque (3) (ContactStore::Contribution)
-  const uint32_t* at_j;  // entry of pair k in j's list
+  const uint32_t* at_j;  // per pair: kInRing, or the entry of j's deferred list in `side`
+  double* side;          // per deferred entry: force (3), torque (3) on j
   double* fn;            // per pair: normal force magnitude
   uint8_t* flags;        // per pair: ContactFlags
   double tan_mu, eta, dt;
   double series_factor, beta;  // LawParameters: the pair stiffnesses (eqs. 6, 9) per lane
 };
 
-// Evaluates the rows of slots [s0, s1): their pairs, and their row sums.
-using ContactKernel = void (*)(const ContactKernelArgs& a, int64_t s0, int64_t s1);
+// Where one call (one thread) puts what its pairs give the particles, tile by tile.
+struct ContactKernelSink {
+  // Per slot of the current tile, from its first: force (3), torque (3) of its row (its
+  // pairs as i), summed in pair order; written whole for each tile.
+  double* row_sum;
+  // Per slot j, at (j & ring_mask): force (3), torque (3) of j's pairs as j whose at_j is
+  // kInRing, added in pair order to what is there. The caller zeroes a slot after use;
+  // the ring must span the slots of a tile plus the farthest j - i of such pairs.
+  double* ring;
+  uint64_t ring_mask;
+  int64_t tile;  // slots per tile (the last may be shorter)
+  // Called after each tile [t0, t1): its row sums are complete, and so are the ring sums
+  // of its slots if the calls cover the slots in order from the first j's first i.
+  void (*done)(void* ctx, int64_t t0, int64_t t1);
+  void* ctx;
+};
+
+// Evaluates the rows of slots [s0, s1) (their pairs), tile by tile.
+using ContactKernel = void (*)(const ContactKernelArgs& a, const ContactKernelSink& out, int64_t s0,
+                               int64_t s1);
 ContactKernel contact_kernel(Isa isa);  // falls back to the baseline if isa is unsupported
 
 }  // namespace triax

@@ -42,7 +42,9 @@ struct alignas(64) Block {
 inline void separate(const ContactKernelArgs& a, int64_t k) {
   a.flags[k] = 0;
   for (int c = 0; c < 3; ++c) a.ft[3 * k + c] = a.theta[3 * k + c] = 0;
-  for (int c = 0; c < 6; ++c) a.contrib[6 * size_t(a.at_j[k]) + c] = 0;
+  // (a ring sum just gets nothing; a deferred entry is read whole, so it is cleared)
+  if (a.at_j[k] != kInRing)
+    for (int c = 0; c < 6; ++c) a.side[6 * size_t(a.at_j[k]) + c] = 0;
   a.fn[k] = 0;
 }
 
@@ -153,14 +155,7 @@ void evaluate_lanes(Block& b, int lanes, const double tan_mu, const double eta, 
   }
 }
 
-void run(const ContactKernelArgs& a, int64_t s0, int64_t s1) {
-  const int64_t k0 = a.row[s0], k1 = a.row[s1];
-  // Row sums, in pair order. All start at zero (rows without a touching pair stay so);
-  // each touching pair then adds to its i's sum in memory: no branch on where a row starts
-  // (about every other pair, in no predictable pattern), and no dependency from one row to
-  // the next (a register sum reset by a select would chain all of them).
-  std::memset(static_cast<void*>(a.row_sum + 6 * size_t(s0)), 0,
-              6 * sizeof(double) * size_t(s1 - s0));
+void run(const ContactKernelArgs& a, const ContactKernelSink& out, int64_t s0, int64_t s1) {
   Block b;
   std::memset(static_cast<void*>(&b), 0, sizeof b);  // lanes past the last are finite
   const bool uniform = a.kn == nullptr;
@@ -177,109 +172,138 @@ void run(const ContactKernelArgs& a, int64_t s0, int64_t s1) {
   const double* __restrict ks = a.ks;
   const uint32_t* __restrict pi = a.pi;
   const uint32_t* __restrict pj = a.pj;
-  for (int64_t kb = k0; kb < k1; kb += kBlock) {
-    const int64_t ke = kb + kBlock < k1 ? kb + kBlock : k1;
-    // 1. Distances; the touching pairs are packed to the front of the lanes. No branch on
-    //    touching (about half the pairs are not, in no predictable order): separations are
-    //    marked in a mask and handled after the loop.
-    int n = 0;
-    uint64_t separated = 0;
-    for (int64_t k = kb; k < ke; ++k) {
-      // What the pair one block ahead reads and writes on its j. In slot (cell row) order
-      // the partners of consecutive spheres form a dozen streams, one per neighbour row
-      // and array: more than the hardware follows once they leave the cache (large
-      // samples), so they are asked for here.
-      if (k + kAhead < k1) {
-        const size_t jp = pj[k + kAhead];
-        __builtin_prefetch(x + 3 * jp, 0, 2);
-        __builtin_prefetch(r + jp, 0, 2);
-        __builtin_prefetch(v + 3 * jp, 0, 2);
-        __builtin_prefetch(w + 3 * jp, 0, 2);
-        __builtin_prefetch(a.contrib + 6 * size_t(a.at_j[k + kAhead]), 1, 2);
+  double* ring = out.ring;  // not restrict: the tile callback reads both
+  const uint64_t mask = out.ring_mask;
+  const int64_t k_end = a.row[s1];  // of the whole call: prefetches run across tiles
+  const int64_t tile = out.tile > 0 ? out.tile : s1 - s0;
+  for (int64_t t0 = s0; t0 < s1; t0 += tile) {
+    const int64_t t1 = t0 + tile < s1 ? t0 + tile : s1;
+    const int64_t k0 = a.row[t0], k1 = a.row[t1];
+    // Row sums, in pair order. All start at zero (rows without a touching pair stay so);
+    // each touching pair then adds to its i's sum in memory: no branch on where a row starts
+    // (about every other pair, in no predictable pattern), and no dependency from one row to
+    // the next (a register sum reset by a select would chain all of them).
+    double* row_sum = out.row_sum;
+    std::memset(static_cast<void*>(row_sum), 0, 6 * sizeof(double) * size_t(t1 - t0));
+    for (int64_t kb = k0; kb < k1; kb += kBlock) {
+      const int64_t ke = kb + kBlock < k1 ? kb + kBlock : k1;
+      // 1. Distances; the touching pairs are packed to the front of the lanes. No branch on
+      //    touching (about half the pairs are not, in no predictable order): separations are
+      //    marked in a mask and handled after the loop.
+      int n = 0;
+      uint64_t separated = 0;
+      for (int64_t k = kb; k < ke; ++k) {
+        // What the pair one block ahead reads and writes on its j. In slot (cell row) order
+        // the partners of consecutive spheres form a dozen streams, one per neighbour row
+        // and array: more than the hardware follows once they leave the cache (large
+        // samples), so they are asked for here.
+        if (k + kAhead < k_end) {
+          const size_t jp = pj[k + kAhead];
+          __builtin_prefetch(x + 3 * jp, 0, 2);
+          __builtin_prefetch(r + jp, 0, 2);
+          __builtin_prefetch(v + 3 * jp, 0, 2);
+          __builtin_prefetch(w + 3 * jp, 0, 2);
+          // j's ring sum: its first pair of the step finds it where the slot of j - ring
+          // size left it, long out of the first cache levels.
+          __builtin_prefetch(ring + 6 * (jp & mask), 1, 2);
+        }
+        const uint32_t i = pi[k], j = pj[k];
+        const double* xi = x + 3 * size_t(i);
+        const double* xj = x + 3 * size_t(j);
+        const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        const double rs = r[i] + r[j];
+        b.dx[n] = dx;
+        b.dy[n] = dy;
+        b.dz[n] = dz;
+        b.d2[n] = d2;
+        b.ri[n] = r[i];
+        b.rj[n] = r[j];
+        b.k[n] = static_cast<uint32_t>(k);
+        const bool touch = d2 < rs * rs;
+        separated |= uint64_t(!touch & (a.flags[k] != 0)) << (k - kb);
+        n += touch;
       }
-      const uint32_t i = pi[k], j = pj[k];
-      const double* xi = x + 3 * size_t(i);
-      const double* xj = x + 3 * size_t(j);
-      const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      const double rs = r[i] + r[j];
-      b.dx[n] = dx;
-      b.dy[n] = dy;
-      b.dz[n] = dz;
-      b.d2[n] = d2;
-      b.ri[n] = r[i];
-      b.rj[n] = r[j];
-      b.k[n] = static_cast<uint32_t>(k);
-      const bool touch = d2 < rs * rs;
-      separated |= uint64_t(!touch & (a.flags[k] != 0)) << (k - kb);
-      n += touch;
-    }
-    for (; separated; separated &= separated - 1) separate(a, kb + __builtin_ctzll(separated));
-    // 2. The rest of their inputs.
-    for (int l = 0; l < n; ++l) {
-      const size_t k = b.k[l];
-      const size_t i = pi[k], j = pj[k];
-      const double* vi = v + 3 * i;
-      const double* vj = v + 3 * j;
-      const double* wi = w + 3 * i;
-      const double* wj = w + 3 * j;
-      b.dvx[l] = vj[0] - vi[0];
-      b.dvy[l] = vj[1] - vi[1];
-      b.dvz[l] = vj[2] - vi[2];
-      b.wix[l] = wi[0];
-      b.wiy[l] = wi[1];
-      b.wiz[l] = wi[2];
-      b.wjx[l] = wj[0];
-      b.wjy[l] = wj[1];
-      b.wjz[l] = wj[2];
-      b.ftx[l] = a.ft[3 * k];
-      b.fty[l] = a.ft[3 * k + 1];
-      b.ftz[l] = a.ft[3 * k + 2];
-      b.thx[l] = a.theta[3 * k];
-      b.thy[l] = a.theta[3 * k + 1];
-      b.thz[l] = a.theta[3 * k + 2];
-    }
-    if (!uniform)
+      for (; separated; separated &= separated - 1) separate(a, kb + __builtin_ctzll(separated));
+      // 2. The rest of their inputs.
       for (int l = 0; l < n; ++l) {
-        const size_t i = pi[b.k[l]], j = pj[b.k[l]];
-        b.kni[l] = kn[i];
-        b.knj[l] = kn[j];
-        b.ksi[l] = ks[i];
-        b.ksj[l] = ks[j];
+        const size_t k = b.k[l];
+        const size_t i = pi[k], j = pj[k];
+        const double* vi = v + 3 * i;
+        const double* vj = v + 3 * j;
+        const double* wi = w + 3 * i;
+        const double* wj = w + 3 * j;
+        b.dvx[l] = vj[0] - vi[0];
+        b.dvy[l] = vj[1] - vi[1];
+        b.dvz[l] = vj[2] - vi[2];
+        b.wix[l] = wi[0];
+        b.wiy[l] = wi[1];
+        b.wiz[l] = wi[2];
+        b.wjx[l] = wj[0];
+        b.wjy[l] = wj[1];
+        b.wjz[l] = wj[2];
+        b.ftx[l] = a.ft[3 * k];
+        b.fty[l] = a.ft[3 * k + 1];
+        b.ftz[l] = a.ft[3 * k + 2];
+        b.thx[l] = a.theta[3 * k];
+        b.thy[l] = a.theta[3 * k + 1];
+        b.thz[l] = a.theta[3 * k + 2];
       }
-    // 3. The law over whole vectors of lanes (stale lanes hold finite values of earlier
-    //    pairs and are not written back).
-    const int lanes = (n + kLaneRound - 1) / kLaneRound * kLaneRound;
-    evaluate_lanes(b, lanes, a.tan_mu, a.eta, a.dt, a.series_factor, a.beta);
-    // 4. Results back to the pairs, into the row sum of i and the entry of j.
-    for (int l = 0; l < n; ++l) {
-      const size_t k = b.k[l];
-      double* ft = a.ft + 3 * k;
-      ft[0] = b.ftx[l];
-      ft[1] = b.fty[l];
-      ft[2] = b.ftz[l];
-      double* th = a.theta + 3 * k;
-      th[0] = b.thx[l];
-      th[1] = b.thy[l];
-      th[2] = b.thz[l];
-      double* sum = a.row_sum + 6 * size_t(pi[k]);
-      sum[0] += b.fx[l];
-      sum[1] += b.fy[l];
-      sum[2] += b.fz[l];
-      sum[3] += b.tix[l];
-      sum[4] += b.tiy[l];
-      sum[5] += b.tiz[l];
-      double* cj = a.contrib + 6 * size_t(a.at_j[k]);
-      cj[0] = -b.fx[l];
-      cj[1] = -b.fy[l];
-      cj[2] = -b.fz[l];
-      cj[3] = b.tjx[l];
-      cj[4] = b.tjy[l];
-      cj[5] = b.tjz[l];
-      a.fn[k] = b.fn[l];
-      a.flags[k] = static_cast<uint8_t>(kTouching | (b.slide[l] != 0 ? kSliding : 0) |
-                                        (b.plastic[l] != 0 ? kRollingPlastic : 0));
+      if (!uniform)
+        for (int l = 0; l < n; ++l) {
+          const size_t i = pi[b.k[l]], j = pj[b.k[l]];
+          b.kni[l] = kn[i];
+          b.knj[l] = kn[j];
+          b.ksi[l] = ks[i];
+          b.ksj[l] = ks[j];
+        }
+      // 3. The law over whole vectors of lanes (stale lanes hold finite values of earlier
+      //    pairs and are not written back).
+      const int lanes = (n + kLaneRound - 1) / kLaneRound * kLaneRound;
+      evaluate_lanes(b, lanes, a.tan_mu, a.eta, a.dt, a.series_factor, a.beta);
+      // 4. Results back to the pairs, into the row sum of i, and into j's ring sum (or its
+      //    deferred entry).
+      for (int l = 0; l < n; ++l) {
+        const size_t k = b.k[l];
+        double* ft = a.ft + 3 * k;
+        ft[0] = b.ftx[l];
+        ft[1] = b.fty[l];
+        ft[2] = b.ftz[l];
+        double* th = a.theta + 3 * k;
+        th[0] = b.thx[l];
+        th[1] = b.thy[l];
+        th[2] = b.thz[l];
+        double* sum = row_sum + 6 * size_t(pi[k] - t0);
+        sum[0] += b.fx[l];
+        sum[1] += b.fy[l];
+        sum[2] += b.fz[l];
+        sum[3] += b.tix[l];
+        sum[4] += b.tiy[l];
+        sum[5] += b.tiz[l];
+        const uint32_t e = a.at_j[k];
+        if (e == kInRing) {
+          double* cj = ring + 6 * (pj[k] & mask);
+          cj[0] += -b.fx[l];
+          cj[1] += -b.fy[l];
+          cj[2] += -b.fz[l];
+          cj[3] += b.tjx[l];
+          cj[4] += b.tjy[l];
+          cj[5] += b.tjz[l];
+        } else {
+          double* cj = a.side + 6 * size_t(e);
+          cj[0] = -b.fx[l];
+          cj[1] = -b.fy[l];
+          cj[2] = -b.fz[l];
+          cj[3] = b.tjx[l];
+          cj[4] = b.tjy[l];
+          cj[5] = b.tjz[l];
+        }
+        a.fn[k] = b.fn[l];
+        a.flags[k] = static_cast<uint8_t>(kTouching | (b.slide[l] != 0 ? kSliding : 0) |
+                                          (b.plastic[l] != 0 ? kRollingPlastic : 0));
+      }
     }
+    if (out.done) out.done(out.ctx, t0, t1);
   }
 }
 

@@ -37,94 +37,107 @@ void pair_rows(const std::vector<uint32_t>& i, size_t particles, ThreadPool& poo
   std::fill(rows.begin() + tail, rows.end(), static_cast<uint32_t>(np));
 }
 
-void ContactStore::build_adjacency(size_t particles, std::vector<uint32_t>& rows, ThreadPool& pool,
-                                   int64_t grain) {
+void ContactStore::build_adjacency(std::vector<uint32_t>& rows) {
+  row.swap(rows);
+}
+
+void ContactStore::plan(size_t particles, int parts, uint32_t max_span, ThreadPool& pool,
+                        int64_t grain) {
+  constexpr uint32_t kNone = 0xffffffffu;
   const int64_t np = static_cast<int64_t>(size());
   const int64_t n = static_cast<int64_t>(particles);
-  row.swap(rows);
-  // Slot s lists its pairs as j in pair order. Each block of pairs counts its j's over the
-  // span [jlo, jhi] they fall in, a little more than the block's i range in cell order.
-  const int parts = pool.blocks(np, grain);
+  parts = std::max(parts, 1);
+  // Per block of pairs, over the span [lo, hi] of its j's (a little more than the block's
+  // i range in cell order): each j's first i there (pairs are sorted by i: the smallest)
+  // and its number of pairs.
+  const int bparts = pool.blocks(np, grain);
   struct Span {
     uint32_t lo = 0;
-    std::vector<uint32_t> count;  // per j in [lo, lo + count.size())
+    std::vector<uint32_t> first, count;  // per j in [lo, lo + count.size())
   };
-  std::vector<Span> span(parts);
-  pool.for_blocks(np, parts, [&](int b, int64_t k0, int64_t k1) {
+  std::vector<Span> span(bparts);
+  pool.for_blocks(np, bparts, [&](int b, int64_t k0, int64_t k1) {
     if (k0 == k1) return;
     uint32_t lo = j[k0], hi = j[k0];
     for (int64_t k = k0; k < k1; ++k) {
       lo = std::min(lo, j[k]);
       hi = std::max(hi, j[k]);
     }
-    span[b].lo = lo;
-    span[b].count.assign(hi - lo + 1, 0);
-    for (int64_t k = k0; k < k1; ++k) ++span[b].count[j[k] - lo];
+    Span& sp = span[b];
+    sp.lo = lo;
+    sp.first.assign(hi - lo + 1, kNone);
+    sp.count.assign(hi - lo + 1, 0);
+    for (int64_t k = k0; k < k1; ++k) {
+      const uint32_t o = j[k] - lo;
+      if (sp.count[o]++ == 0) sp.first[o] = i[k];
+    }
   });
-  auto as_j = [&](int b, int64_t s) -> uint32_t {
+  auto in_span = [&](int b, int64_t s) -> int64_t {  // offset of s in block b's span, or -1
     const Span& sp = span[b];
-    return s >= sp.lo && s - sp.lo < static_cast<int64_t>(sp.count.size()) ? sp.count[s - sp.lo]
-                                                                           : 0;
+    const int64_t o = s - sp.lo;
+    return o >= 0 && o < static_cast<int64_t>(sp.count.size()) ? o : -1;
   };
-  // Degrees, then their exclusive scan (integers: any split gives the same sums).
-  j_start.resize(n + 1);
-  const int sparts = pool.blocks(n, grain);
-  std::array<uint32_t, 64> base{};
-  pool.for_blocks(n, sparts, [&](int t, int64_t s0, int64_t s1) {
-    uint32_t sum = 0;
-    for (int64_t s = s0; s < s1; ++s) {
-      uint32_t d = 0;
-      for (int b = 0; b < parts; ++b) d += as_j(b, s);
-      j_start[s] = d;
-      sum += d;
-    }
-    base[t] = sum;
-  });
-  uint32_t total = 0;
-  for (int t = 0; t < sparts; ++t) {
-    const uint32_t sum = base[t];
-    base[t] = total;
-    total += sum;
-  }
-  pool.for_blocks(n, sparts, [&](int t, int64_t s0, int64_t s1) {
-    uint32_t at = base[t];
-    for (int64_t s = s0; s < s1; ++s) {
-      const uint32_t d = j_start[s];
-      j_start[s] = at;
-      at += d;
-    }
-  });
-  j_start[n] = total;
-  regrow(at_j, np);
-  // Block b's first entry for slot j follows those of the earlier blocks (counted before
-  // any block starts to fill); its own entries for j then follow in pair order.
-  std::vector<std::vector<uint32_t>> next(parts);
-  pool.for_blocks(np, parts, [&](int b, int64_t, int64_t) {
-    const Span& sp = span[b];
-    next[b].resize(sp.count.size());
-    for (size_t o = 0; o < sp.count.size(); ++o) {
-      const int64_t s = sp.lo + static_cast<int64_t>(o);
-      uint32_t at = j_start[s];
-      for (int e = 0; e < b; ++e) at += as_j(e, s);
-      next[b][o] = at;
-    }
-  });
-  pool.for_blocks(np, parts, [&](int b, int64_t k0, int64_t k1) {
-    uint32_t* __restrict at = next[b].data();
-    const uint32_t lo = span[b].lo;
-    for (int64_t k = k0; k < k1; ++k) at_j[k] = at[j[k] - lo]++;
-  });
-  // The entries of pairs that do not touch stay zero; the row sums are written whole by
-  // every force pass.
-  regrow(contrib, np);
+  // Each slot's first i as j (the earliest block holding it has it).
+  scratch.resize(n);
   pool.for_range(
-      np,
-      [&](int64_t e0, int64_t e1) {
-        std::fill(contrib.begin() + e0, contrib.begin() + e1,
-                  Contribution{Vec3::Zero(), Vec3::Zero()});
+      n,
+      [&](int64_t s0, int64_t s1) {
+        for (int64_t s = s0; s < s1; ++s) {
+          uint32_t first = kNone;
+          for (int b = 0; b < bparts && first == kNone; ++b)
+            if (const int64_t o = in_span(b, s); o >= 0) first = span[b].first[o];
+          scratch[s] = first;
+        }
       },
       grain);
-  regrow(row_sum, particles);
+  // Deferred slots (an i in an earlier chunk, or too far back) in slot order; scratch
+  // becomes each slot's index in that list.
+  deferred.clear();
+  side_start.assign(1, 0);
+  ring_span = 0;
+  for (int c = 0; c < parts; ++c) {
+    const int64_t c0 = n * c / parts, c1 = n * (c + 1) / parts;
+    for (int64_t s = c0; s < c1; ++s) {
+      const uint32_t first = scratch[s];
+      if (first == kNone) continue;
+      const uint32_t reach = static_cast<uint32_t>(s) - first;
+      if (first >= c0 && reach <= max_span) {
+        ring_span = std::max(ring_span, reach);
+        scratch[s] = kNone;
+        continue;
+      }
+      uint32_t count = 0;
+      for (int b = 0; b < bparts; ++b)
+        if (const int64_t o = in_span(b, s); o >= 0) count += span[b].count[o];
+      scratch[s] = static_cast<uint32_t>(deferred.size());
+      deferred.push_back(static_cast<uint32_t>(s));
+      side_start.push_back(side_start.back() + count);
+    }
+  }
+  // Entries: block b's first for a deferred j follows those of the earlier blocks, its
+  // own then follow in pair order.
+  regrow(at_j, np);
+  pool.for_blocks(np, bparts, [&](int b, int64_t k0, int64_t k1) {
+    Span& sp = span[b];
+    std::vector<uint32_t>& next = sp.first;  // reused: the next entry per deferred j
+    for (size_t o = 0; o < sp.count.size(); ++o) {
+      const uint32_t d = scratch[sp.lo + o];
+      if (d == kNone) continue;
+      uint32_t at = side_start[d];
+      for (int e = 0; e < b; ++e)
+        if (const int64_t oe = in_span(e, sp.lo + static_cast<int64_t>(o)); oe >= 0)
+          at += span[e].count[oe];
+      next[o] = at;
+    }
+    for (int64_t k = k0; k < k1; ++k) {
+      const uint32_t d = scratch[j[k]];
+      at_j[k] = d == kNone ? kInRing : next[j[k] - sp.lo]++;
+    }
+  });
+  // The entries of pairs that do not touch stay zero (the force pass writes the others).
+  side.assign(side_start.back(), Contribution{Vec3::Zero(), Vec3::Zero()});
+  side_row.resize(deferred.size());
+  plan_parts = parts;
 }
 
 void WallContacts::resize(size_t n) {

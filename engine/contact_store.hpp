@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/contact_flags.hpp"
+#include "engine/contact_kernel.hpp"
 #include "engine/contact_law.hpp"
 #include "engine/vec.hpp"
 
@@ -21,29 +22,42 @@ struct ContactStore {
   // results of the last step
   std::vector<double> fn;      // normal force magnitude (N)
   std::vector<uint8_t> flags;  // ContactFlags
-  // What the contacts give the particles, each step, for a sum in a fixed order whatever
-  // the thread count. On i: the force pass walks each particle's row (its pairs as i,
-  // consecutive, never split between threads) and writes their sum, row_sum[s]. On j:
-  // an entry per pair in per-particle order, the entries of slot s at
-  // contrib[j_start[s] .. j_start[s+1]), in pair order, pair k's at at_j[k] (the force
-  // pass scatters these: stores wait for nothing; loads in the particle pass would).
-  // Particle s adds its j entries, then its row sum.
+  std::vector<uint32_t> row;   // pairs with i == s: [row[s], row[s + 1])
+  // The buffers of the next rebuild's history (it reads the old while it writes the new):
+  // fresh pages each rebuild cost more than the memory (a third of a 10,648-sphere one).
+  std::vector<Vec3> spare_ft, spare_theta;
+
+  // What the contacts give the particles. The step is one pass over the slots, split into
+  // `parts` static chunks (slots [n b / parts, n (b + 1) / parts) to thread b): the force
+  // pass evaluates a tile of rows, then the particles of the tile are integrated, since
+  // a slot's pairs are all in its own row or in earlier rows (i < j). The force on slot s
+  // is its pairs as j in pair order, then its row: the same sum in the same order for any
+  // thread count. Its pairs as j are summed by the thread in a small ring buffer while
+  // the rows pass over it, unless s is deferred: s has a pair as j with an i of an earlier
+  // chunk (another thread, which reads s's state while this one would move it), or an i
+  // farther back than a ring spans. A deferred slot's pairs as j write entries of their
+  // own (`side`), and its row sum is kept (`side_row`); those slots are integrated after
+  // the pass. A few percent of the slots at two threads, none at one.
   struct Contribution {
     Vec3 f, t;  // force and torque on that particle
   };
-  std::vector<Contribution> contrib, row_sum;
-  std::vector<uint32_t> row;  // pairs with i == s: [row[s], row[s + 1])
-  std::vector<uint32_t> j_start, at_j;
+  int plan_parts = 0;                  // the split the plan is for (0: none yet)
+  uint32_t ring_span = 0;              // the farthest j - i of a pair summed in a ring
+  std::vector<uint32_t> deferred;      // deferred slots, ascending
+  std::vector<uint32_t> side_start;    // entries of deferred[d]: [side_start[d], side_start[d+1])
+  std::vector<uint32_t> at_j;          // per pair: kInRing or its j's entry in `side`
+  std::vector<Contribution> side;      // in pair order per deferred slot; zero if apart
+  std::vector<Contribution> side_row;  // the row sum of deferred[d], of the current step
+  std::vector<uint32_t> scratch;       // per slot, for the plan
 
-  Vec3 force_on_i(size_t k) const { return -contrib[at_j[k]].f; }
-  Vec3 torque_on_j(size_t k) const { return contrib[at_j[k]].t; }
   size_t size() const { return i.size(); }
   void resize(size_t n);
-  // row (taken from `rows`, as pair_rows gives it; `rows` gets the old buffer), j_start and
-  // at_j from i and j, contrib zeroed, row_sum sized. Blocks of `grain` pairs or more run
-  // on the pool; the arrays do not depend on it.
-  void build_adjacency(size_t particles, std::vector<uint32_t>& rows, ThreadPool& pool,
-                       int64_t grain);
+  // row, taken from `rows` (as pair_rows gives it; `rows` gets the old buffer).
+  void build_adjacency(std::vector<uint32_t>& rows);
+  // The deferred slots and at_j for `parts` chunks of `particles` slots (see above), and
+  // the ring span; pairs whose j - i exceeds max_span defer their j. Blocks of `grain`
+  // pairs or more run on the pool; the plan does not depend on it.
+  void plan(size_t particles, int parts, uint32_t max_span, ThreadPool& pool, int64_t grain);
 };
 
 // First pair of each slot s < particles in a pair list sorted by i (so the pairs with

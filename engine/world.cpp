@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -190,9 +191,12 @@ void World::rebuild() {
 
   // 5. History: each new pair looks itself up in the old list. Touching pairs keep their
   //    shear force and rolling rotation, oriented from the smaller new slot to the larger
-  //    (swapping i and j negates both). The last step's results are dead until the next
-  //    force pass: their buffer holds the new (ft, theta) meanwhile.
-  regrow(c_.contrib, np);
+  //    (swapping i and j negates both), written to the spare arrays: the old ones are
+  //    read until the last new pair has found its old one.
+  std::vector<Vec3>& new_ft = c_.spare_ft;
+  std::vector<Vec3>& new_theta = c_.spare_theta;
+  regrow(new_ft, np);
+  regrow(new_theta, np);
   regrow(c_.fn, np);
   std::vector<uint8_t> flags(np);
   {
@@ -202,7 +206,8 @@ void World::rebuild() {
     const Vec3* __restrict old_ft = c_.ft.data();
     const Vec3* __restrict old_theta = c_.theta.data();
     const uint8_t* __restrict old_flags = c_.flags.data();
-    ContactStore::Contribution* __restrict hist = c_.contrib.data();
+    Vec3* __restrict ft = new_ft.data();
+    Vec3* __restrict theta = new_theta.data();
     double* __restrict fn = c_.fn.data();
     uint8_t* __restrict new_flags = flags.data();
     pool.for_range(
@@ -217,10 +222,11 @@ void World::rebuild() {
               if (old_j[e] == hi) m = e;
             if (m < rows[lo + 1] && (old_flags[m] & kTouching)) {
               const double sign = a < b ? 1.0 : -1.0;
-              hist[k] = {sign * old_ft[m], sign * old_theta[m]};
+              ft[k] = sign * old_ft[m];
+              theta[k] = sign * old_theta[m];
               new_flags[k] = kTouching;
             } else {
-              hist[k] = {Vec3::Zero(), Vec3::Zero()};
+              ft[k] = theta[k] = Vec3::Zero();
               new_flags[k] = 0;
             }
             fn[k] = 0;
@@ -230,21 +236,12 @@ void World::rebuild() {
   }
   c_.j.swap(c_.at_j);
   c_.flags.swap(flags);
-  std::vector<uint8_t>().swap(flags);
-  regrow(c_.ft, np);
-  regrow(c_.theta, np);
-  pool.for_range(
-      np,
-      [&](int64_t k0, int64_t k1) {
-        for (int64_t k = k0; k < k1; ++k) {
-          c_.ft[k] = c_.contrib[k].f;
-          c_.theta[k] = c_.contrib[k].t;
-        }
-      },
-      grain);
+  c_.ft.swap(new_ft);
+  c_.theta.swap(new_theta);
   lap(tr.history);
   pair_rows(c_.i, static_cast<size_t>(n), pool, grain, rows);
-  c_.build_adjacency(static_cast<size_t>(n), rows, pool, grain);
+  c_.build_adjacency(rows);
+  c_.plan(static_cast<size_t>(n), pool.blocks(n, grain_), max_ring_span_, pool, grain);
   lap(tr.adjacency);
 
   // 6. Wall candidates: particles within the skin of each active wall, by slot; each
@@ -308,18 +305,13 @@ void World::rebuild() {
   timings_.detection += seconds_since(t0);
 }
 
-void World::compute_contact_forces() {
+ContactKernelArgs World::contact_args() {
   static_assert(sizeof(Vec3) == 3 * sizeof(double) &&
                 sizeof(ContactStore::Contribution) == 6 * sizeof(double));
-  const auto as_doubles = [](auto* p) {
-    using D = std::conditional_t<std::is_const_v<std::remove_pointer_t<decltype(p)>>, const double,
-                                 double>;
-    return reinterpret_cast<D*>(p);
-  };
   ContactKernelArgs a;
-  a.x = as_doubles(p_.x.data());
-  a.v = as_doubles(p_.v.data());
-  a.w = as_doubles(p_.w.data());
+  a.x = p_.x[0].data();
+  a.v = p_.v[0].data();
+  a.w = p_.w[0].data();
   a.r = p_.r.data();
   a.pi = c_.i.data();
   a.pj = c_.j.data();
@@ -336,12 +328,11 @@ void World::compute_contact_forces() {
   a.ks = uniform ? nullptr : p_.ks.data();
   a.kn_all = uniform ? p_.kn[0] : 0.0;
   a.ks_all = uniform ? p_.ks[0] : 0.0;
-  a.ft = as_doubles(c_.ft.data());
-  a.theta = as_doubles(c_.theta.data());
+  a.ft = c_.ft.empty() ? nullptr : c_.ft[0].data();
+  a.theta = c_.theta.empty() ? nullptr : c_.theta[0].data();
   a.row = c_.row.data();
-  a.row_sum = as_doubles(c_.row_sum.data());
-  a.contrib = as_doubles(c_.contrib.data());
   a.at_j = c_.at_j.data();
+  a.side = c_.side.empty() ? nullptr : c_.side[0].f.data();
   a.fn = c_.fn.data();
   a.flags = c_.flags.data();
   a.tan_mu = law_.tan_mu;
@@ -349,32 +340,15 @@ void World::compute_contact_forces() {
   a.dt = dt_;
   a.series_factor = law_.series_factor;
   a.beta = law_.beta;
-  const ContactKernel kernel = contact_kernel(isa_);
-  // By particles, whole rows to a block (a row sum is never split).
-  const int64_t n = static_cast<int64_t>(p_.size());
-  pool_.get(threads()).for_range(
-      n, [&](int64_t s0, int64_t s1) { kernel(a, s0, s1); }, grain_);
+  return a;
 }
 
-void World::update_particles() {
-  const int64_t n = static_cast<int64_t>(p_.size());
-  const double dt = dt_;
-  const LawParameters wall_law = wall_law_;
-  ThreadPool& pool = pool_.get(threads());
-  const Vec3* __restrict x = p_.x.data();
-  const Vec3* __restrict v = p_.v.data();
-  const Vec3* __restrict w = p_.w.data();
-  Vec3* __restrict f_out = p_.f.data();
-  Vec3* __restrict t_out = p_.t.data();
-  const double* __restrict r = p_.r.data();
-  const uint32_t* __restrict start = c_.j_start.data();
-  const ContactStore::Contribution* __restrict contrib = c_.contrib.data();
-  const ContactStore::Contribution* __restrict row_sum = c_.row_sum.data();
-  const uint32_t* __restrict wstart = wc_.start.data();
+IntegrationArgs World::integration_args() {
   IntegrationArgs ia;
   ia.x = p_.x[0].data();
   ia.v = p_.v[0].data();
   ia.w = p_.w[0].data();
+  static_assert(sizeof(Quat) == 4 * sizeof(double));
   ia.q = p_.q[0].coeffs().data();
   ia.f = p_.f[0].data();
   ia.t = p_.t[0].data();
@@ -382,90 +356,228 @@ void World::update_particles() {
   ia.inv_m = p_.inv_m.data();
   ia.inv_i = p_.inv_i.data();
   ia.r = p_.r.data();
-  ia.dt = dt;
+  ia.dt = dt_;
   ia.damping = material_.damping;
   for (int k = 0; k < 3; ++k) ia.g[k] = gravity_[k];
   ia.gravity = !gravity_.isZero();
+  return ia;
+}
+
+void World::wall_contacts(uint32_t e0, uint32_t e1) {
+  const double dt = dt_;
+  const Vec3* __restrict x = p_.x.data();
+  const Vec3* __restrict v = p_.v.data();
+  const Vec3* __restrict w = p_.w.data();
+  const double* __restrict r = p_.r.data();
+  Vec3* __restrict f_out = p_.f.data();
+  Vec3* __restrict t_out = p_.t.data();
+  // The wall acts as a sphere of the particle's own stiffness and radius, same sub-models.
+  for (uint32_t e = e0; e < e1; ++e) {
+    const uint32_t s = wc_.slot[e];
+    const Wall& wall = walls_[wc_.wall[e]];
+    const double d = wall.inward() * (x[s][wall.axis] - wall.position);
+    const double overlap = r[s] - d;
+    if (overlap <= 0) {
+      if (wc_.flags[e]) {
+        wc_.flags[e] = 0;
+        wc_.ft[e].setZero();
+        wc_.theta[e].setZero();
+        wc_.fn[e] = 0;
+      }
+      continue;
+    }
+    ContactKinematics kin;
+    kin.n = -wall.inward() * Vec3::Unit(wall.axis);
+    kin.overlap = overlap;
+    const Vec3 vrel = wall.velocity * Vec3::Unit(wall.axis) - v[s] - d * w[s].cross(kin.n);
+    kin.dus = (vrel - vrel.dot(kin.n) * kin.n) * dt;
+    const Vec3 wrel = -w[s];
+    kin.dtheta = (wrel - wrel.dot(kin.n) * kin.n) * dt;
+    kin.twist = 0.5 * dt * w[s].dot(kin.n);
+    const PairStiffness st =
+        pair_stiffness(wall_law_, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], r[s], r[s]);
+    ContactHistory h{wc_.ft[e], wc_.theta[e]};
+    const ContactOutcome out = evaluate_contact(wall_law_, st, kin, h);
+    wc_.ft[e] = h.ft;
+    wc_.theta[e] = h.theta;
+    wc_.fn[e] = out.fn;
+    wc_.kn[e] = st.kn;
+    wc_.flags[e] = static_cast<uint8_t>(kTouching | (out.sliding ? kSliding : 0) |
+                                        (out.rolling_plastic ? kRollingPlastic : 0));
+    f_out[s] += out.force_on_a;
+    t_out[s] += d * kin.n.cross(h.ft) + out.moment_on_a;
+  }
+}
+
+namespace {
+
+// One thread's chunk of the particle pass (see ContactStore): after each tile of rows,
+// the tile's slots that are not deferred take their sums, their wall contacts and their
+// leapfrog step; the deferred ones keep their row sum for later.
+struct TileContext {
+  World* world;
+  IntegrationKernel integrate;
+  const IntegrationArgs* ia;
+  ContactStore::Contribution* ring;
+  uint64_t mask;
+  ContactStore::Contribution* row_sum;   // of the tile, from its first slot
+  const uint32_t* deferred;              // the deferred slots from here on ...
+  const uint32_t* deferred_end;          // ... to the chunk's end
+  ContactStore::Contribution* side_row;  // where deferred[0]'s row sum goes
+  IntegrationResult result;
+  Clock::duration in_tiles{};  // time spent here (the rest of the chunk is the force pass)
+};
+
+}  // namespace
+
+void World::finish_tile(void* context, int64_t t0, int64_t t1) {
+  TileContext& c = *static_cast<TileContext*>(context);
+  const auto start = Clock::now();
+  World& w = *c.world;
+  Vec3* __restrict f_out = w.p_.f.data();
+  Vec3* __restrict t_out = w.p_.t.data();
+  // 1. Pair forces in each slot's fixed order: its pairs as j (summed in the ring), then
+  //    its row; the ring slot is cleared for the next slot that maps to it.
+  const uint32_t* d = c.deferred;
+  for (int64_t s = t0; s < t1; ++s) {
+    const ContactStore::Contribution& rs = c.row_sum[s - t0];
+    if (d != c.deferred_end && *d == s) {
+      c.side_row[d - c.deferred] = rs;
+      ++d;
+      continue;
+    }
+    ContactStore::Contribution& acc = c.ring[uint64_t(s) & c.mask];
+    f_out[s] = acc.f + rs.f;
+    t_out[s] = acc.t + rs.t;
+    acc.f.setZero();
+    acc.t.setZero();
+  }
+  // 2. Wall contacts and the leapfrog step (integration_kernel.hpp), run by run between
+  //    the deferred slots.
+  const uint32_t* wstart = w.wc_.start.data();
+  int64_t s = t0;
+  for (const uint32_t* e = c.deferred; s < t1; ++e) {
+    const int64_t stop = e != d ? int64_t(*e) : t1;
+    if (stop > s) {
+      w.wall_contacts(wstart[s], wstart[stop]);
+      const IntegrationResult r = c.integrate(*c.ia, s, stop);
+      c.result.max_disp2 = std::max(c.result.max_disp2, r.max_disp2);
+      c.result.blown_up = c.result.blown_up || r.blown_up;
+    }
+    s = stop + 1;
+  }
+  c.side_row += d - c.deferred;
+  c.deferred = d;
+  c.in_tiles += Clock::now() - start;
+}
+
+void World::advance_particles() {
+  const int64_t n = static_cast<int64_t>(p_.size());
+  ThreadPool& pool = pool_.get(threads());
+  const int parts = pool.blocks(n, grain_);
+  if (c_.plan_parts != parts)  // the thread count (or the span) changed since the rebuild
+    c_.plan(static_cast<size_t>(n), parts, max_ring_span_, pool, 16 * grain_);
+  const ContactKernelArgs a = contact_args();
+  const IntegrationArgs ia = integration_args();
+  const ContactKernel kernel = contact_kernel(isa_);
   const IntegrationKernel integrate = integration_kernel(isa_);
-  static_assert(sizeof(Quat) == 4 * sizeof(double));
-  // Per-block partial results; max and any do not depend on the combination order.
-  std::array<double, 64> disp_part{};
-  std::array<bool, 64> bad_part{};
-  std::atomic<int> block{0};
+  // Per-thread scratch: a ring spanning a tile and the farthest pair summed in it.
+  const size_t ring = std::bit_ceil(size_t(c_.ring_span) + kTile);
+  scratch_.resize(parts);
+  for (PassScratch& ps : scratch_) {
+    if (ps.ring.size() != ring) ps.ring.assign(ring, {Vec3::Zero(), Vec3::Zero()});
+    ps.row_sum.resize(kTile);
+  }
+  std::array<TileContext, 64> ctx;
+  std::array<Clock::duration, 64> in_chunk{};
+  const auto t_pass = Clock::now();
+  pool.for_blocks(n, parts, [&](int b, int64_t s0, int64_t s1) {
+    const auto start = Clock::now();
+    const uint32_t* all = c_.deferred.data();
+    const uint32_t* all_end = all + c_.deferred.size();
+    const uint32_t* d = std::lower_bound(all, all_end, uint32_t(s0));
+    const uint32_t* d_end = std::lower_bound(d, all_end, uint32_t(s1));
+    TileContext& c = ctx[b];
+    c = TileContext{this,
+                    integrate,
+                    &ia,
+                    scratch_[b].ring.data(),
+                    ring - 1,
+                    scratch_[b].row_sum.data(),
+                    d,
+                    d_end,
+                    c_.side_row.data() + (d - c_.deferred.data()),
+                    {},
+                    {}};
+    ContactKernelSink out;
+    out.row_sum = scratch_[b].row_sum[0].f.data();
+    out.ring = scratch_[b].ring[0].f.data();
+    out.ring_mask = ring - 1;
+    out.tile = kTile;
+    out.done = &World::finish_tile;
+    out.ctx = &c;
+    kernel(a, out, s0, s1);
+    in_chunk[b] = Clock::now() - start;
+  });
+  const auto t_fixup = Clock::now();
+  // The deferred slots: their entries as j in pair order, then their row, walls, step.
+  const int64_t nd = static_cast<int64_t>(c_.deferred.size());
+  std::array<IntegrationResult, 64> late{};
+  std::atomic<int> late_blocks{0};
+  // Small blocks: this is the pass's serial tail, a few hundred slots at 10,648 spheres.
   pool.for_range(
-      n,
-      [&](int64_t s0, int64_t s1) {
-        const int b = block.fetch_add(1, std::memory_order_relaxed);
-        // 1. Pair forces in each particle's fixed order: its entries as j, then its row sum.
-        for (int64_t s = s0; s < s1; ++s) {
-          double f0 = 0, f1 = 0, f2 = 0, t0 = 0, t1 = 0, t2 = 0;
-          auto add = [&](const ContactStore::Contribution& c) {  // f then t, 6 doubles
-            f0 += c.f[0];
-            f1 += c.f[1];
-            f2 += c.f[2];
-            t0 += c.t[0];
-            t1 += c.t[1];
-            t2 += c.t[2];
-          };
-          for (uint32_t e = start[s]; e < start[s + 1]; ++e) add(contrib[e]);
-          add(row_sum[s]);
-          f_out[s] = Vec3(f0, f1, f2);
-          t_out[s] = Vec3(t0, t1, t2);
-        }
-        // 2. Then the wall contacts of these particles (entries sorted by slot): the wall
-        //    acts as a sphere of the particle's own stiffness and radius, same sub-models.
-        for (uint32_t e = wstart[s0]; e < wstart[s1]; ++e) {
-          const uint32_t s = wc_.slot[e];
-          const Wall& wall = walls_[wc_.wall[e]];
-          const double d = wall.inward() * (x[s][wall.axis] - wall.position);
-          const double overlap = r[s] - d;
-          if (overlap <= 0) {
-            if (wc_.flags[e]) {
-              wc_.flags[e] = 0;
-              wc_.ft[e].setZero();
-              wc_.theta[e].setZero();
-              wc_.fn[e] = 0;
-            }
-            continue;
+      nd,
+      [&](int64_t d0, int64_t d1) {
+        IntegrationResult& res = late[late_blocks.fetch_add(1, std::memory_order_relaxed)];
+        const uint32_t* def = c_.deferred.data();
+        for (int64_t d = d0; d < d1; ++d) {
+          const uint32_t s = def[d];
+          Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+          for (uint32_t e = c_.side_start[d]; e < c_.side_start[d + 1]; ++e) {
+            f += c_.side[e].f;
+            t += c_.side[e].t;
           }
-          ContactKinematics kin;
-          kin.n = -wall.inward() * Vec3::Unit(wall.axis);
-          kin.overlap = overlap;
-          const Vec3 vrel = wall.velocity * Vec3::Unit(wall.axis) - v[s] - d * w[s].cross(kin.n);
-          kin.dus = (vrel - vrel.dot(kin.n) * kin.n) * dt;
-          const Vec3 wrel = -w[s];
-          kin.dtheta = (wrel - wrel.dot(kin.n) * kin.n) * dt;
-          kin.twist = 0.5 * dt * w[s].dot(kin.n);
-          const PairStiffness st =
-              pair_stiffness(wall_law, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], r[s], r[s]);
-          ContactHistory h{wc_.ft[e], wc_.theta[e]};
-          const ContactOutcome out = evaluate_contact(wall_law, st, kin, h);
-          wc_.ft[e] = h.ft;
-          wc_.theta[e] = h.theta;
-          wc_.fn[e] = out.fn;
-          wc_.kn[e] = st.kn;
-          wc_.flags[e] = static_cast<uint8_t>(kTouching | (out.sliding ? kSliding : 0) |
-                                              (out.rolling_plastic ? kRollingPlastic : 0));
-          f_out[s] += out.force_on_a;
-          t_out[s] += d * kin.n.cross(h.ft) + out.moment_on_a;
+          p_.f[s] = f + c_.side_row[d].f;
+          p_.t[s] = t + c_.side_row[d].t;
         }
-        // 3. Leapfrog with Cundall damping (integration_kernel.hpp).
-        const IntegrationResult res = integrate(ia, s0, s1);
-        disp_part[b] = res.max_disp2;
-        bad_part[b] = res.blown_up;
+        for (int64_t d = d0; d < d1;) {  // runs of consecutive slots
+          int64_t e = d + 1;
+          while (e < d1 && def[e] == def[e - 1] + 1) ++e;
+          wall_contacts(wc_.start[def[d]], wc_.start[def[e - 1] + 1]);
+          const IntegrationResult r = integrate(ia, def[d], def[e - 1] + 1);
+          res.max_disp2 = std::max(res.max_disp2, r.max_disp2);
+          res.blown_up = res.blown_up || r.blown_up;
+          d = e;
+        }
       },
-      grain_);
-  const int blocks = block.load();
+      64);
+  const auto t_end = Clock::now();
+  // The split of the fused pass between forces and the rest, from the threads' clocks.
+  double tiles = 0, chunks = 0;
+  for (int b = 0; b < parts; ++b) {
+    tiles += std::chrono::duration<double>(ctx[b].in_tiles).count();
+    chunks += std::chrono::duration<double>(in_chunk[b]).count();
+  }
+  const double pass = std::chrono::duration<double>(t_fixup - t_pass).count();
+  const double share = chunks > 0 ? tiles / chunks : 0.0;
+  timings_.forces += pass * (1 - share);
+  timings_.integration += pass * share + std::chrono::duration<double>(t_end - t_fixup).count();
+
   double max_disp2 = 0;
   bool bad = false;
-  for (int b = 0; b < blocks; ++b) {
-    max_disp2 = std::max(max_disp2, disp_part[b]);
-    bad = bad || bad_part[b];
+  for (int b = 0; b < parts; ++b) {
+    max_disp2 = std::max(max_disp2, ctx[b].result.max_disp2);
+    bad = bad || ctx[b].result.blown_up;
+  }
+  for (int b = 0; b < late_blocks.load(); ++b) {
+    max_disp2 = std::max(max_disp2, late[b].max_disp2);
+    bad = bad || late[b].blown_up;
   }
   if (bad) {  // name the first culprit (the same one whatever the thread count)
+    const double dt = dt_;
     for (int64_t s = 0; s < n; ++s) {
       const double step2 = p_.v[s].squaredNorm() * dt * dt;
-      if (!(step2 < 0.25 * r[s] * r[s]) || !(p_.w[s].squaredNorm() * dt * dt < 0.25))
+      if (!(step2 < 0.25 * p_.r[s] * p_.r[s]) || !(p_.w[s].squaredNorm() * dt * dt < 0.25))
         check_blowup(s, "runaway velocity");
     }
     check_blowup(0, "runaway velocity");
@@ -501,13 +613,8 @@ void World::check_blowup(int64_t slot, const char* what) const {
 
 void World::step() {
   if (need_rebuild_) rebuild();
+  advance_particles();  // times itself: forces and integration
   auto t0 = Clock::now();
-  compute_contact_forces();
-  timings_.forces += seconds_since(t0);
-  t0 = Clock::now();
-  update_particles();
-  timings_.integration += seconds_since(t0);
-  t0 = Clock::now();
   sum_wall_forces();
   wall_move_ = 0;
   for (int k = 0; k < 6; ++k) {
@@ -568,9 +675,11 @@ MemoryUse World::memory_use() const {
   m.particles = bytes(p_.x) + bytes(p_.v) + bytes(p_.w) + bytes(p_.f) + bytes(p_.t) + bytes(p_.q) +
                 bytes(p_.r) + bytes(p_.inv_m) + bytes(p_.inv_i) + bytes(p_.kn) + bytes(p_.ks) +
                 bytes(p_.id) + bytes(p_.x_rebuild) + bytes(slot_of_id_) + bytes(c_.row) +
-                bytes(c_.j_start) + bytes(c_.row_sum);
+                bytes(c_.deferred) + bytes(c_.side_start) + bytes(c_.side_row) + bytes(c_.scratch);
+  for (const PassScratch& ps : scratch_) m.particles += bytes(ps.ring) + bytes(ps.row_sum);
   m.contacts = bytes(c_.i) + bytes(c_.j) + bytes(c_.ft) + bytes(c_.theta) + bytes(c_.fn) +
-               bytes(c_.flags) + bytes(c_.contrib) + bytes(c_.at_j);
+               bytes(c_.flags) + bytes(c_.at_j) + bytes(c_.side) + bytes(c_.spare_ft) +
+               bytes(c_.spare_theta);
   m.walls = bytes(wc_.slot) + bytes(wc_.wall) + bytes(wc_.ft) + bytes(wc_.theta) + bytes(wc_.fn) +
             bytes(wc_.kn) + bytes(wc_.flags) + bytes(wc_.start);
   m.grid = search_.memory_bytes();
@@ -610,7 +719,7 @@ SnapshotObservables World::observables() const {
     ++o.contacts;
     if (c_.flags[k] & kSliding) ++o.sliding;
     if (c_.flags[k] & kRollingPlastic) ++o.rolling_plastic;
-    sum_c += c_.force_on_i(k).norm();
+    sum_c += std::hypot(c_.fn[k], c_.ft[k].norm());  // ft is in the contact plane
   }
   nc = o.contacts;
   for (size_t e = 0; e < wc_.size(); ++e)

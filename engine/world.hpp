@@ -1,8 +1,9 @@
 // The DEM engine state and its explicit time step. Owns particles, walls and contacts;
 // knows nothing of tests, rendering or files. A step is:
-//   [rebuild neighbour list if needed] -> contact forces (parallel over pairs)
-//   -> fixed-order accumulation per particle (parallel over particles)
-//   -> wall contacts (serial, fixed order) -> leapfrog integration with Cundall damping.
+//   [rebuild neighbour list if needed] -> one pass over the particles (parallel in static
+//   chunks): contact forces of a tile of rows, then for the tile's particles the
+//   fixed-order sum of their forces, their wall contacts and the leapfrog step with
+//   Cundall damping (ContactStore explains the order) -> wall totals (serial, fixed order).
 // No step depends on the thread count: 1 and N threads give bitwise identical states.
 #pragma once
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include "engine/contact_kernel.hpp"
 #include "engine/contact_law.hpp"
 #include "engine/contact_store.hpp"
+#include "engine/integration_kernel.hpp"
 #include "engine/material.hpp"
 #include "engine/pair_search.hpp"
 #include "engine/particles.hpp"
@@ -26,10 +28,12 @@ struct MemoryUse {  // bytes held by the state arrays
   size_t total() const { return particles + contacts + walls + grid; }
 };
 
-struct StepTimings {       // accumulated seconds, for benchmarks
-  double detection = 0;    // neighbour-list rebuilds
+struct StepTimings {     // accumulated seconds, for benchmarks
+  double detection = 0;  // neighbour-list rebuilds
+  // The two run interleaved, tile by tile: the pass's time is split by the threads' own
+  // clocks of the two parts.
   double forces = 0;       // sphere-sphere contact law
-  double integration = 0;  // gather + sphere-wall contacts + leapfrog, per particle
+  double integration = 0;  // sums + sphere-wall contacts + leapfrog, per particle
   double walls = 0;        // wall force totals and wall motion
   int64_t rebuilds = 0;
   // detection split by rebuild phase
@@ -61,6 +65,12 @@ class World {
   // Fewest items (pairs, particles) per thread in a parallel phase; below, it runs inline.
   void set_parallel_grain(int64_t grain) { grain_ = std::max<int64_t>(grain, 1); }
   void set_dt(double dt) { dt_ = dt; }
+  // Farthest j - i of a pair whose j is summed in a thread's ring (default: a ring of 6 MB);
+  // farther ones defer their j (ContactStore). Results do not depend on it; tests use it.
+  void set_max_ring_span(uint32_t span) {
+    max_ring_span_ = span;
+    c_.plan_parts = 0;  // plan again before the next step
+  }
   // Instruction set of the force pass (default: the widest this CPU runs). Results do not
   // depend on it; benchmarks and tests choose it.
   void set_isa(Isa isa) { isa_ = isa_supported(isa) ? isa : Isa::Baseline; }
@@ -121,10 +131,14 @@ class World {
 
  private:
   void rebuild();
-  void compute_contact_forces();
-  // Per particle, in one pass: gather its pair forces (fixed order), evaluate its wall
-  // contacts, integrate. Then the wall totals, serially in entry order.
-  void update_particles();
+  // The particle pass (ContactStore): per chunk of slots, a tile of rows through the
+  // force kernel, then each of the tile's slots takes its pair forces (fixed order), its
+  // wall contacts and its leapfrog step; the deferred slots last.
+  void advance_particles();
+  static void finish_tile(void* context, int64_t t0, int64_t t1);
+  void wall_contacts(uint32_t e0, uint32_t e1);  // wall contact entries [e0, e1)
+  ContactKernelArgs contact_args();
+  IntegrationArgs integration_args();
   void sum_wall_forces();
   void check_skin();  // flags a rebuild once motion and growth have used the skin
   void check_blowup(int64_t slot, const char* what) const;
@@ -138,7 +152,18 @@ class World {
   std::array<double, 6> wall_pos_rebuild_{};
   WallSet walls_;
   PairSearch search_;  // slot order and candidate pairs
-  PoolHandle pool_;    // not part of the state: copies make their own
+  // Slots per tile of the particle pass: its rows' sums and its particles stay in the
+  // first cache levels between the force kernel and the integration.
+  static constexpr int64_t kTile = 256;
+  // A ring covers pairs up to this j - i (131,072 entries, 6 MB, with the tile); farther
+  // partners (a sample much larger than a million spheres) defer their j.
+  static constexpr uint32_t kMaxRingSpan = (1u << 17) - kTile;
+  uint32_t max_ring_span_ = kMaxRingSpan;
+  struct PassScratch {  // per thread of the pass; zero between steps, not state
+    std::vector<ContactStore::Contribution> ring, row_sum;
+  };
+  std::vector<PassScratch> scratch_;
+  PoolHandle pool_;  // not part of the state: copies make their own
   std::vector<uint32_t> slot_of_id_;
   Vec3 gravity_ = Vec3::Zero();
   double dt_ = 1e-5;

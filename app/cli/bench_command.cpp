@@ -245,9 +245,11 @@ void add_bench_command(CLI::App& app) {
       const double n = static_cast<double>(w.particle_count());
       const double per = 1e3 / opt->steps;
       std::printf(
-          "particles=%zu contacts=%lld candidate_pairs=%zu threads=%d dt=%g stage=%s isa=%s\n",
+          "particles=%zu contacts=%lld candidate_pairs=%zu threads=%d dt=%g stage=%s isa=%s "
+          "deferred=%zu ring_span=%u\n",
           w.particle_count(), static_cast<long long>(o.contacts), w.contacts().size(), w.threads(),
-          w.dt(), opt->stage.c_str(), isa_name(w.isa()));
+          w.dt(), opt->stage.c_str(), isa_name(w.isa()), w.contacts().deferred.size(),
+          w.contacts().ring_span);
       std::printf(
           "ms_per_step=%.4f detection_ms=%.4f forces_ms=%.4f integration_ms=%.4f "
           "walls_ms=%.4f driver_ms=%.4f rebuilds=%lld\n",

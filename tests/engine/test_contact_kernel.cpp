@@ -2,6 +2,7 @@
 // its instruction-set builds against each other.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <random>
 #include <vector>
 
@@ -61,10 +62,21 @@ struct PairSet {
     ThreadPool pool(1);
     std::vector<uint32_t> rows;
     pair_rows(c.i, 2 * pairs, pool, 1, rows);
-    c.build_adjacency(2 * pairs, rows, pool, 1);
-    // slot 2k: pair k's i (row sum 2k); 2k + 1: its j (entry k)
-    c.contrib.assign(pairs, {Vec3::Constant(7), Vec3::Constant(7)});
-    c.row_sum.assign(2 * pairs, {Vec3::Constant(7), Vec3::Constant(7)});
+    c.build_adjacency(rows);
+    // Slot 2k is pair k's i (row sum 2k), 2k + 1 its j: every third j deferred (its
+    // entry k / 3 in `side`, stale until written), the others summed in a ring that maps
+    // every slot to its own place.
+    c.at_j.resize(pairs);
+    for (int k = 0; k < pairs; ++k) c.at_j[k] = k % 3 == 0 ? k / 3 : kInRing;
+    c.side.assign((pairs + 2) / 3, {Vec3::Constant(7), Vec3::Constant(7)});
+    ring.assign(std::bit_ceil(size_t(2 * pairs)), {Vec3::Zero(), Vec3::Zero()});
+    row_sum.assign(2 * pairs, {Vec3::Constant(7), Vec3::Constant(7)});
+  }
+
+  std::vector<ContactStore::Contribution> ring, row_sum;  // row_sum: per slot, all tiles
+  // What pair k gave its j.
+  const ContactStore::Contribution& on_j(int k) const {
+    return k % 3 == 0 ? c.side[k / 3] : ring[2 * k + 1];
   }
 
   // Every particle the moduli of the first (the one-material sample).
@@ -73,9 +85,9 @@ struct PairSet {
     std::fill(ks.begin(), ks.end(), ks[0]);
   }
 
-  // Pairs [k0, k1), that is the rows of slots [2 k0, 2 k1). as_scalars: pass uniform
-  // moduli as kn_all / ks_all (no per-particle arrays).
-  void run(Isa isa, int64_t k0, int64_t k1, bool as_scalars = false) {
+  // Pairs [k0, k1), that is the rows of slots [2 k0, 2 k1), in tiles of `tile` slots (0:
+  // one). as_scalars: pass uniform moduli as kn_all / ks_all (no per-particle arrays).
+  void run(Isa isa, int64_t k0, int64_t k1, bool as_scalars = false, int64_t tile = 0) {
     ContactKernelArgs a;
     a.x = x[0].data();
     a.v = v[0].data();
@@ -90,9 +102,8 @@ struct PairSet {
     a.ft = c.ft[0].data();
     a.theta = c.theta[0].data();
     a.row = c.row.data();
-    a.row_sum = c.row_sum[0].f.data();
-    a.contrib = c.contrib[0].f.data();
     a.at_j = c.at_j.data();
+    a.side = c.side[0].f.data();
     a.fn = c.fn.data();
     a.flags = c.flags.data();
     a.tan_mu = law.tan_mu;
@@ -100,7 +111,26 @@ struct PairSet {
     a.dt = dt;
     a.series_factor = law.series_factor;
     a.beta = law.beta;
-    contact_kernel(isa)(a, 2 * k0, 2 * k1);
+    // Each tile's row sums go to their slots; the callback checks the tiles come in order.
+    struct Tiles {
+      PairSet* set;
+      std::vector<ContactStore::Contribution> buffer;
+      int64_t next;
+    } tiles{this, std::vector<ContactStore::Contribution>(tile > 0 ? tile : 2 * (k1 - k0)), 2 * k0};
+    ContactKernelSink out;
+    out.row_sum = tiles.buffer[0].f.data();
+    out.ring = ring[0].f.data();
+    out.ring_mask = ring.size() - 1;
+    out.tile = tile;
+    out.done = [](void* ctx, int64_t t0, int64_t t1) {
+      Tiles& t = *static_cast<Tiles*>(ctx);
+      EXPECT_EQ(t0, t.next);
+      t.next = t1;
+      std::copy(t.buffer.begin(), t.buffer.begin() + (t1 - t0), t.set->row_sum.begin() + t0);
+    };
+    out.ctx = &tiles;
+    contact_kernel(isa)(a, out, 2 * k0, 2 * k1);
+    EXPECT_EQ(tiles.next, 2 * k1);
   }
 };
 
@@ -127,7 +157,7 @@ void expect_the_composed_law(double beta) {
       if (before.c.flags[k]) {
         EXPECT_TRUE(s.c.ft[k].isZero(0));
         EXPECT_TRUE(s.c.theta[k].isZero(0));
-        for (const auto& e : {s.c.row_sum[2 * k], s.c.row_sum[2 * k + 1], s.c.contrib[k]}) {
+        for (const auto& e : {s.row_sum[2 * k], s.row_sum[2 * k + 1], s.on_j(k)}) {
           EXPECT_TRUE(e.f.isZero(0));
           EXPECT_TRUE(e.t.isZero(0));
         }
@@ -155,9 +185,8 @@ void expect_the_composed_law(double beta) {
     EXPECT_NEAR(s.c.fn[k], out.fn, 1e-13 * out.fn);
     EXPECT_LT(rel(s.c.ft[k], h.ft), 1e-12) << k;
     EXPECT_LT(rel(s.c.theta[k], h.theta), 1e-12) << k;
-    const ContactStore::Contribution &on_i = s.c.row_sum[2 * k], &on_j = s.c.contrib[k];
-    EXPECT_EQ(s.c.at_j[k], k);
-    EXPECT_TRUE(s.c.row_sum[2 * k + 1].f.isZero(0));  // no pairs as i: its row sum is zero
+    const ContactStore::Contribution &on_i = s.row_sum[2 * k], &on_j = s.on_j(k);
+    EXPECT_TRUE(s.row_sum[2 * k + 1].f.isZero(0));  // no pairs as i: its row sum is zero
     EXPECT_LT(rel(on_i.f, out.force_on_a), 1e-12) << k;
     EXPECT_LT(rel(on_j.f, -out.force_on_a), 1e-12) << k;
     EXPECT_LT(rel(on_i.t, ai * kin.n.cross(h.ft) + out.moment_on_a), 1e-12) << k;
@@ -198,7 +227,9 @@ TEST(ContactKernel, EveryInstructionSetAndEverySplitGivesTheSameBits) {
       continue;
     }
     PairSet s(3001, 7);
-    for (int64_t k0 = 0; k0 < 3001; k0 += 333) s.run(isa, k0, std::min<int64_t>(k0 + 333, 3001));
+    // calls of 333 pairs, in tiles of 100 slots (50 pairs)
+    for (int64_t k0 = 0; k0 < 3001; k0 += 333)
+      s.run(isa, k0, std::min<int64_t>(k0 + 333, 3001), false, 100);
     for (int k = 0; k < 3001; ++k) {
       ASSERT_EQ(std::memcmp(s.c.ft[k].data(), ref.c.ft[k].data(), sizeof(Vec3)), 0)
           << isa_name(isa) << " pair " << k;
@@ -206,14 +237,13 @@ TEST(ContactKernel, EveryInstructionSetAndEverySplitGivesTheSameBits) {
       ASSERT_EQ(s.c.fn[k], ref.c.fn[k]);
       ASSERT_EQ(s.c.flags[k], ref.c.flags[k]);
     }
-    ASSERT_EQ(std::memcmp(s.c.contrib.data(), ref.c.contrib.data(),
-                          s.c.contrib.size() * sizeof(ContactStore::Contribution)),
-              0)
-        << isa_name(isa);
-    ASSERT_EQ(std::memcmp(s.c.row_sum.data(), ref.c.row_sum.data(),
-                          s.c.row_sum.size() * sizeof(ContactStore::Contribution)),
-              0)
-        << isa_name(isa);
+    for (const auto& [mine, theirs] :
+         {std::pair{&s.c.side, &ref.c.side}, std::pair{&s.ring, &ref.ring},
+          std::pair{&s.row_sum, &ref.row_sum}})
+      ASSERT_EQ(std::memcmp(mine->data(), theirs->data(),
+                            mine->size() * sizeof(ContactStore::Contribution)),
+                0)
+          << isa_name(isa);
   }
 }
 
@@ -229,12 +259,12 @@ TEST(ContactKernel, UniformModuliAsScalarsGiveTheBitsOfThePerParticleOnes) {
     ASSERT_EQ(s.c.fn[k], ref.c.fn[k]) << k;
     ASSERT_EQ(s.c.flags[k], ref.c.flags[k]) << k;
   }
-  EXPECT_EQ(std::memcmp(s.c.contrib.data(), ref.c.contrib.data(),
-                        s.c.contrib.size() * sizeof(ContactStore::Contribution)),
-            0);
-  EXPECT_EQ(std::memcmp(s.c.row_sum.data(), ref.c.row_sum.data(),
-                        s.c.row_sum.size() * sizeof(ContactStore::Contribution)),
-            0);
+  for (const auto& [mine, theirs] :
+       {std::pair{&s.c.side, &ref.c.side}, std::pair{&s.ring, &ref.ring},
+        std::pair{&s.row_sum, &ref.row_sum}})
+    EXPECT_EQ(std::memcmp(mine->data(), theirs->data(),
+                          mine->size() * sizeof(ContactStore::Contribution)),
+              0);
 }
 
 TEST(ContactKernel, ParseAndNameRoundTrip) {

@@ -224,11 +224,15 @@ TEST(RollingLaw, MomentIsOppositeOnTheTwoSpheresAndActsOnRotationsOnly) {
   const ContactStore& c = w.contacts();
   // Counter-rotating equal spheres roll without slip: no shear force, only a moment.
   EXPECT_LT(c.ft[0].norm(), 1e-9 * c.fn[0]);
-  // one contact: the particles' torques are its two torques
+  // one contact: the particles' torques are its two torques, the rolling moment on i
+  // (no shear force, so no lever-arm torque) and its opposite on j
   const Vec3 ti = w.particles().t[c.i[0]], tj = w.particles().t[c.j[0]];
-  EXPECT_EQ(tj, c.torque_on_j(0));
+  const Snapshot snap = w.snapshot();
+  ASSERT_EQ(snap.contacts.size(), 1u);
   EXPECT_GT(ti.norm(), 0.0);
+  EXPECT_LT((ti - snap.contacts[0].moment).norm(), 1e-6 * ti.norm());
   EXPECT_NEAR((ti + tj).norm(), 0.0, 1e-12 * ti.norm());
   // Translational forces stay along the normal.
-  EXPECT_NEAR(c.force_on_i(0).y(), 0.0, 1e-12 * c.fn[0]);
+  EXPECT_NEAR(w.particles().f[c.i[0]].y(), 0.0, 1e-12 * c.fn[0]);
+  EXPECT_NEAR(w.particles().f[c.j[0]].y(), 0.0, 1e-12 * c.fn[0]);
 }

@@ -176,25 +176,35 @@ TEST(BlowUp, TenTimesTheCriticalTimeStepIsDetected) {
 }
 
 TEST(Determinism, ThreadCountsAndInstructionSetsGiveBitwiseEqualStates) {
-  auto run = [](int threads, Isa isa) {
+  // threads: for the first 300 steps, then for the rest; ring_span: 0 for the default.
+  auto run = [](int threads, Isa isa, uint32_t ring_span = 0, int threads_later = 0) {
     Material m;
     World w = cloud(400, 11, m, 1.5);
     w.set_box(Vec3(0, 0, 0), Vec3(1.5, 1.5, 1.5));
     w.set_gravity(Vec3(0, -9.81, 0));
     w.set_threads(threads);
     w.set_isa(isa);
+    if (ring_span) w.set_max_ring_span(ring_span);
     w.set_parallel_grain(1);        // split even this small sample across the threads
     w.walls()[3].velocity = -0.05;  // a moving wall squeezes the cloud
     w.scale_radii(1.25);            // overlaps: many contacts from the first step
     w.step();
     w.set_dt(0.5 * w.critical_time_step());
-    w.steps(600);
+    w.steps(300);
+    if (threads_later) w.set_threads(threads_later);
+    w.steps(300);
     EXPECT_GT(w.observables().contacts, 0);
     return state_hash(w);
   };
   const uint64_t h1 = run(1, Isa::Baseline);
   EXPECT_EQ(h1, run(2, Isa::Baseline));
   EXPECT_EQ(h1, run(3, Isa::Baseline));
+  // Most slots deferred (pairs more than 8 slots apart), and a change of thread count
+  // between steps: the same sums in the same order.
+  EXPECT_EQ(h1, run(1, Isa::Baseline, 8));
+  EXPECT_EQ(h1, run(2, Isa::Baseline, 8));
+  EXPECT_EQ(h1, run(1, Isa::Baseline, 0, 3));
+  EXPECT_EQ(h1, run(2, Isa::Baseline, 0, 1));
   for (Isa isa : {Isa::V3, Isa::V4}) {
     if (!isa_supported(isa)) continue;
     EXPECT_EQ(h1, run(1, isa)) << isa_name(isa);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/sample_generation.hpp"
+#include "engine/thread_pool.hpp"
 #include "engine/world.hpp"
 
 using namespace triax;
@@ -50,8 +51,6 @@ TEST(Rebuild, ArraysDoNotDependOnTheThreadCount) {
     EXPECT_EQ(ca.i, cb.i) << threads;
     EXPECT_EQ(ca.j, cb.j) << threads;
     EXPECT_EQ(ca.row, cb.row) << threads;
-    EXPECT_EQ(ca.j_start, cb.j_start) << threads;
-    EXPECT_EQ(ca.at_j, cb.at_j) << threads;
     EXPECT_EQ(ca.flags, cb.flags) << threads;
     ASSERT_EQ(ca.ft.size(), cb.ft.size());
     for (size_t k = 0; k < ca.ft.size(); ++k) {
@@ -61,29 +60,72 @@ TEST(Rebuild, ArraysDoNotDependOnTheThreadCount) {
   }
 }
 
-TEST(Rebuild, EachParticleFindsItsRowAndItsPairsAsJInPairOrder) {
+// The plan of the particle pass (ContactStore) against its definition: a slot is deferred
+// exactly when one of its pairs as j has its i in an earlier chunk or more than max_span
+// back; the pairs of a deferred j have its entries in pair order, the others go to a ring
+// that spans them.
+void expect_plan(const ContactStore& c, size_t n, int parts, uint32_t max_span) {
+  ASSERT_EQ(c.plan_parts, parts);
+  auto chunk = [&](size_t s) {
+    int b = 0;
+    while (n * (b + 1) / parts <= s) ++b;
+    return b;
+  };
+  std::vector<char> must(n, 0);
+  for (size_t k = 0; k < c.size(); ++k)
+    if (chunk(c.i[k]) != chunk(c.j[k]) || c.j[k] - c.i[k] > max_span) must[c.j[k]] = 1;
+  std::vector<uint32_t> deferred;
+  for (size_t s = 0; s < n; ++s)
+    if (must[s]) deferred.push_back(static_cast<uint32_t>(s));
+  EXPECT_EQ(c.deferred, deferred);
+  ASSERT_EQ(c.side_start.size(), deferred.size() + 1);
+  ASSERT_EQ(c.side.size(), c.side_start.back());
+  ASSERT_EQ(c.side_row.size(), deferred.size());
+  std::vector<uint32_t> next(n, 0);
+  for (size_t d = 0; d < deferred.size(); ++d) next[deferred[d]] = c.side_start[d];
+  uint32_t span = 0;
+  for (size_t k = 0; k < c.size(); ++k) {
+    const uint32_t j = c.j[k];
+    if (must[j]) {
+      EXPECT_EQ(c.at_j[k], next[j]++) << k;
+    } else {
+      EXPECT_EQ(c.at_j[k], kInRing) << k;
+      span = std::max(span, j - c.i[k]);
+    }
+  }
+  for (size_t d = 0; d < deferred.size(); ++d) EXPECT_EQ(next[deferred[d]], c.side_start[d + 1]);
+  EXPECT_EQ(c.ring_span, span);
+}
+
+TEST(Rebuild, EachParticleFindsItsRowAndThePlanOfThePass) {
   const World w = squeezed(3);
   const ContactStore& c = w.contacts();
   const size_t n = w.particle_count();
   ASSERT_GT(c.size(), 2 * n);
   ASSERT_EQ(c.row.size(), n + 1);
-  ASSERT_EQ(c.j_start.size(), n + 1);
-  ASSERT_EQ(c.contrib.size(), c.size());
-  ASSERT_EQ(c.row_sum.size(), n);
-  // Serial reference: visit the pairs in order, append each to its j's list; the row of s
-  // starts at its first pair with i >= s.
-  std::vector<uint32_t> start(n + 1, 0), row(n + 1, static_cast<uint32_t>(c.size()));
+  // Serial reference: the row of s starts at its first pair with i >= s.
+  std::vector<uint32_t> row(n + 1, static_cast<uint32_t>(c.size()));
   for (size_t k = c.size(); k-- > 0;) {
     ASSERT_LT(c.i[k], c.j[k]);
     if (k) {
       ASSERT_TRUE(c.i[k - 1] < c.i[k] || (c.i[k - 1] == c.i[k] && c.j[k - 1] < c.j[k]));
     }
     for (size_t s = k ? c.i[k - 1] + 1 : 0; s <= c.i[k]; ++s) row[s] = static_cast<uint32_t>(k);
-    ++start[c.j[k] + 1];
   }
-  for (size_t s = 0; s < n; ++s) start[s + 1] += start[s];
   EXPECT_EQ(c.row, row);
-  EXPECT_EQ(c.j_start, start);
-  std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-  for (size_t k = 0; k < c.size(); ++k) EXPECT_EQ(c.at_j[k], fill[c.j[k]]++) << k;
+  // The world's plan: three chunks (grain 1), the default span.
+  expect_plan(c, n, 3, 1u << 30);
+  EXPECT_GT(c.deferred.size(), 0u);
+  // Plans for other splits and spans, made on 1 and 2 threads.
+  for (int threads : {1, 2})
+    for (const auto& [parts, span] :
+         {std::pair{1, 1u << 30}, std::pair{1, 40u}, std::pair{2, 3u}, std::pair{5, 100u}}) {
+      ContactStore p = c;
+      ThreadPool pool(threads);
+      p.plan(n, parts, span, pool, 1);
+      expect_plan(p, n, parts, span);
+      if (parts == 1 && span > n) {
+        EXPECT_TRUE(p.deferred.empty());
+      }
+    }
 }
