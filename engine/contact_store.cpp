@@ -93,6 +93,9 @@ void ContactStore::plan(size_t particles, int parts, uint32_t max_span, ThreadPo
   // Deferred slots (an i in an earlier chunk, or too far back) in slot order; scratch
   // becomes each slot's index in that list.
   deferred.clear();
+  late.clear();
+  handoff.clear();
+  handoff_start.assign(parts + 1, 0);
   side_start.assign(1, 0);
   ring_span = 0;
   for (int c = 0; c < parts; ++c) {
@@ -109,10 +112,15 @@ void ContactStore::plan(size_t particles, int parts, uint32_t max_span, ThreadPo
       uint32_t count = 0;
       for (int b = 0; b < bparts; ++b)
         if (const int64_t o = in_span(b, s); o >= 0) count += span[b].count[o];
-      scratch[s] = static_cast<uint32_t>(deferred.size());
+      const uint32_t d = static_cast<uint32_t>(deferred.size());
+      scratch[s] = d;
       deferred.push_back(static_cast<uint32_t>(s));
       side_start.push_back(side_start.back() + count);
+      // To the previous chunk's thread if all its i are there or in its own chunk.
+      const bool to_previous = c > 0 && first >= n * (c - 1) / parts && first < c0;
+      (to_previous ? handoff : late).push_back(d);
     }
+    handoff_start[c + 1] = static_cast<uint32_t>(handoff.size());
   }
   // Entries: block b's first for a deferred j follows those of the earlier blocks, its
   // own then follow in pair order.

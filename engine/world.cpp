@@ -414,7 +414,7 @@ namespace {
 // One thread's chunk of the particle pass (see ContactStore): after each tile of rows,
 // the tile's slots that are not deferred take their sums, their wall contacts and their
 // leapfrog step; the deferred ones keep their row sum for later.
-struct TileContext {
+struct alignas(64) TileContext {  // one thread's; a cache line apart from the others'
   World* world;
   IntegrationKernel integrate;
   const IntegrationArgs* ia;
@@ -424,8 +424,13 @@ struct TileContext {
   const uint32_t* deferred;              // the deferred slots from here on ...
   const uint32_t* deferred_end;          // ... to the chunk's end
   ContactStore::Contribution* side_row;  // where deferred[0]'s row sum goes
+  std::atomic<int64_t>* progress;  // the end of its last finished tile (a Progress)
   IntegrationResult result;
   Clock::duration in_tiles{};  // time spent here (the rest of the chunk is the force pass)
+};
+
+struct alignas(64) Progress {  // a cache line each: every tile stores it
+  std::atomic<int64_t> end{0};
 };
 
 }  // namespace
@@ -468,7 +473,44 @@ void World::finish_tile(void* context, int64_t t0, int64_t t1) {
   }
   c.side_row += d - c.deferred;
   c.deferred = d;
+  c.progress->store(t1, std::memory_order_release);  // the tile's deferred row sums too
   c.in_tiles += Clock::now() - start;
+}
+
+IntegrationResult World::finish_deferred(const uint32_t* ds, const uint32_t* ds_end,
+                                         const IntegrationArgs& ia, IntegrationKernel integrate,
+                                         const std::atomic<int64_t>* progress) {
+  IntegrationResult res;
+  if (ds == ds_end) return res;
+  const uint32_t* def = c_.deferred.data();
+  if (progress) {  // the owner of the slots must have passed the last (and so all) of them
+    const int64_t last = def[ds_end[-1]];
+    for (int spins = 0; progress->load(std::memory_order_acquire) <= last; ++spins)
+      if (spins > 1000) std::this_thread::yield();  // more threads than cores
+  }
+  // Their entries as j in pair order, then their row.
+  for (const uint32_t* e = ds; e != ds_end; ++e) {
+    const uint32_t d = *e, s = def[d];
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    for (uint32_t k = c_.side_start[d]; k < c_.side_start[d + 1]; ++k) {
+      f += c_.side[k].f;
+      t += c_.side[k].t;
+    }
+    p_.f[s] = f + c_.side_row[d].f;
+    p_.t[s] = t + c_.side_row[d].t;
+  }
+  // Wall contacts and the step, by runs of consecutive slots.
+  for (const uint32_t* e = ds; e != ds_end;) {
+    const uint32_t* r = e + 1;
+    while (r != ds_end && def[*r] == def[r[-1]] + 1) ++r;
+    const uint32_t s0 = def[*e], s1 = def[r[-1]] + 1;
+    wall_contacts(wc_.start[s0], wc_.start[s1]);
+    const IntegrationResult one = integrate(ia, s0, s1);
+    res.max_disp2 = std::max(res.max_disp2, one.max_disp2);
+    res.blown_up = res.blown_up || one.blown_up;
+    e = r;
+  }
+  return res;
 }
 
 void World::advance_particles() {
@@ -490,6 +532,7 @@ void World::advance_particles() {
   }
   std::array<TileContext, 64> ctx;
   std::array<Clock::duration, 64> in_chunk{};
+  std::array<Progress, 64> progress;
   const auto t_pass = Clock::now();
   pool.for_blocks(n, parts, [&](int b, int64_t s0, int64_t s1) {
     const auto start = Clock::now();
@@ -507,6 +550,7 @@ void World::advance_particles() {
                     d,
                     d_end,
                     c_.side_row.data() + (d - c_.deferred.data()),
+                    &progress[b].end,
                     {},
                     {}};
     ContactKernelSink out;
@@ -517,40 +561,31 @@ void World::advance_particles() {
     out.done = &World::finish_tile;
     out.ctx = &c;
     kernel(a, out, s0, s1);
+    // The next chunk's slots that wait for this one's pairs (ContactStore::handoff).
+    if (b + 1 < parts) {
+      const auto t_handoff = Clock::now();
+      const uint32_t* h = c_.handoff.data();
+      const IntegrationResult r = finish_deferred(h + c_.handoff_start[b + 1],
+                                                  h + c_.handoff_start[b + 2], ia, integrate,
+                                                  &progress[b + 1].end);
+      c.result.max_disp2 = std::max(c.result.max_disp2, r.max_disp2);
+      c.result.blown_up = c.result.blown_up || r.blown_up;
+      c.in_tiles += Clock::now() - t_handoff;
+    }
     in_chunk[b] = Clock::now() - start;
   });
   const auto t_fixup = Clock::now();
-  // The deferred slots: their entries as j in pair order, then their row, walls, step.
-  const int64_t nd = static_cast<int64_t>(c_.deferred.size());
+  // The rest of the deferred slots (none below some ten million spheres).
   std::array<IntegrationResult, 64> late{};
   std::atomic<int> late_blocks{0};
-  // Small blocks: this is the pass's serial tail, a few hundred slots at 10,648 spheres.
-  pool.for_range(
-      nd,
-      [&](int64_t d0, int64_t d1) {
-        IntegrationResult& res = late[late_blocks.fetch_add(1, std::memory_order_relaxed)];
-        const uint32_t* def = c_.deferred.data();
-        for (int64_t d = d0; d < d1; ++d) {
-          const uint32_t s = def[d];
-          Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-          for (uint32_t e = c_.side_start[d]; e < c_.side_start[d + 1]; ++e) {
-            f += c_.side[e].f;
-            t += c_.side[e].t;
-          }
-          p_.f[s] = f + c_.side_row[d].f;
-          p_.t[s] = t + c_.side_row[d].t;
-        }
-        for (int64_t d = d0; d < d1;) {  // runs of consecutive slots
-          int64_t e = d + 1;
-          while (e < d1 && def[e] == def[e - 1] + 1) ++e;
-          wall_contacts(wc_.start[def[d]], wc_.start[def[e - 1] + 1]);
-          const IntegrationResult r = integrate(ia, def[d], def[e - 1] + 1);
-          res.max_disp2 = std::max(res.max_disp2, r.max_disp2);
-          res.blown_up = res.blown_up || r.blown_up;
-          d = e;
-        }
-      },
-      64);
+  if (!c_.late.empty())
+    pool.for_range(
+        static_cast<int64_t>(c_.late.size()),
+        [&](int64_t l0, int64_t l1) {
+          late[late_blocks.fetch_add(1, std::memory_order_relaxed)] =
+              finish_deferred(c_.late.data() + l0, c_.late.data() + l1, ia, integrate, nullptr);
+        },
+        64);
   const auto t_end = Clock::now();
   // The split of the fused pass between forces and the rest, from the threads' clocks.
   double tiles = 0, chunks = 0;

@@ -7,6 +7,7 @@
 // No step depends on the thread count: 1 and N threads give bitwise identical states.
 #pragma once
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -137,6 +138,11 @@ class World {
   void advance_particles();
   static void finish_tile(void* context, int64_t t0, int64_t t1);
   void wall_contacts(uint32_t e0, uint32_t e1);  // wall contact entries [e0, e1)
+  // Sums, wall contacts and step of the deferred slots deferred[d], d in [ds, ds_end)
+  // (ascending), once `progress` (if any) has passed the last of them.
+  IntegrationResult finish_deferred(const uint32_t* ds, const uint32_t* ds_end,
+                                    const IntegrationArgs& ia, IntegrationKernel integrate,
+                                    const std::atomic<int64_t>* progress);
   ContactKernelArgs contact_args();
   IntegrationArgs integration_args();
   void sum_wall_forces();
