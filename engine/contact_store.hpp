@@ -39,22 +39,23 @@ struct ContactStore {
   // own (`side`), and its row sum is kept (`side_row`). A few percent of the slots at two
   // threads, none at one. Most lie just past a chunk's start with their other i in the
   // chunk before: that chunk's thread integrates them when it is done with its own (the
-  // next thread has passed them by then, or it waits until it has). The rest, `late`
-  // (none in a sample below some ten million spheres), are integrated after the pass.
+  // next thread has passed them by then, or it waits until it has). The rest, `late`,
+  // are integrated after the pass: partners more than a ring back (none in the million-
+  // sphere sample) or in a chunk before the previous one (tiny chunks).
   struct Contribution {
     Vec3 f, t;  // force and torque on that particle
   };
-  int plan_parts = 0;                  // the split the plan is for (0: none yet)
-  uint32_t ring_span = 0;              // the farthest j - i of a pair summed in a ring
-  std::vector<uint32_t> deferred;      // deferred slots, ascending
+  int plan_parts = 0;                   // the split the plan is for (0: none yet)
+  uint32_t ring_span = 0;               // the farthest j - i of a pair summed in a ring
+  std::vector<uint32_t> deferred;       // deferred slots, ascending
   std::vector<uint32_t> late;           // the d of deferred[d] integrated after the pass
   std::vector<uint32_t> handoff;        // the others, ascending, by chunk:
   std::vector<uint32_t> handoff_start;  //   chunk b's: [handoff_start[b], handoff_start[b+1])
-  std::vector<uint32_t> side_start;    // entries of deferred[d]: [side_start[d], side_start[d+1])
-  std::vector<uint32_t> at_j;          // per pair: kInRing or its j's entry in `side`
-  std::vector<Contribution> side;      // in pair order per deferred slot; zero if apart
-  std::vector<Contribution> side_row;  // the row sum of deferred[d], of the current step
-  std::vector<uint32_t> scratch;       // per slot, for the plan
+  std::vector<uint32_t> side_start;     // entries of deferred[d]: [side_start[d], side_start[d+1])
+  std::vector<uint32_t> at_j;           // per pair: kInRing or its j's entry in `side`
+  std::vector<Contribution> side;       // in pair order per deferred slot; zero if apart
+  std::vector<Contribution> side_row;   // the row sum of deferred[d], of the current step
+  std::vector<uint32_t> scratch;        // per slot, for the plan
 
   size_t size() const { return i.size(); }
   void resize(size_t n);

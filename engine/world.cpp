@@ -424,7 +424,7 @@ struct alignas(64) TileContext {  // one thread's; a cache line apart from the o
   const uint32_t* deferred;              // the deferred slots from here on ...
   const uint32_t* deferred_end;          // ... to the chunk's end
   ContactStore::Contribution* side_row;  // where deferred[0]'s row sum goes
-  std::atomic<int64_t>* progress;  // the end of its last finished tile (a Progress)
+  std::atomic<int64_t>* progress;        // the end of its last finished tile (a Progress)
   IntegrationResult result;
   Clock::duration in_tiles{};  // time spent here (the rest of the chunk is the force pass)
 };
@@ -565,9 +565,9 @@ void World::advance_particles() {
     if (b + 1 < parts) {
       const auto t_handoff = Clock::now();
       const uint32_t* h = c_.handoff.data();
-      const IntegrationResult r = finish_deferred(h + c_.handoff_start[b + 1],
-                                                  h + c_.handoff_start[b + 2], ia, integrate,
-                                                  &progress[b + 1].end);
+      const IntegrationResult r =
+          finish_deferred(h + c_.handoff_start[b + 1], h + c_.handoff_start[b + 2], ia, integrate,
+                          &progress[b + 1].end);
       c.result.max_disp2 = std::max(c.result.max_disp2, r.max_disp2);
       c.result.blown_up = c.result.blown_up || r.blown_up;
       c.in_tiles += Clock::now() - t_handoff;

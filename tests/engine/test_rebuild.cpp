@@ -95,6 +95,26 @@ void expect_plan(const ContactStore& c, size_t n, int parts, uint32_t max_span) 
   }
   for (size_t d = 0; d < deferred.size(); ++d) EXPECT_EQ(next[deferred[d]], c.side_start[d + 1]);
   EXPECT_EQ(c.ring_span, span);
+  // Who integrates them: the previous chunk's thread when all their i are in its chunk or
+  // their own (then it waits for this chunk's thread to pass them), after the pass
+  // otherwise.
+  std::vector<int> owner(deferred.size(), -1);  // chunk whose thread takes it, or parts
+  ASSERT_EQ(c.handoff_start.size(), size_t(parts) + 1);
+  for (int b = 0; b < parts; ++b)
+    for (uint32_t h = c.handoff_start[b]; h < c.handoff_start[b + 1]; ++h) {
+      ASSERT_LT(c.handoff[h], deferred.size());
+      EXPECT_EQ(chunk(deferred[c.handoff[h]]), b);
+      owner[c.handoff[h]] = b - 1;
+    }
+  for (uint32_t d : c.late) owner[d] = parts;
+  std::vector<int> lowest(n, parts);  // chunk of each slot's first i as j
+  for (size_t k = 0; k < c.size(); ++k) lowest[c.j[k]] = std::min(lowest[c.j[k]], chunk(c.i[k]));
+  for (size_t d = 0; d < deferred.size(); ++d) {
+    const uint32_t s = deferred[d];
+    const int b = chunk(s);
+    const bool to_previous = b > 0 && lowest[s] == b - 1;
+    EXPECT_EQ(owner[d], to_previous ? b - 1 : parts) << "slot " << s;
+  }
 }
 
 TEST(Rebuild, EachParticleFindsItsRowAndThePlanOfThePass) {
