@@ -372,6 +372,9 @@ void World::wall_contacts(uint32_t e0, uint32_t e1) {
   Vec3* __restrict f_out = p_.f.data();
   Vec3* __restrict t_out = p_.t.data();
   // The wall acts as a sphere of the particle's own stiffness and radius, same sub-models.
+  // A frictionless wall without rolling resistance (the default) gives a normal force only:
+  // the shear and rolling sub-models return zeros, at a tenth of the step's time otherwise.
+  const bool normal_only = wall_law_.tan_mu == 0 && wall_law_.beta == 0;
   for (uint32_t e = e0; e < e1; ++e) {
     const uint32_t s = wc_.slot[e];
     const Wall& wall = walls_[wc_.wall[e]];
@@ -389,6 +392,18 @@ void World::wall_contacts(uint32_t e0, uint32_t e1) {
     ContactKinematics kin;
     kin.n = -wall.inward() * Vec3::Unit(wall.axis);
     kin.overlap = overlap;
+    if (normal_only) {  // what evaluate_contact gives then, bit for bit (ft stays zero)
+      const PairStiffness st =
+          pair_stiffness(wall_law_, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], r[s], r[s]);
+      const double fn = normal_force(st, overlap);
+      wc_.fn[e] = fn;
+      wc_.kn[e] = st.kn;
+      wc_.flags[e] = kTouching | kSliding;  // at its Coulomb cap, zero
+      wc_.ft[e].setZero();
+      wc_.theta[e].setZero();
+      f_out[s] += -fn * kin.n;
+      continue;
+    }
     const Vec3 vrel = wall.velocity * Vec3::Unit(wall.axis) - v[s] - d * w[s].cross(kin.n);
     kin.dus = (vrel - vrel.dot(kin.n) * kin.n) * dt;
     const Vec3 wrel = -w[s];

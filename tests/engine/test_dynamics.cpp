@@ -102,6 +102,40 @@ TEST(Momentum, IsolatedClusterConservesLinearAndAngularMomentum) {
   EXPECT_LT((l1 - l0).norm() / l0.norm(), 1e-6);
 }
 
+// A sphere pressed on a floor while it slides and spins: a frictionless wall (the default)
+// gives it Fn = Kn Un along the normal and nothing else; a rough one brakes the sliding.
+TEST(Walls, FrictionlessFloorGivesOnlyTheNormalForce) {
+  auto slide = [](double wall_mu_deg, Vec3& f, Vec3& t) {
+    Material m = undamped();
+    WallMaterial wm;
+    wm.mu_deg = wall_mu_deg;
+    World w(m, wm);
+    const double r = 0.1, un = 2e-5;
+    w.add_particle(Vec3(0, r - un, 0), r);
+    w.set_box(Vec3(-100, 0, -100), Vec3(100, 100, 100));
+    for (int k : {0, 1, 3, 4, 5}) w.walls()[k].active = false;
+    w.set_dt(1e-7);
+    w.set_velocity(0, Vec3(0.5, 0, 0.2), Vec3(3, -2, 1));
+    w.step();
+    f = w.particles().f[0];
+    t = w.particles().t[0];
+    // the wall is a sphere of the particle's own modulus and radius (eq. 6)
+    const PairStiffness st = pair_stiffness(LawParameters::for_walls(m, wm), m.kn, m.kn,
+                                            m.alpha * m.kn, m.alpha * m.kn, r, r);
+    return st.kn * un;
+  };
+  Vec3 f, t;
+  const double fn = slide(0, f, t);
+  EXPECT_NEAR(f.y(), fn, 1e-9 * fn);
+  EXPECT_EQ(f.x(), 0.0);
+  EXPECT_EQ(f.z(), 0.0);
+  EXPECT_EQ(t.norm(), 0.0);
+  Vec3 fr, tr;
+  slide(30, fr, tr);
+  EXPECT_LT(fr.x(), 0.0);  // against the sliding (+x, and the spin's contact point)
+  EXPECT_GT(tr.norm(), 0.0);
+}
+
 // A sphere rolling without slip on a rough floor: rolling resistance brakes it, without
 // it the sphere keeps rolling.
 TEST(RollingResistance, SphereRollingOnAWallSlowsDownOnlyWithIt) {
