@@ -530,6 +530,7 @@ IntegrationResult World::finish_deferred(const uint32_t* ds, const uint32_t* ds_
 
 void World::advance_particles() {
   const int64_t n = static_cast<int64_t>(p_.size());
+  if (n == 0) return;  // (the arrays below have no first element)
   ThreadPool& pool = pool_.get(threads());
   const int parts = pool.blocks(n, grain_);
   if (c_.plan_parts != parts)  // the thread count (or the span) changed since the rebuild

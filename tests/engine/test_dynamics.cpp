@@ -102,6 +102,18 @@ TEST(Momentum, IsolatedClusterConservesLinearAndAngularMomentum) {
   EXPECT_LT((l1 - l0).norm() / l0.norm(), 1e-6);
 }
 
+// A box with no spheres yet (the studio before a sample exists) steps without touching any.
+TEST(Walls, AnEmptyBoxSteps) {
+  World w{Material{}};
+  w.set_box(Vec3::Zero(), Vec3::Constant(1));
+  w.walls()[3].velocity = -0.1;
+  w.set_dt(1e-3);
+  w.steps(3);
+  EXPECT_EQ(w.step_count(), 3);
+  EXPECT_NEAR(w.walls()[3].position, 1 - 3e-4, 1e-12);
+  EXPECT_EQ(w.observables().contacts, 0);
+}
+
 // A sphere pressed on a floor while it slides and spins: a frictionless wall (the default)
 // gives it Fn = Kn Un along the normal and nothing else; a rough one brakes the sliding.
 TEST(Walls, FrictionlessFloorGivesOnlyTheNormalForce) {
