@@ -392,9 +392,9 @@ void World::wall_contacts(uint32_t e0, uint32_t e1) {
     ContactKinematics kin;
     kin.n = -wall.inward() * Vec3::Unit(wall.axis);
     kin.overlap = overlap;
+    const PairStiffness st =
+        pair_stiffness(wall_law_, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], r[s], r[s]);
     if (normal_only) {  // what evaluate_contact gives then, bit for bit (ft stays zero)
-      const PairStiffness st =
-          pair_stiffness(wall_law_, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], r[s], r[s]);
       const double fn = normal_force(st, overlap);
       wc_.fn[e] = fn;
       wc_.kn[e] = st.kn;
@@ -409,8 +409,6 @@ void World::wall_contacts(uint32_t e0, uint32_t e1) {
     const Vec3 wrel = -w[s];
     kin.dtheta = (wrel - wrel.dot(kin.n) * kin.n) * dt;
     kin.twist = 0.5 * dt * w[s].dot(kin.n);
-    const PairStiffness st =
-        pair_stiffness(wall_law_, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], r[s], r[s]);
     ContactHistory h{wc_.ft[e], wc_.theta[e]};
     const ContactOutcome out = evaluate_contact(wall_law_, st, kin, h);
     wc_.ft[e] = h.ft;
