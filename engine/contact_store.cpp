@@ -37,10 +37,6 @@ void pair_rows(const std::vector<uint32_t>& i, size_t particles, ThreadPool& poo
   std::fill(rows.begin() + tail, rows.end(), static_cast<uint32_t>(np));
 }
 
-void ContactStore::build_adjacency(std::vector<uint32_t>& rows) {
-  row.swap(rows);
-}
-
 void ContactStore::plan(size_t particles, int parts, uint32_t max_span, ThreadPool& pool,
                         int64_t grain) {
   constexpr uint32_t kNone = 0xffffffffu;

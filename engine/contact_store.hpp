@@ -59,8 +59,6 @@ struct ContactStore {
 
   size_t size() const { return i.size(); }
   void resize(size_t n);
-  // row, taken from `rows` (as pair_rows gives it; `rows` gets the old buffer).
-  void build_adjacency(std::vector<uint32_t>& rows);
   // The deferred slots and at_j for `parts` chunks of `particles` slots (see above), and
   // the ring span; pairs whose j - i exceeds max_span defer their j. Blocks of `grain`
   // pairs or more run on the pool; the plan does not depend on it.

@@ -240,7 +240,7 @@ void World::rebuild() {
   c_.theta.swap(new_theta);
   lap(tr.history);
   pair_rows(c_.i, static_cast<size_t>(n), pool, grain, rows);
-  c_.build_adjacency(rows);
+  c_.row.swap(rows);
   c_.plan(static_cast<size_t>(n), pool.blocks(n, grain_), max_ring_span_, pool, grain);
   lap(tr.adjacency);
 

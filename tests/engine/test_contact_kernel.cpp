@@ -62,7 +62,7 @@ struct PairSet {
     ThreadPool pool(1);
     std::vector<uint32_t> rows;
     pair_rows(c.i, 2 * pairs, pool, 1, rows);
-    c.build_adjacency(rows);
+    c.row.swap(rows);
     // Slot 2k is pair k's i (row sum 2k), 2k + 1 its j: every third j deferred (its
     // entry k / 3 in `side`, stale until written), the others summed in a ring that maps
     // every slot to its own place.
