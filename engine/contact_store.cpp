@@ -74,7 +74,7 @@ void ContactStore::plan(size_t particles, int parts, uint32_t max_span, ThreadPo
     return o >= 0 && o < static_cast<int64_t>(sp.count.size()) ? o : -1;
   };
   // Each slot's first i as j (the earliest block holding it has it).
-  scratch.resize(n);
+  std::vector<uint32_t> scratch(n);
   pool.for_range(
       n,
       [&](int64_t s0, int64_t s1) {

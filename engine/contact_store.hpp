@@ -55,7 +55,6 @@ struct ContactStore {
   std::vector<uint32_t> at_j;           // per pair: kInRing or its j's entry in `side`
   std::vector<Contribution> side;       // in pair order per deferred slot; zero if apart
   std::vector<Contribution> side_row;   // the row sum of deferred[d], of the current step
-  std::vector<uint32_t> scratch;        // per slot, for the plan
 
   size_t size() const { return i.size(); }
   void resize(size_t n);

@@ -724,7 +724,7 @@ MemoryUse World::memory_use() const {
   m.particles = bytes(p_.x) + bytes(p_.v) + bytes(p_.w) + bytes(p_.f) + bytes(p_.t) + bytes(p_.q) +
                 bytes(p_.r) + bytes(p_.inv_m) + bytes(p_.inv_i) + bytes(p_.kn) + bytes(p_.ks) +
                 bytes(p_.id) + bytes(p_.x_rebuild) + bytes(slot_of_id_) + bytes(c_.row) +
-                bytes(c_.deferred) + bytes(c_.side_start) + bytes(c_.side_row) + bytes(c_.scratch);
+                bytes(c_.deferred) + bytes(c_.side_start) + bytes(c_.side_row);
   for (const PassScratch& ps : scratch_) m.particles += bytes(ps.ring) + bytes(ps.row_sum);
   m.contacts = bytes(c_.i) + bytes(c_.j) + bytes(c_.ft) + bytes(c_.theta) + bytes(c_.fn) +
                bytes(c_.flags) + bytes(c_.at_j) + bytes(c_.side) + bytes(c_.spare_ft) +

@@ -43,7 +43,7 @@ struct StepTimings {     // accumulated seconds, for benchmarks
     double history = 0;    // contact history carried to the new pairs
     double permute = 0;    // particle arrays reordered
     double pairs = 0;      // candidate pairs
-    double adjacency = 0;  // each particle's pairs (rows, pairs where it is j)
+    double adjacency = 0;  // each particle's row, and the plan of the particle pass
     double walls = 0;      // wall candidates and their history
   } rebuild;
 };
