@@ -185,6 +185,7 @@ void TriaxialTest::step_generation() {
     w.particles().w[s].setZero();
   }
   w.set_material(cfg_.material);
+  if (events_.on_sample_ready) events_.on_sample_ready();
   begin_isotropic();
 }
 

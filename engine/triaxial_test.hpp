@@ -47,6 +47,10 @@ struct TestEvents {
   std::function<void(const CurvePoint&)> on_record;    // a new curve point
   std::function<void(Stage from, Stage to)> on_stage;  // a stage ended
   std::function<void()> on_snapshot_due;               // shear strain passed a snapshot mark
+  // Generation has ended: the world is exactly what the isotropic stage starts from, so a
+  // copy given to TriaxialTest(cfg, copy) continues bit for bit as this test would (sweeps
+  // prepare a sample once for many rows).
+  std::function<void()> on_sample_ready;
 };
 
 class TriaxialTest {
