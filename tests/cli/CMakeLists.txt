@@ -7,3 +7,10 @@ foreach(t run_outputs bad_input series_envelope render_movie)
                    ${CMAKE_CURRENT_BINARY_DIR}/${t})
   set_tests_properties(cli_${t} PROPERTIES TIMEOUT 600 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endforeach()
+# triax sweep (issue 11): local jobs, MPI, resume, failures and bad tables, job arrays.
+foreach(t sweep_jobs sweep_mpi sweep_resume sweep_failures sweep_array)
+  add_test(NAME cli_${t}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/${t})
+  set_tests_properties(cli_${t} PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+endforeach()
