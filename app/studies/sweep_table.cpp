@@ -242,6 +242,11 @@ SweepTable load_sweep_table(const std::string& path) {
   return grid ? parse_sweep_grid(text.str(), path) : parse_sweep_csv(text.str(), path);
 }
 
+namespace {
+template <class Load>
+std::vector<SweepRow> build_rows(const Load& load, const SweepTable& table);
+}
+
 std::vector<SweepRow> build_sweep_rows(const std::string& base_path,
                                        const std::vector<std::string>& base_sets,
                                        const SweepTable& table) {
@@ -251,6 +256,20 @@ std::vector<SweepRow> build_sweep_rows(const std::string& base_path,
     return base_path.empty() ? parse_config("", "<defaults>", sets)
                              : load_config_file(base_path, sets);
   };
+  return build_rows(load, table);
+}
+
+std::vector<SweepRow> build_sweep_rows(const TriaxConfig& base, const SweepTable& table) {
+  const std::string text = to_toml(base);
+  auto load = [&](const std::vector<std::string>& extra) {
+    return parse_config(text, "<base config>", extra);
+  };
+  return build_rows(load, table);
+}
+
+namespace {
+template <class Load>
+std::vector<SweepRow> build_rows(const Load& load, const SweepTable& table) {
   load({});  // the base itself (its own error, without a row)
   std::vector<SweepRow> rows;
   // Cells repeat across a grid's rows: check each distinct (column, value) once.
@@ -282,6 +301,7 @@ std::vector<SweepRow> build_sweep_rows(const std::string& base_path,
   }
   return rows;
 }
+}  // namespace
 
 std::string row_dir_name(int index) {
   char b[32];

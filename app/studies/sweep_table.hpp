@@ -50,6 +50,9 @@ std::vector<SweepRow> build_sweep_rows(const std::string& base_path,
                                        const std::vector<std::string>& base_sets,
                                        const SweepTable& table);
 
+// The same over a config in memory (the studio's edited config).
+std::vector<SweepRow> build_sweep_rows(const TriaxConfig& base, const SweepTable& table);
+
 // "row_0007": the directory of row k under the sweep's output directory.
 std::string row_dir_name(int index);
 

@@ -55,9 +55,12 @@ add_executable(triax-studio
   status_bar.cpp
   screenshot.cpp
   movie_recorder.cpp
-  asset_paths.cpp)
+  asset_paths.cpp
+  sweep_session.cpp
+  sweep_panel.cpp)
 target_link_libraries(triax-studio PRIVATE triax_studio_core triax_formats
   triax_studio_imgui_gl3 PkgConfig::IMGUI glfw CLI11::CLI11 Threads::Threads)
+target_link_libraries(triax-studio PRIVATE triax_studies)
 if(TARGET triax_render)
   target_link_libraries(triax-studio PRIVATE triax_render)
   target_compile_definitions(triax-studio PRIVATE TRIAX_STUDIO_HAVE_RENDER=1)

@@ -39,6 +39,8 @@ struct Options {
   std::string report;
   std::string replay;
   std::vector<std::string> keep;
+  std::string sweep;  // "KEY=v1,v2,v3"
+  int sweep_jobs = 2;
   double max_fps = 25;  // the GUI shares the cores with the engine: 25 fps leaves it ~75 %
 };
 
@@ -88,6 +90,11 @@ int main(int argc, char** argv) {
   cli.add_option("--report", o.report, "Write a JSON report of the run state on exit");
   cli.add_option("--replay", o.replay, "Open a results.h5 for replay");
   cli.add_option("--overlay", o.keep, "Show a results.h5 as a kept run (repeatable)");
+  cli.add_option("--sweep", o.sweep,
+                 "Start a sweep of the config over KEY=v1,v2,v3 (Sweep panel; with "
+                 "--quit-when-done: until every row has ended)");
+  cli.add_option("--sweep-jobs", o.sweep_jobs, "Rows at once for --sweep")
+      ->check(CLI::Range(1, 64));
   cli.add_option("--max-fps", o.max_fps, "Frame-rate cap (leaves CPU to the engine)")
       ->check(CLI::Range(1.0, 1000.0));
   CLI11_PARSE(cli, argc, argv);
@@ -142,6 +149,11 @@ int main(int argc, char** argv) {
     for (const auto& k : o.keep) app->keep_results_file(k);
     if (!o.replay.empty()) app->open_replay(o.replay);
     if (o.autorun) app->start_run();
+    if (!o.sweep.empty() && !start_sweep(*app, o.sweep, o.sweep_jobs)) {
+      std::fprintf(stderr, "triax-studio: --sweep: %s\n", app->message.c_str());
+      rc = 2;
+      glfwSetWindowShouldClose(window, GLFW_TRUE);
+    }
 
     using clock = std::chrono::steady_clock;
     const auto t_start = clock::now();
@@ -149,7 +161,7 @@ int main(int argc, char** argv) {
     bool shot_done = o.screenshot.empty();
     while (!glfwWindowShouldClose(window)) {
       // Idle: sleep in the event wait; running: poll and redraw at the frame cap.
-      if (app->running() || app->movie.recording() || o.after_seconds >= 0)
+      if (app->running() || app->movie.recording() || o.after_seconds >= 0 || sweep_running(*app))
         glfwPollEvents();
       else
         glfwWaitEventsTimeout(0.1);
@@ -170,7 +182,9 @@ int main(int argc, char** argv) {
 
       const double elapsed = std::chrono::duration<double>(clock::now() - t_start).count();
       const RunState rs = app->live.status.state;
-      const bool ended = o.quit_when_done && (rs == RunState::Finished || rs == RunState::Failed);
+      const bool ended = o.quit_when_done &&
+                         (o.sweep.empty() ? (rs == RunState::Finished || rs == RunState::Failed)
+                                          : sweep_finished(*app));
       const bool due = (o.after_seconds >= 0 && elapsed >= o.after_seconds) || ended;
       if (due && !shot_done) {
         std::string err;
@@ -209,6 +223,7 @@ int main(int argc, char** argv) {
         run_state_name(st.state), triax::stage_name(p.stage), static_cast<long long>(p.step),
         p.axial_strain, st.curve_size, st.steps_per_second,
         static_cast<long long>(app->stats.frames), mean_fps, app->stats.frame_ms, elapsed);
+    if (!o.sweep.empty()) std::printf("triax-studio: %s\n", sweep_summary(*app).c_str());
     std::fflush(stdout);
     if (!o.report.empty()) {
       std::ofstream f(o.report);

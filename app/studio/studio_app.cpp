@@ -193,6 +193,7 @@ void StudioApp::load_replay_snapshot(int k) {
 
 void StudioApp::frame(ImVec2 d) {
   poll_simulation();
+  poll_sweep(*this);
   sim.set_live_snapshots(!replay);
   if (saving.valid() && saving.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
     const std::string m = saving.get();
@@ -228,6 +229,12 @@ void StudioApp::frame(ImVec2 d) {
         draw_files_panel(*this);
         ImGui::EndTabItem();
       }
+      if (ImGui::BeginTabItem("Sweep", nullptr,
+                              select_sweep_tab ? ImGuiTabItemFlags_SetSelected : 0)) {
+        draw_sweep_panel(*this);
+        ImGui::EndTabItem();
+      }
+      select_sweep_tab = false;
       ImGui::EndTabBar();
     }
   }

@@ -22,6 +22,8 @@ class ResultsReader;
 
 namespace triax::studio {
 
+struct SweepPanelState;  // sweep_panel.cpp
+
 // The GUI's copy of the running test, refreshed every frame from SimulationThread::poll.
 struct LiveRun {
   uint64_t run_id = ~uint64_t{0};
@@ -107,6 +109,10 @@ class StudioApp {
   ImVec4 view3d_rect = {};            // screen rect of the 3D image (movie frames)
   float fb_scale = 1;                 // framebuffer pixels per screen unit
 
+  // The Sweep panel's sweep (created on first use); bring its tab to the front (once).
+  std::shared_ptr<SweepPanelState> sweep;
+  bool select_sweep_tab = false;
+
   // What the plots and views show: the replay if one is open, else the live run.
   std::span<const CurvePoint> view_curve() const;
   const MacroParameters& view_macro() const;
@@ -135,6 +141,14 @@ void draw_plots_panel(StudioApp& app, ImVec2 pos, ImVec2 size);
 void draw_runs_panel(StudioApp& app);   // a tab inside the bottom-right window
 void draw_files_panel(StudioApp& app);  // a tab inside the bottom-right window
 void draw_status_bar(StudioApp& app, ImVec2 pos, ImVec2 size);
+void draw_sweep_panel(StudioApp& app);  // a tab inside the bottom-right window
+// Sweeps (sweep_panel.cpp): every frame, the rows' new curve points into their overlays;
+// "KEY=v1,v2,v3" over the edited config (scripted mode); whether one runs / has ended.
+void poll_sweep(StudioApp& app);
+bool start_sweep(StudioApp& app, const std::string& spec, int jobs);
+bool sweep_running(const StudioApp& app);
+bool sweep_finished(const StudioApp& app);
+std::string sweep_summary(const StudioApp& app);  // "sweep rows=3 done=3 failed=0 ..."
 
 // Window flags shared by the tiled panels.
 inline constexpr ImGuiWindowFlags kTiledWindow =
