@@ -7,3 +7,7 @@ foreach(area engine formats render cli studio)
     add_subdirectory(${area})
   endif()
 endforeach()
+# Studies (sweeps, the farm): their own folder.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studies/CMakeLists.txt)
+  add_subdirectory(studies)
+endif()

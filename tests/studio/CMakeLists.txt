@@ -58,3 +58,11 @@ if(NOT TRIAX_TSAN)
   set_tests_properties(studio_simulation_thread_tsan PROPERTIES TIMEOUT 300
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1;OMP_NUM_THREADS=1")
 endif()
+
+# (4) The Sweep panel in scripted mode (issue 11): three tiny rows through the farm.
+if(XVFB_RUN AND TARGET triax-studio)
+  add_test(NAME studio_scripted_sweep
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_scripted.sh $<TARGET_FILE:triax-studio>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scripted_sweep)
+  set_tests_properties(studio_scripted_sweep PROPERTIES TIMEOUT 300)
+endif()
