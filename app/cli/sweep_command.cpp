@@ -258,7 +258,7 @@ int sweep(const SweepOptions& o) {
   const int pending = count(rep, JobStatus::Pending) + count(rep, JobStatus::Stopped);
   const int failed = count(rep, JobStatus::Failed);
   std::printf(
-      "sweep of %zu rows in %s: %d done, %d failed, %d pending; %.1f s -> sweep.csv, "
+      "sweep of %zu rows in %s: %d done, %d failed, %d pending; %.3f s -> sweep.csv, "
       "sweep.h5\n",
       rep.lines.size(), o.out.c_str(), count(rep, JobStatus::Done), failed, pending, wall);
   if (pending > 0) return 3;
