@@ -1,6 +1,8 @@
 // Back-end selection: MPI when launched by an MPI launcher, the local farm otherwise.
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
+#include <thread>
 
 #include "app/studies/farm.hpp"
 
@@ -16,6 +18,11 @@ bool mpi_built() {
   return false;
 }
 #endif
+
+int core_share(int jobs_here) {
+  const int hw = static_cast<int>(std::thread::hardware_concurrency());
+  return std::max(1, (hw > 0 ? hw : 1) / std::max(1, jobs_here));
+}
 
 bool launched_by_mpi() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})

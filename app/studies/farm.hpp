@@ -67,6 +67,10 @@ struct FarmOptions {
   int jobs = 1;               // local back end: jobs at once (>= 1)
   bool share_samples = true;  // prepare a sample once for jobs whose generation is identical
   size_t sample_cache = 4;    // prepared samples kept per process
+  // Jobs whose test.threads is 0 ("all cores") get an equal share of this machine's cores
+  // instead (cores / jobs running on it at once), so that jobs do not oversubscribe them.
+  // The thread count does not change the result bits.
+  bool share_cores = true;
   // Set (e.g. by SIGINT): no new jobs start, running ones stop at a step boundary and are
   // returned as Stopped with what they recorded; jobs not started stay Pending.
   const std::atomic<bool>* stop = nullptr;
@@ -99,6 +103,9 @@ bool launched_by_mpi();
 // ignored: one job per rank at a time), otherwise the local one. Throws std::runtime_error
 // when launched by mpirun but built without MPI.
 std::unique_ptr<Farm> make_farm(const FarmOptions& opts);
+
+// max(1, hardware threads / jobs_here): a job's share of this machine's cores.
+int core_share(int jobs_here);
 
 // Runs one job here, now (what every back end's workers do). `on_point` may be empty.
 // `cache` may be null (no sharing); `worker` is recorded in the result. Never throws:

@@ -40,7 +40,8 @@ class LocalFarm final : public Farm {
       size_t k;
       FarmResult r;
     };
-    using Event = std::variant<Started, Point, Finished>;
+    struct Idle {};
+    using Event = std::variant<Started, Point, Finished, Idle>;
     std::mutex mu;
     std::condition_variable cv;
     std::deque<Event> events;
@@ -73,11 +74,16 @@ class LocalFarm final : public Farm {
         {
           std::lock_guard lock(mu);
           k = take();
-          if (!k) return;
-          events.push_back(Started{jobs[*k].id, slot});
+          if (k)
+            events.push_back(Started{jobs[*k].id, slot});
+          else
+            events.push_back(Idle{});  // wakes run() (stopped before any job started)
         }
         cv.notify_all();
-        const FarmJob& job = jobs[*k];
+        if (!k) return;
+        FarmJob job = jobs[*k];
+        if (opts_.share_cores && job.config.test.threads == 0)
+          job.config.test.threads = core_share(opts_.jobs);
         std::function<void(const CurvePoint&)> on_point;
         if (ev.on_point)
           on_point = [&, id = job.id](const CurvePoint& p) {
@@ -117,8 +123,8 @@ class LocalFarm final : public Farm {
           if (ev.on_started) ev.on_started(s->id, s->worker);
         } else if (auto* p = std::get_if<Point>(&e)) {
           if (ev.on_point) ev.on_point(p->id, p->p);
-        } else {
-          Finished& f = std::get<Finished>(e);
+        } else if (auto* f0 = std::get_if<Finished>(&e)) {
+          Finished& f = *f0;
           ++finished;
           if (ev.on_finished) ev.on_finished(f.r);
           results[f.k] = std::move(f.r);

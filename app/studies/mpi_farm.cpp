@@ -50,6 +50,11 @@ class MpiFarm final : public Farm {
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
     // One job at a time per rank; a single rank uses --jobs slots.
     local_slots_ = size_ == 1 ? std::max(1, opts_.jobs) : 1;
+    // Jobs at once on this node: the ranks that share its memory (times the local slots).
+    MPI_Comm node;
+    MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &node);
+    MPI_Comm_size(node, &node_ranks_);
+    MPI_Comm_free(&node);
   }
   ~MpiFarm() override {
     if (rank_ == 0) {
@@ -81,6 +86,7 @@ class MpiFarm final : public Farm {
       FarmResult r;
       try {
         job.config = parse_config(toml, job.label.empty() ? "job" : job.label);
+        share(job.config);
         r = run_job(job, opts_.share_samples ? &cache_ : nullptr, opts_.stop, {}, rank_);
       } catch (const std::exception& e) {
         r.id = job.id;
@@ -154,8 +160,10 @@ class MpiFarm final : public Farm {
               std::lock_guard lock(mu);
               local_events.push_back({k, p, {}});
             };
+          FarmJob mine = jobs[k];
+          share(mine.config);
           FarmResult r =
-              run_job(jobs[k], opts_.share_samples ? &cache_ : nullptr, opts_.stop, on_point, 0);
+              run_job(mine, opts_.share_samples ? &cache_ : nullptr, opts_.stop, on_point, 0);
           std::lock_guard lock(mu);
           local_events.push_back({k, std::nullopt, std::move(r)});
         });
@@ -230,10 +238,15 @@ class MpiFarm final : public Farm {
   }
 
  private:
+  void share(TriaxConfig& c) const {
+    if (opts_.share_cores && c.test.threads == 0)
+      c.test.threads = core_share(node_ranks_ * local_slots_);
+  }
   FarmOptions opts_;
   SampleCache cache_;
   int rank_ = 0, size_ = 1;
   int local_slots_ = 1;
+  int node_ranks_ = 1;
   bool owns_mpi_ = false;
 };
 }  // namespace
