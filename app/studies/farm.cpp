@@ -30,8 +30,23 @@ bool launched_by_mpi() {
   return false;
 }
 
+#ifndef TRIAX_HAVE_MPI
+namespace {
+// The launcher's rank count when it says (OpenMPI, PMI), else -1.
+int launch_size() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+    if (const char* s = std::getenv(v)) return std::atoi(s);
+  return -1;
+}
+}  // namespace
+#endif
+
 std::unique_ptr<Farm> make_farm(const FarmOptions& opts) {
   if (!launched_by_mpi()) return make_local_farm(opts);
+#ifndef TRIAX_HAVE_MPI
+  // A single task (e.g. `srun -n 1`) is no MPI job: run locally.
+  if (launch_size() == 1) return make_local_farm(opts);
+#endif
 #ifdef TRIAX_HAVE_MPI
   return make_mpi_farm(opts);
 #else
