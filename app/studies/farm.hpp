@@ -11,6 +11,8 @@
 //   if (!farm->is_root()) { farm->serve(); return; }   // MPI worker ranks: until released
 //   auto results = farm->run(batch, events);           // as many batches as needed
 //   farm.reset();                                      // releases the workers
+// One farm per process: the MPI back end initialises MPI in its constructor and finalises it
+// in its destructor (MPI cannot start twice). run() may be called any number of times.
 //
 // A job that throws SimulationError, is refused (bad config, unreadable packing) or cannot
 // write its outputs is returned as Failed with its error; the other jobs go on. A job gives
