@@ -148,20 +148,32 @@ SweepReport collect_report(const std::string& dir, const SweepManifest& m) {
 
 std::string report_csv(const SweepReport& r) {
   std::string s = "row";
-  for (const auto& k : r.keys) s += "," + csv_cell(k);
+  // Appended piece by piece (GCC 12 warns, falsely, on "," + std::string chains).
+  auto add = [&s](const std::string& cell) {
+    s += ',';
+    s += cell;
+  };
+  for (const auto& k : r.keys) add(csv_cell(k));
   s += ",status,error,sigma3_kpa,young_modulus_mpa,poisson_ratio,peak_friction_angle_deg,"
        "dilatancy_angle_deg,peak_deviator_kpa,axial_strain_at_peak,wall_seconds,series_group,"
        "envelope_friction_angle_deg\n";
   for (const SweepLine& l : r.lines) {
     const MacroParameters& m = l.summary.macro;
     s += std::to_string(l.index);
-    for (const auto& v : l.values) s += "," + csv_cell(v);
-    s += "," + std::string(job_status_name(l.status)) + "," + csv_cell(l.error);
-    s += "," + num(l.summary.sigma3 / 1e3) + "," + num(m.young_modulus / 1e6) + "," +
-         num(m.poisson_ratio) + "," + num(m.peak_friction_deg) + "," + num(m.dilatancy_deg) + "," +
-         num(m.peak_deviator / 1e3) + "," + num(m.axial_strain_at_peak) + "," +
-         (l.status == JobStatus::Pending ? "" : num(l.wall_seconds, "%.3f")) + "," +
-         std::to_string(l.group) + "," + num(l.envelope_phi_deg) + "\n";
+    for (const auto& v : l.values) add(csv_cell(v));
+    add(job_status_name(l.status));
+    add(csv_cell(l.error));
+    add(num(l.summary.sigma3 / 1e3));
+    add(num(m.young_modulus / 1e6));
+    add(num(m.poisson_ratio));
+    add(num(m.peak_friction_deg));
+    add(num(m.dilatancy_deg));
+    add(num(m.peak_deviator / 1e3));
+    add(num(m.axial_strain_at_peak));
+    add(l.status == JobStatus::Pending ? std::string() : num(l.wall_seconds, "%.3f"));
+    add(std::to_string(l.group));
+    add(num(l.envelope_phi_deg));
+    s += '\n';
   }
   return s;
 }
