@@ -19,8 +19,8 @@
 #include "render/frame_recorder.hpp"
 #include "render/scene.hpp"
 
-#ifndef TRIAX_SHARED_DIR
-#define TRIAX_SHARED_DIR "../shared"
+#ifndef TRIAX_ASSETS_DIR
+#define TRIAX_ASSETS_DIR "assets"
 #endif
 
 namespace {
@@ -120,7 +120,7 @@ void fake_contacts(Snapshot& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string packing = std::string(TRIAX_SHARED_DIR) + "/data/packing_10648.txt";
+  std::string packing = std::string(TRIAX_ASSETS_DIR) + "/packings/packing_10648.txt";
   std::string png_dir;
   int frames = 20, width = 1280, height = 720;
   for (int i = 1; i < argc; ++i) {

@@ -9,9 +9,9 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 steps="${1:-2000}"
 triax="$here/build/bin/triax"
-packing="$here/../shared/data/packing_10648.txt"
+packing="$here/assets/packings/packing_10648.txt"
 [ -x "$triax" ] || { echo "bench: build first (make build)" >&2; exit 2; }
-[ -f "$packing" ] || { echo "bench: shared packing not found at $packing" >&2; exit 2; }
+[ -f "$packing" ] || { echo "bench: packing not found at $packing" >&2; exit 2; }
 
 field() { grep -o "$1=[^ ]*" | head -1 | cut -d= -f2; }
 row() {  # label, bench output

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
       "  triax run --config assets/configs/labenne.toml --set material.beta=0 --out out/nobeta\n"
       "  triax series --config assets/configs/labenne.toml --pressures 100,200,300 --out out/s\n"
       "  triax render out/quick/results.h5 --out out/frames --view both --movie out/q.mp4\n"
-      "  triax bench --packing ../shared/data/packing_10648.txt --steps 2000 --threads 2\n"
+      "  triax bench --packing assets/packings/packing_10648.txt --steps 2000 --threads 2\n"
       "  triax config --keys\n"
       "`triax SUBCOMMAND --help` lists a subcommand's options.");
   app.set_help_all_flag("--help-all", "Help for every subcommand");

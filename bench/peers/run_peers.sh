@@ -3,7 +3,7 @@
 # shear stage (axial walls moving), at 1 and 2 processes/threads.
 #   bench/peers/run_peers.sh [STEPS]          (default 2000 steps per run)
 # Environment overrides:
-#   PACKING=...            packing file (default ../shared/data/packing_10648.txt)
+#   PACKING=...            packing file (default assets/packings/packing_10648.txt)
 #   YADE_STEPS=N           steps for the YADE runs (default min(STEPS, 1000): YADE is
 #                          ~10x slower; its per-step cost is steady, so 1000 suffice)
 #   LIGGGHTS_MODELS="hooke/stiffness hooke"   normal models to run (see README.md)
@@ -17,7 +17,7 @@ HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 ROOT="$(cd "$HERE/../.." && pwd)"
 STEPS="${1:-2000}"
 YADE_STEPS="${YADE_STEPS:-$(( STEPS < 1000 ? STEPS : 1000 ))}"
-PACKING="${PACKING:-$ROOT/../shared/data/packing_10648.txt}"
+PACKING="${PACKING:-$ROOT/assets/packings/packing_10648.txt}"
 [ -f "$PACKING" ] || PACKING=/work/shared/data/packing_10648.txt
 LIGGGHTS_MODELS="${LIGGGHTS_MODELS:-hooke/stiffness hooke}"
 PEERS="${PEERS:-liggghts yade}"

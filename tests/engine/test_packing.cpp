@@ -11,14 +11,15 @@
 using namespace triax;
 
 namespace {
+// The copy in the repository (assets/packings/, provenance in its README), so a fresh clone
+// without ../shared runs this test.
 std::string packing_path() {
-  return std::string(TRIAX_SHARED_DIR) + "/data/packing_10648.txt";
+  return std::string(TRIAX_ASSETS_DIR) + "/packings/packing_10648.txt";
 }
 }  // namespace
 
 TEST(SharedPacking, ContactsAndWallStressesMatchTheEquilibrium) {
-  if (!std::filesystem::exists(packing_path()))
-    GTEST_SKIP() << "shared packing not found at " << packing_path();
+  ASSERT_TRUE(std::filesystem::exists(packing_path())) << "packing not found at " << packing_path();
   const Packing pk = read_packing(packing_path());
   ASSERT_EQ(pk.centers.size(), 10648u);
   World w{Material{}};
