@@ -27,7 +27,7 @@ endif()
 
 # The simulation thread and the plot maths know nothing of GL/ImGui: they are also built
 # alone by the tests (the thread under ThreadSanitizer).
-add_library(triax_studio_core STATIC simulation_thread.cpp plot_axis.cpp reference_data.cpp)
+add_library(triax_studio_core STATIC simulation_thread.cpp)
 target_include_directories(triax_studio_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(triax_studio_core PUBLIC triax_engine)
 
@@ -56,7 +56,7 @@ add_executable(triax-studio
   screenshot.cpp
   movie_recorder.cpp
   asset_paths.cpp)
-target_link_libraries(triax-studio PRIVATE triax_studio_core triax_formats
+target_link_libraries(triax-studio PRIVATE triax_studio_core triax_formats triax_plots
   triax_studio_imgui_gl3 PkgConfig::IMGUI glfw CLI11::CLI11 Threads::Threads)
 if(TARGET triax_render)
   target_link_libraries(triax-studio PRIVATE triax_render)

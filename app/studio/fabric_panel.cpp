@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "app/plots/figures.hpp"
+#include "app/plots/imgui_canvas.hpp"
 #include "app/studio/plot.hpp"
 #include "app/studio/studio_app.hpp"
 
@@ -41,41 +43,17 @@ void histogram_plot(const char* id, const Histogram& h, double x_scale, const ch
   draw_plot(id, o, std::span<const PlotSeries>(&s, 1), size);
 }
 
-// Azimuth rose: contact normals are directions, so bins over 0-180 deg are mirrored.
+// Azimuth rose (the shared plot library's, as in `triax plot --what fabric`).
 void rose(const Histogram& h, ImVec2 size) {
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   ImGui::Dummy(size);
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  const ImVec2 c(p0.x + size.x * 0.5f, p0.y + size.y * 0.5f + 6);
-  const float R = std::min(size.x, size.y - 20) * 0.45f;
-  const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text);
-  dl->AddText({p0.x + 2, p0.y}, text, "azimuth of normals (x-z plane)");
-  const auto f = fractions(h);
-  const double fmax = f.empty() ? 1 : std::max(*std::max_element(f.begin(), f.end()), 1e-12);
-  for (float ring : {0.33f, 0.66f, 1.0f})
-    dl->AddCircle(c, R * ring, IM_COL32(255, 255, 255, 40), 48);
-  dl->AddLine({c.x - R, c.y}, {c.x + R, c.y}, IM_COL32(255, 255, 255, 40));
-  dl->AddLine({c.x, c.y - R}, {c.x, c.y + R}, IM_COL32(255, 255, 255, 40));
-  const size_t n = f.size();
-  const double w = n ? (h.hi - h.lo) / static_cast<double>(n) : 0;
-  for (int mirror = 0; mirror < 2; ++mirror) {
-    for (size_t i = 0; i < n; ++i) {
-      const double a0 =
-          (h.lo + static_cast<double>(i) * w + 180.0 * mirror) * std::numbers::pi / 180.0;
-      const double a1 = a0 + w * std::numbers::pi / 180.0;
-      const float r = static_cast<float>(R * f[i] / fmax);
-      ImVec2 pts[10];
-      pts[0] = c;
-      for (int k = 0; k <= 8; ++k) {
-        const double a = a0 + (a1 - a0) * k / 8.0;
-        pts[k + 1] = ImVec2(c.x + r * static_cast<float>(std::cos(a)),
-                            c.y - r * static_cast<float>(std::sin(a)));
-      }
-      dl->AddConvexPolyFilled(pts, 10, palette_color(0, 200));
-    }
-  }
-  dl->AddText({c.x + R + 2, c.y - 7}, text, "x");
-  dl->AddText({c.x - 3, c.y - R - 14}, text, "z");
+  plots::ImDrawListCanvas canvas(ImGui::GetWindowDrawList());
+  const plots::RoseSeries s{&h, palette_color(0, 200), ""};
+  plots::PlotTheme theme;
+  theme.text = ImGui::GetColorU32(ImGuiCol_Text);
+  plots::draw_rose(canvas, {p0.x, p0.y, p0.x + size.x, p0.y + size.y},
+                   std::span<const plots::RoseSeries>(&s, 1), "azimuth of normals (x-z plane)",
+                   theme);
 }
 
 }  // namespace

@@ -1,38 +1,13 @@
-// Reference macro parameters to compare a run with: the Labenne sand laboratory tests and
-// the paper's Table 3 (DEM), read from the CSVs in assets/reference/ (comment lines '#',
-// one header line). Values as in the files: kPa, MPa, degrees.
+// The reference data reader moved to the shared plot library
+// (app/plots/reference_data.hpp, triax_plots); the studio keeps its names.
 #pragma once
-#include <optional>
-#include <string>
-#include <vector>
+#include "app/plots/reference_data.hpp"
 
 namespace triax::studio {
-
-struct ReferenceRow {
-  double sigma3_kpa = 0;
-  double young_mpa = 0;
-  double poisson = 0;
-  double phi_deg = 0;
-  double psi_deg = 0;
-};
-
-struct ReferenceSet {
-  std::string name;  // "Labenne lab", "Paper DEM (Table 3)"
-  std::vector<ReferenceRow> rows;
-
-  // The row at sigma3 (kPa), linearly interpolated between rows and clamped at the
-  // ends; `exact` tells whether a row matched within 1 %. Empty set: nullopt.
-  std::optional<ReferenceRow> at(double sigma3_kpa, bool* exact = nullptr) const;
-};
-
-// Parses the CSV text; throws std::runtime_error naming the file and line on bad input.
-ReferenceSet parse_reference_csv(const std::string& text, const std::string& name,
-                                 const std::string& origin);
-ReferenceSet load_reference_csv(const std::string& path, const std::string& name);
-
-// Peak deviator implied by a peak friction angle: q = 2 sin(phi) / (1 - sin(phi)) sigma3.
-double peak_deviator_from_phi(double phi_deg, double sigma3);
-// Dilatant slope of epsv(eps1) implied by psi (compression positive): -2 sin/(1 - sin).
-double dilatant_slope_from_psi(double psi_deg);
-
+using plots::dilatant_slope_from_psi;
+using plots::load_reference_csv;
+using plots::parse_reference_csv;
+using plots::peak_deviator_from_phi;
+using plots::ReferenceRow;
+using plots::ReferenceSet;
 }  // namespace triax::studio

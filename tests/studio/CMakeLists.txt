@@ -5,8 +5,8 @@ find_package(Threads REQUIRED)
 
 # (1) Plot axis maths and reference CSVs: no GL, no engine.
 add_executable(studio_test_plot_axis test_plot_axis.cpp
-  ${PROJECT_SOURCE_DIR}/app/studio/plot_axis.cpp
-  ${PROJECT_SOURCE_DIR}/app/studio/reference_data.cpp)
+  ${PROJECT_SOURCE_DIR}/app/plots/plot_axis.cpp
+  ${PROJECT_SOURCE_DIR}/app/plots/reference_data.cpp)
 target_include_directories(studio_test_plot_axis PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(studio_test_plot_axis PRIVATE GTest::gtest_main)
 target_compile_definitions(studio_test_plot_axis PRIVATE

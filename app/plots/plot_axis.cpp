@@ -1,10 +1,10 @@
-#include "app/studio/plot_axis.hpp"
+#include "app/plots/plot_axis.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace triax::studio {
+namespace triax::plots {
 
 double nice_number(double x, bool round) {
   if (!(x > 0) || !std::isfinite(x)) return 1.0;
@@ -109,4 +109,4 @@ std::string format_tick(double v, int decimals) {
   return buf;
 }
 
-}  // namespace triax::studio
+}  // namespace triax::plots

@@ -1,4 +1,4 @@
-#include "app/studio/reference_data.hpp"
+#include "app/plots/reference_data.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace triax::studio {
+namespace triax::plots {
 
 namespace {
 std::vector<std::string> split(const std::string& line) {
@@ -105,4 +105,4 @@ double dilatant_slope_from_psi(double psi_deg) {
   return -2.0 * s / (1.0 - s);
 }
 
-}  // namespace triax::studio
+}  // namespace triax::plots
