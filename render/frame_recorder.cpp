@@ -11,7 +11,7 @@ namespace triax::render {
 namespace fs = std::filesystem;
 
 FrameRecorder::FrameRecorder(RecorderOptions options) : opt_(std::move(options)) {
-  if (opt_.out_dir.empty() && opt_.movie_path.empty()) {
+  if (opt_.out_dir.empty() && opt_.movie_path.empty() && !opt_.render_only) {
     throw RenderError("frame recorder: give an output directory for PNGs and/or a movie path");
   }
   if (opt_.width <= 0 || opt_.height <= 0 || opt_.width > 16384 || opt_.height > 16384) {
@@ -29,7 +29,7 @@ FrameRecorder::FrameRecorder(RecorderOptions options) : opt_(std::move(options))
       throw RenderError("the output directory " + opt_.out_dir + " is not writable");
     }
   }
-  if (!opt_.movie_path.empty()) {
+  if (!opt_.movie_path.empty() && !opt_.render_only) {
     MovieOptions mo;
     mo.path = opt_.movie_path;
     mo.width = opt_.width;
@@ -38,7 +38,13 @@ FrameRecorder::FrameRecorder(RecorderOptions options) : opt_(std::move(options))
     mo.ffmpeg = opt_.ffmpeg;
     movie_ = std::make_unique<MovieWriter>(mo);  // checks ffmpeg before any GL work
   }
-  backend_ = make_backend(opt_.backend, opt_.width, opt_.height);
+  if (opt_.render_only) {
+    opt_.out_dir.clear();
+    opt_.movie_path.clear();
+  }
+  const int vw = opt_.view_width > 0 ? opt_.view_width : opt_.width;
+  const int vh = opt_.view_height > 0 ? opt_.view_height : opt_.height;
+  backend_ = make_backend(opt_.backend, vw, vh);
   opt_.scene.view = opt_.view;
   opt_.scene.color = opt_.color;
   if (opt_.reference) {
@@ -55,16 +61,23 @@ FrameRecorder::~FrameRecorder() = default;  // MovieWriter's destructor closes f
 
 void FrameRecorder::add(const Snapshot& s) {
   const auto t0 = std::chrono::steady_clock::now();
+  write(render(s));
+  last_ms_ =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Image FrameRecorder::render(const Snapshot& s) {
   if (!fixed_reference_ &&
       (!reference_ || (s.test.stage == "shear" && reference_->test.stage != "shear"))) {
     reference_ = s;
   }
+  const int vw = backend_->width(), vh = backend_->height();
+  Vec3f lo, hi;
+  snapshot_box(s, lo, hi);
   if (!camera_set_) {
-    Vec3f lo, hi;
-    snapshot_box(s, lo, hi);
     camera_.azimuth_deg = 35;
     camera_.elevation_deg = 18;
-    camera_.fit(lo, hi, static_cast<float>(opt_.width) / opt_.height);
+    camera_.fit(lo, hi, static_cast<float>(vw) / vh);
     camera_set_ = true;
   }
 
@@ -82,9 +95,20 @@ void FrameRecorder::add(const Snapshot& s) {
       so.chain_force_ref = force_max_;
     }
   }
+  if (opt_.cut) {  // as the studio's view (view3d_panel.cpp)
+    const Vec3f n = (camera_.eye() - camera_.target).normalized();
+    so.clip.enabled = true;
+    so.clip.normal = n;
+    so.clip.offset = n.dot(camera_.target) + *opt_.cut * 0.5f * (hi - lo).norm() * 0.5f;
+  }
   const Scene scene = build_scene(s, &*reference_, so);
   backend_->draw(scene, camera_);
-  const Image img = backend_->read_pixels();
+  Image img = backend_->read_pixels();
+  camera_.orbit(opt_.orbit_deg_per_frame, 0);
+  return img;
+}
+
+void FrameRecorder::write(const Image& img) {
   if (!opt_.out_dir.empty()) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%05zu.png", frames_);
@@ -93,9 +117,6 @@ void FrameRecorder::add(const Snapshot& s) {
   }
   if (movie_) movie_->add_frame(img);
   ++frames_;
-  camera_.orbit(opt_.orbit_deg_per_frame, 0);
-  last_ms_ =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void FrameRecorder::finish() {

@@ -32,6 +32,15 @@ struct RecorderOptions {
   // first one in the "shear" stage.
   std::optional<Snapshot> reference;
   std::string ffmpeg = "ffmpeg";
+  // Frames composed of more than the 3-D view (`triax render --with-plots`, side by
+  // side): the view is rendered at view_width x view_height (0: width x height) and the
+  // caller hands whole width x height frames to write().
+  int view_width = 0, view_height = 0;
+  bool render_only = false;  // no PNGs and no movie: render() only
+  // The studio's cut-away: spheres between the camera and a plane facing it are left out;
+  // the plane passes through the box centre moved by cut x half the box's half-diagonal
+  // towards the camera (the studio's slider, -1..1).
+  std::optional<float> cut;
 };
 
 class FrameRecorder {
@@ -46,6 +55,10 @@ class FrameRecorder {
   // Renders one frame. Displacement and rotation are measured from the first snapshot,
   // or from the first one in the "shear" stage once it arrives.
   void add(const Snapshot& snapshot);
+  // The two halves of add(): the 3-D view of a snapshot (view size), and one finished
+  // frame (width x height) to the PNGs and the movie.
+  Image render(const Snapshot& snapshot);
+  void write(const Image& frame);
   // Finishes the movie (waits for ffmpeg); throws RenderError if it failed.
   void finish();
 

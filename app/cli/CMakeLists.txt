@@ -10,6 +10,7 @@ add_executable(triax
   bench_command.cpp
   config_command.cpp
   render_command.cpp
-  plot_command.cpp)
+  plot_command.cpp
+  render_panels.cpp)
 target_link_libraries(triax PRIVATE triax_engine triax_formats triax_render CLI11::CLI11)
 target_link_libraries(triax PRIVATE triax_plots)

@@ -67,6 +67,10 @@ int run_render_command(const RenderCommandOptions& o) {
   if (o.every < 1) return fail(2, "--every must be at least 1");
   if (o.out_dir.empty() && o.movie.empty()) return fail(2, "give --out DIR and/or --movie FILE");
   if (o.no_png && o.movie.empty()) return fail(2, "--no-png needs --movie");
+  if (!o.second.empty() && !o.side_by_side) return fail(2, "two results files need --side-by-side");
+  if (o.side_by_side && o.second.empty()) return fail(2, "--side-by-side needs A.h5 and B.h5");
+  if (o.cut && (*o.cut < -1 || *o.cut > 1)) return fail(2, "--cut must be in -1..1");
+  if (o.with_plots || o.side_by_side) return run_render_panels(o);
 
   std::unique_ptr<ResultsReader> reader;
   size_t n = 0;
@@ -93,6 +97,7 @@ int run_render_command(const RenderCommandOptions& o) {
   ro.out_dir = o.no_png ? std::string() : o.out_dir;
   ro.movie_path = o.movie;
   ro.backend = *backend;
+  if (o.cut) ro.cut = static_cast<float>(*o.cut);
   ro.orbit_deg_per_frame =
       static_cast<float>(picks.size() > 1 ? o.orbit_deg / (picks.size() - 1) : 0.0);
   try {
@@ -149,7 +154,11 @@ void add_render_command(CLI::App& app) {
       "render",
       "Render the snapshots of a results file to PNG frames and/or an H.264 movie "
       "(off-screen, no display needed)");
-  sub->add_option("results", opts->results, "results.h5 written by `triax run`")->required();
+  auto inputs = std::make_shared<std::vector<std::string>>();
+  sub->add_option("results", *inputs,
+                  "results.h5 written by `triax run` (two with --side-by-side: A.h5 B.h5)")
+      ->required()
+      ->expected(1, 2);
   sub->add_option("--out", opts->out_dir, "directory for frame_00000.png ...");
   sub->add_option("--view", opts->view, "spheres | forces | both")->capture_default_str();
   sub->add_option("--color", opts->color, "radius | displacement | rotation | rolling")
@@ -165,7 +174,20 @@ void add_render_command(CLI::App& app) {
   sub->add_flag("--no-png", opts->no_png, "with --movie: write no PNG frames");
   sub->add_option("--backend", opts->backend, "osmesa (default) | null (no GL, for tests)")
       ->capture_default_str();
-  sub->callback([opts]() {
+  sub->add_flag("--with-plots", opts->with_plots,
+                "lay the q-eps1 and epsv-eps1 panels beside the 3-D view, with a marker at "
+                "each frame's state (the studio's plot code, off-screen)");
+  sub->add_flag("--side-by-side", opts->side_by_side,
+                "two runs A.h5 B.h5 in step (frames matched by axial strain), each with its "
+                "label, and both curves below");
+  sub->add_option("--cut", opts->cut,
+                  "the studio's cut-away: leave out the spheres in front of a plane facing the "
+                  "camera, moved by F in -1..1 (0: through the centre)")
+      ->expected(0, 1)
+      ->default_str("0");
+  sub->callback([opts, inputs]() {
+    opts->results = inputs->at(0);
+    if (inputs->size() > 1) opts->second = inputs->at(1);
     const int code = run_render_command(*opts);
     if (code != 0) throw CLI::RuntimeError(code);
   });

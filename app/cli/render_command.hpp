@@ -1,6 +1,7 @@
 // `triax render RESULTS.h5 --out DIR ...`: replays the snapshots stored in a results file
 // into PNG frames and/or an H.264 movie, off-screen (OSMesa), with DISPLAY unset.
 #pragma once
+#include <optional>
 #include <string>
 
 namespace CLI {
@@ -21,7 +22,15 @@ struct RenderCommandOptions {
   double orbit_deg = 0;            // camera azimuth turned across all frames
   bool no_png = false;             // movie only
   std::string backend = "osmesa";  // osmesa | null (tests)
+  // Movies that explain themselves (render_panels.cpp):
+  std::string second;         // B.h5 of --side-by-side
+  bool with_plots = false;    // q-eps1 and epsv-eps1 beside the view, a marker on the curve
+  bool side_by_side = false;  // two runs in step (by axial strain), each labelled
+  std::optional<double> cut;  // the studio's cut-away (-1..1, 0: through the centre)
 };
+
+// The composed movies (--with-plots, --side-by-side); same codes as run_render_command.
+int run_render_panels(const RenderCommandOptions& options);
 
 // Runs the command; messages and progress on stderr. Returns the exit code: 0 done,
 // 2 bad input (options, unreadable file, no snapshots, missing ffmpeg, unwritable

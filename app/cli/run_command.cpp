@@ -1,5 +1,6 @@
 // `triax run`: one drained triaxial test, all stages, outputs in DIR.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -30,6 +31,17 @@ void print_summary(const TestSummary& s) {
       static_cast<long long>(s.steps), s.wall_seconds);
 }
 }  // namespace
+
+// A replayed movie (`triax render`) shows one stored snapshot per frame, none invented in
+// between, so a smooth one needs about as many snapshots as frames: 120 (4 s at 30 fps)
+// over the shear. A --movie run stores at least that many (at most one per curve point).
+static void apply_movie_snapshot_interval(TriaxConfig& cfg) {
+  constexpr double kMovieSnapshots = 120;
+  const double want =
+      std::max(cfg.test.record_interval, cfg.test.axial_strain_max / kMovieSnapshots);
+  if (cfg.test.snapshot_interval <= 0 || cfg.test.snapshot_interval > want)
+    cfg.test.snapshot_interval = want;
+}
 
 int run_one(const TriaxConfig& cfg, const SessionOptions& so) {
   SessionResult r;
@@ -69,7 +81,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--movie", opt->movie, "Also render an H.264 movie of the run (off-screen)");
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
   cmd->callback([opt]() {
-    const TriaxConfig cfg = load_config_or_exit(opt->config);
+    TriaxConfig cfg = load_config_or_exit(opt->config);
+    if (!opt->movie.empty()) apply_movie_snapshot_interval(cfg);
     SessionOptions so;
     so.out_dir = opt->out;
     so.movie = opt->movie;

@@ -11,6 +11,7 @@
 
 #include "app/cli/progress_line.hpp"
 #include "app/formats/results_file.hpp"
+#include "app/formats/xdmf_file.hpp"
 #include "engine/error.hpp"
 #include "engine/world.hpp"
 #include "render/frame_recorder.hpp"
@@ -66,7 +67,12 @@ SessionResult run_session(const TriaxConfig& cfg, const SessionOptions& opt,
     writer.append_curve(p);
     if (movie) movie->add(test->snapshot());
   };
-  ev.on_snapshot_due = [&]() { writer.write_snapshot(test->snapshot()); };
+  XdmfIndex xdmf((out / "results.xdmf").string(), "results.h5");  // ParaView, beside it
+  ev.on_snapshot_due = [&]() {
+    const Snapshot s = test->snapshot();
+    writer.write_snapshot(s);
+    xdmf.add(s);
+  };
   ev.on_stage = [&](Stage from, Stage to) {
     if (from == Stage::Isotropic && to == Stage::Shear)
       writer.write_fabric("isotropic", test->fabric());

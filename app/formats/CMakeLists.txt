@@ -5,6 +5,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 
 add_library(triax_formats STATIC config_file.cpp results_file.cpp)
+target_sources(triax_formats PRIVATE snapshot_fields.cpp xdmf_file.cpp)
 target_include_directories(triax_formats PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(triax_formats
   PUBLIC triax_engine

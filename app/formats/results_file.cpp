@@ -2,6 +2,7 @@
 // The HDF5 C++ API reports errors by exception; every public entry point turns them into
 // ResultsError naming the file, so a bad path never aborts the program.
 #include "app/formats/results_file.hpp"
+#include "app/formats/snapshot_fields.hpp"
 
 #include <H5Cpp.h>
 
@@ -265,6 +266,7 @@ struct ResultsWriter::Impl {
   H5::CompType curve_mem = curve_mem_type();
   hsize_t rows = 0;
   size_t snapshots = 0;
+  ShearReference shear_reference;  // for the derived fields (snapshot_fields.hpp)
 };
 
 ResultsWriter::ResultsWriter(const std::string& path, const TriaxConfig& cfg)
@@ -385,6 +387,17 @@ void ResultsWriter::write_snapshot(const Snapshot& s) {
     std::vector<uint8_t> sliding(nc);
     for (size_t i = 0; i < nc; ++i) sliding[i] = s.contacts[i].sliding ? 1 : 0;
     put_array(c, "sliding", PredType::STD_U8LE, PredType::NATIVE_UINT8, sliding.data(), nc);
+    // Derived fields for ParaView (results.xdmf) and Python (snapshot_fields.hpp).
+    impl_->shear_reference.observe(s);
+    const SnapshotFields derived = SnapshotFields::of(s, impl_->shear_reference);
+    put_array(g, "displacement", PredType::IEEE_F64LE, PredType::NATIVE_DOUBLE,
+              derived.displacement.data(), n, 3);
+    put_array(g, "rotation_rad", PredType::IEEE_F64LE, PredType::NATIVE_DOUBLE,
+              derived.rotation.data(), n);
+    put_array(g, "rolling_mobilisation", PredType::IEEE_F64LE, PredType::NATIVE_DOUBLE,
+              derived.rolling_mobilisation.data(), n);
+    put_array(c, "pairs", PredType::STD_U32LE, PredType::NATIVE_UINT32, derived.pairs.data(), nc,
+              2);
 
     WallRow walls[6];
     for (int w = 0; w < 6; ++w)

@@ -169,7 +169,7 @@ void draw_curves(Canvas& cv, const Rect& r, const SeriesData& s, const Reference
   PlotOptions oq;
   oq.title = "deviator stress q against axial strain";
   oq.x_label = "axial strain " + sym.eps1() + " [%]";
-  oq.y_label = "deviator q = " + std::string(sym.greek ? "σ1 − σ3" : "sigma1 - sigma3") + " [kPa]";
+  oq.y_label = "q = " + std::string(sym.greek ? "σ1 − σ3" : "sigma1 - sigma3") + " [kPa]";
   oq.x_scale = 100;
   oq.y_scale = 1e-3;
   oq.cursor_x = cursor;
@@ -177,7 +177,7 @@ void draw_curves(Canvas& cv, const Rect& r, const SeriesData& s, const Reference
   oq.legend_bottom_right = true;
   PlotOptions ov = oq;
   ov.title = "volumetric strain against axial strain";
-  ov.y_label = "volumetric strain " + sym.epsv() + " [%] (contraction +)";
+  ov.y_label = sym.epsv() + " [%] (contraction +)";
   ov.y_scale = 100;
   ov.legend_bottom_right = false;
   ov.legend = false;
