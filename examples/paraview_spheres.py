@@ -1,6 +1,11 @@
-"""Renders a snapshot of a run with ParaView, headless:
+"""Renders a snapshot of a run with ParaView:
 
-    pvbatch examples/paraview_spheres.py out/quick/results.xdmf spheres.png [SNAPSHOT]
+    xvfb-run -a pvbatch examples/paraview_spheres.py out/quick/results.xdmf spheres.png [SNAPSHOT]
+
+Debian's ParaView 5.11 renders through X (no OSMesa/EGL build): pvbatch needs a display,
+hence xvfb-run on a server. KNOWN ISSUE (issue 15, not finished): in the last check this
+script still crashed in ParaView's pipeline (Tube on the contact lines) or saved an empty
+view; opening results.xdmf itself is tested (tests/plots/check_xdmf.py).
 
 Spheres: Glyph (sphere, scaled by radius: the true size) coloured by the displacement since
 the start of shear; contacts: Tube around the lines between centres, radius by |Fn|.
