@@ -1,18 +1,15 @@
-"""Renders a snapshot of a run with ParaView:
+"""Renders a snapshot of a run with ParaView (pvbatch):
 
     xvfb-run -a pvbatch examples/paraview_spheres.py out/quick/results.xdmf spheres.png [SNAPSHOT]
 
-Debian's ParaView 5.11 renders through X (no OSMesa/EGL build): pvbatch needs a display,
-hence xvfb-run on a server. KNOWN ISSUE (issue 15, not finished): in the last check this
-script still crashed in ParaView's pipeline (Tube on the contact lines) or saved an empty
-view; opening results.xdmf itself is tested (tests/plots/check_xdmf.py).
-
-Spheres: Glyph (sphere, scaled by radius: the true size) coloured by the displacement since
-the start of shear; contacts: Tube around the lines between centres, radius by |Fn|.
+Debian's ParaView 5.11 renders through X (it has no OSMesa/EGL build), so on a server
+pvbatch runs under xvfb-run. Spheres: Glyph (Sphere, scaled by radius: their true size),
+translucent, coloured by the displacement since the
+start of shear; contacts: Tube around the lines between centres, coloured by |Fn|.
 """
 import sys
 
-from paraview.simple import (ColorBy, CreateView, ExtractBlock, GetColorTransferFunction, Glyph,
+from paraview.simple import (ColorBy, CreateView, ExtractBlock, ExtractSurface, Glyph,
                              Render, ResetCamera, SaveScreenshot, Show, Tube, XDMFReader)
 
 path = sys.argv[1]
@@ -26,34 +23,37 @@ t = times[int(sys.argv[3])] if len(sys.argv) > 3 else times[-1]
 view = CreateView("RenderView")
 view.ViewSize = [1280, 720]
 view.ViewTime = t
-view.Background = [0.10, 0.11, 0.13]
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
+view.OrientationAxesVisibility = 1
 
 spheres = ExtractBlock(Input=reader, Selectors=["/Root/spheres"])
+spheres.UpdatePipeline(t)
 glyph = Glyph(Input=spheres, GlyphType="Sphere")
 glyph.ScaleArray = ["POINTS", "radius"]
-glyph.ScaleFactor = 2.0  # a unit sphere glyph has diameter 1
+glyph.ScaleFactor = 2.0  # the sphere glyph has diameter 1
 glyph.GlyphMode = "All Points"
+glyph.GlyphType.ThetaResolution = 16
+glyph.GlyphType.PhiResolution = 12
 gd = Show(glyph, view)
 ColorBy(gd, ("POINTS", "displacement", "Magnitude"))
-gd.RescaleTransferFunctionToDataRange(True)
+gd.RescaleTransferFunctionToDataRange(True, False)
 gd.SetScalarBarVisibility(view, True)
+gd.Opacity = 0.35  # the force chains show through
 
 contacts = ExtractBlock(Input=reader, Selectors=["/Root/contacts"])
-tube = Tube(Input=contacts)
-tube.Scalars = ["CELLS", "fn"]
-tube.VaryRadius = "By Scalar"
-tube.Radius = 0.004
-tube.RadiusFactor = 6
+tube = Tube(Input=ExtractSurface(Input=contacts))
+b = spheres.GetDataInformation().GetBounds()
+tube.Radius = 0.012 * max(b[1] - b[0], b[3] - b[2], b[5] - b[4])
+tube.NumberofSides = 8
 td = Show(tube, view)
 ColorBy(td, ("CELLS", "fn"))
-td.Opacity = 0.9
+td.RescaleTransferFunctionToDataRange(True, False)
+td.SetScalarBarVisibility(view, True)
 
-view.CameraPosition = [4, 2.5, 5]
+view.CameraPosition = [b[1] + 3 * (b[1] - b[0]), b[3] + 0.5 * (b[3] - b[2]), b[5] + 3 * (b[5] - b[4])]
+view.CameraFocalPoint = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
+view.CameraViewUp = [0, 1, 0]
 ResetCamera(view)
 Render(view)
 SaveScreenshot(out, view, ImageResolution=[1280, 720])
-print("paraview_spheres: time %g of %d steps -> %s" % (t, len(times), out))
+print("paraview_spheres: time %g s (%d of %d snapshots), %d spheres -> %s"
+      % (t, times.index(t) + 1, len(times), spheres.GetDataInformation().GetNumberOfPoints(), out))

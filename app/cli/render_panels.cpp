@@ -133,6 +133,14 @@ int run_render_panels(const RenderCommandOptions& o) {
       ro.orbit_deg_per_frame =
           static_cast<float>(picks.size() > 1 ? o.orbit_deg / (picks.size() - 1) : 0.0);
       ro.reference = in[i].reader->snapshot(0);  // snapshots start with the shear
+      // As the plain render: a displacement/rotation range fixed from the final state, so
+      // a colour means the same in every frame.
+      if (ro.color == ColorMode::Displacement || ro.color == ColorMode::Rotation) {
+        const auto last =
+            sphere_scalars(in[i].reader->snapshot(in[i].n - 1), &*ro.reference, ro.color);
+        const double top = last.empty() ? 0 : *std::max_element(last.begin(), last.end());
+        if (top > 0) ro.scene.color_max = top;
+      }
       recs.push_back(std::make_unique<FrameRecorder>(ro));
     }
   } catch (const std::exception& e) {

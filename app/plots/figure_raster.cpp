@@ -128,6 +128,9 @@ FigureContext::FigureContext(float font_px) : font_px_(font_px) {
   io.LogFilename = nullptr;
   io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;  // > 64k vertices per list
   ImGui::StyleColorsDark();
+  // Anti-aliased lines from geometry (alpha fringes), not from the atlas' baked line
+  // texture, whose texels the nearest-texel rasteriser can miss along long thin lines.
+  ImGui::GetStyle().AntiAliasedLinesUseTex = false;
   if (std::filesystem::exists(kFontPath)) {
     static const ImWchar ranges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x2027, 0x2070,
                                      0x209F, 0x2190, 0x2193, 0x2212, 0x2212, 0};

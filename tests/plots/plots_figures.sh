@@ -61,6 +61,19 @@ else
   echo "SKIP: pvpython not installed (Debian python3-paraview): results.xdmf not opened"
 fi
 
+# examples/paraview_spheres.py renders a snapshot (pvbatch draws through X: xvfb-run).
+if command -v pvbatch >/dev/null && command -v xvfb-run >/dev/null; then
+  pvshot() {
+    xvfb-run -a -s '-screen 0 1280x800x24' pvbatch "$src/examples/paraview_spheres.py" \
+      "$work/run/results.xdmf" "$work/fig/paraview.png" >"$work/pvb" 2>&1
+  }
+  pvshot || pvshot || fail "paraview_spheres.py: $(grep -v '^ *[0-9]* *0x' "$work/pvb" | tail -5)"
+  grep "paraview_spheres:" "$work/pvb"
+  $py "$here/check_png.py" "$work/fig/paraview.png" 1280 720 || fail "paraview picture"
+else
+  echo "SKIP: pvbatch or xvfb-run not installed: examples/paraview_spheres.py not run"
+fi
+
 # The Python examples on the quick result.
 (cd "$src/examples" && $py plot_run.py "$work/run" "$work/fig/py_run.png" &&
   $py plot_series.py "$work/series" "$work/fig/py_series.png" &&

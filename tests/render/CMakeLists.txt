@@ -13,10 +13,12 @@ endforeach()
 # The `triax render` glue needs the results reader; test it once that library exists.
 if(TARGET triax_formats AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_render_command.cpp)
   add_executable(render_test_render_command test_render_command.cpp
-                 ${PROJECT_SOURCE_DIR}/app/cli/render_command.cpp)
+                 ${PROJECT_SOURCE_DIR}/app/cli/render_command.cpp
+                 ${PROJECT_SOURCE_DIR}/app/cli/render_panels.cpp)
   find_package(CLI11 REQUIRED)
   target_link_libraries(render_test_render_command PRIVATE triax_render triax_formats
                         CLI11::CLI11 GTest::gtest_main)
+  target_link_libraries(render_test_render_command PRIVATE triax_plots)
   gtest_discover_tests(render_test_render_command
     DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 300 ENVIRONMENT "LP_NUM_THREADS=2"
