@@ -1,5 +1,6 @@
 add_subdirectory(formats)
 add_subdirectory(studies)
+add_subdirectory(plots)
 add_subdirectory(cli)
 if(TRIAX_BUILD_STUDIO)
   add_subdirectory(studio)

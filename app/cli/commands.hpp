@@ -13,4 +13,5 @@ void add_series_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_config_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_plot_command(CLI::App& app);  // plot_command.cpp
 }  // namespace triax

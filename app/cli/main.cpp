@@ -5,6 +5,7 @@
 //   triax render   replay results.h5 snapshots to PNG frames and an H.264 movie
 //   triax config   print the effective config (defaults + file + --set) as TOML
 //   triax sweep    one test per row of a table, J at once or under mpirun, resumable
+//   triax plot     figures (PNG/SVG) of a run, series, sweep or calibration
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
@@ -22,9 +23,10 @@ int main(int argc, char** argv) {
       "  triax run --config assets/configs/labenne.toml --set material.beta=0 --out out/nobeta\n"
       "  triax series --config assets/configs/labenne.toml --pressures 100,200,300 --out out/s\n"
       "  triax render out/quick/results.h5 --out out/frames --view both --movie out/q.mp4\n"
-      "  triax bench --packing ../shared/data/packing_10648.txt --steps 2000 --threads 2\n"
+      "  triax bench --packing assets/packings/packing_10648.txt --steps 2000 --threads 2\n"
       "  triax config --keys\n"
       "  triax sweep --config assets/configs/quick.toml --table beta.toml --out out/b --jobs 2\n"
+      "  triax plot out/quick --out fig/curves.png   (--what curves|mohr|macro|fabric|sweep)\n"
       "`triax SUBCOMMAND --help` lists a subcommand's options.");
   app.set_help_all_flag("--help-all", "Help for every subcommand");
   triax::add_run_command(app);
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
   triax::add_render_command(app);
   triax::add_config_command(app);
   triax::add_sweep_command(app);
+  triax::add_plot_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
