@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "engine/isa.hpp"
+#include "engine/material.hpp"
 
 namespace triax {
 
@@ -41,6 +42,8 @@ struct ContactKernelArgs {
   uint8_t* flags;        // per pair: ContactFlags
   double tan_mu, eta, dt;
   double series_factor, beta;  // LawParameters: the pair stiffnesses (eqs. 6, 9) per lane
+  // (Hertz-Mindlin: kn, ks hold the moduli whose series combinations are E*, G*, and
+  // series_factor is unused; contact_kernel picks the law)
 };
 
 // Where one call (one thread) puts what its pairs give the particles, tile by tile.
@@ -63,6 +66,8 @@ struct ContactKernelSink {
 // Evaluates the rows of slots [s0, s1) (their pairs), tile by tile.
 using ContactKernel = void (*)(const ContactKernelArgs& a, const ContactKernelSink& out, int64_t s0,
                                int64_t s1);
-ContactKernel contact_kernel(Isa isa);  // falls back to the baseline if isa is unsupported
+// The pass of one contact law (its own instantiation) for one instruction set; falls back
+// to the baseline if isa is unsupported.
+ContactKernel contact_kernel(Isa isa, ContactLaw law = ContactLaw::Linear);
 
 }  // namespace triax

@@ -69,19 +69,35 @@ inline void carry(double& hx, double& hy, double& hz, double nx, double ny, doub
   hz = uz * keep;
 }
 
+// The law is a template parameter: each law has its own loop, and the linear one is
+// the same code as before Hertz-Mindlin came (no branch on the law in the lanes).
+template <ContactLaw Law>
 void evaluate_lanes(Block& b, int lanes, const double tan_mu, const double eta, const double dt,
                     const double series_factor, const double beta) {
 #pragma GCC ivdep
   for (int l = 0; l < lanes; ++l) {
-    // pair_stiffness (eqs. 6, 9)
     const double rm = 0.5 * (b.ri[l] + b.rj[l]);
-    const double kn = series_factor * (b.kni[l] * b.knj[l] / (b.kni[l] + b.knj[l])) * rm;
-    const double ks = series_factor * (b.ksi[l] * b.ksj[l] / (b.ksi[l] + b.ksj[l])) * rm;
-    const double kr = beta * ks * rm * rm;
     const double dist = std::sqrt(b.d2[l]);
     const double inv = 1.0 / dist;
     const double nx = b.dx[l] * inv, ny = b.dy[l] * inv, nz = b.dz[l] * inv;
     const double overlap = (b.ri[l] + b.rj[l]) - dist;
+    double ks, kr, fn;
+    if constexpr (Law == ContactLaw::Linear) {
+      // pair_stiffness (eqs. 6, 9); normal (eq. 5a)
+      const double kn = series_factor * (b.kni[l] * b.knj[l] / (b.kni[l] + b.knj[l])) * rm;
+      ks = series_factor * (b.ksi[l] * b.ksj[l] / (b.ksi[l] + b.ksj[l])) * rm;
+      kr = beta * ks * rm * rm;
+      fn = kn * overlap;
+    } else {
+      // hertz_mindlin_stiffness: E*, G*, R* in series, a = sqrt(R* Un); Fn = 4/3 E* a Un
+      const double es = b.kni[l] * b.knj[l] / (b.kni[l] + b.knj[l]);
+      const double gs = b.ksi[l] * b.ksj[l] / (b.ksi[l] + b.ksj[l]);
+      const double rs = b.ri[l] * b.rj[l] / (b.ri[l] + b.rj[l]);
+      const double a = std::sqrt(rs * overlap);
+      fn = ((4.0 / 3.0) * es * a) * overlap;
+      ks = 8.0 * gs * a;
+      kr = beta * ks * rm * rm;
+    }
     const double ai = b.ri[l] - 0.5 * overlap, aj = b.rj[l] - 0.5 * overlap;
     // relative velocity of j's contact point w.r.t. i's: dv - (ai wi + aj wj) x n
     const double cx = ai * b.wix[l] + aj * b.wjx[l];
@@ -98,11 +114,17 @@ void evaluate_lanes(Block& b, int lanes, const double tan_mu, const double eta, 
     const double twist =
         0.5 * dt *
         ((b.wix[l] + b.wjx[l]) * nx + (b.wiy[l] + b.wjy[l]) * ny + (b.wiz[l] + b.wjz[l]) * nz);
-    // normal (eq. 5a)
-    const double fn = kn * overlap;
     // tangential (eqs. 5b, 7)
     double ftx = b.ftx[l], fty = b.fty[l], ftz = b.ftz[l];
     carry(ftx, fty, ftz, nx, ny, nz, twist);
+    if constexpr (Law == ContactLaw::HertzMindlin) {
+      // mindlin_unload: the contact shrank over the step (dovl = -vn dt < 0)
+      const double vdt = vn * dt;
+      const double shrink = vdt > 0 ? std::sqrt(overlap / (overlap + vdt)) : 1.0;
+      ftx *= shrink;
+      fty *= shrink;
+      ftz *= shrink;
+    }
     ftx += ks * dusx;
     fty += ks * dusy;
     ftz += ks * dusz;
@@ -155,6 +177,7 @@ void evaluate_lanes(Block& b, int lanes, const double tan_mu, const double eta, 
   }
 }
 
+template <ContactLaw Law>
 void run(const ContactKernelArgs& a, const ContactKernelSink& out, int64_t s0, int64_t s1) {
   Block b;
   std::memset(static_cast<void*>(&b), 0, sizeof b);  // lanes past the last are finite
@@ -260,7 +283,7 @@ void run(const ContactKernelArgs& a, const ContactKernelSink& out, int64_t s0, i
       // 3. The law over whole vectors of lanes (stale lanes hold finite values of earlier
       //    pairs and are not written back).
       const int lanes = (n + kLaneRound - 1) / kLaneRound * kLaneRound;
-      evaluate_lanes(b, lanes, a.tan_mu, a.eta, a.dt, a.series_factor, a.beta);
+      evaluate_lanes<Law>(b, lanes, a.tan_mu, a.eta, a.dt, a.series_factor, a.beta);
       // 4. Results back to the pairs, into the row sum of i, and into j's ring sum (or its
       //    deferred entry).
       for (int l = 0; l < n; ++l) {
@@ -309,8 +332,9 @@ void run(const ContactKernelArgs& a, const ContactKernelSink& out, int64_t s0, i
 
 }  // namespace
 
-ContactKernel contact_kernel_entry() {
-  return &run;
+ContactKernel contact_kernel_entry(ContactLaw law) {
+  return law == ContactLaw::HertzMindlin ? &run<ContactLaw::HertzMindlin>
+                                         : &run<ContactLaw::Linear>;
 }
 
 }  // namespace triax::TRIAX_KERNEL_NS

@@ -15,6 +15,7 @@ double series(StiffnessReading r) {
 
 LawParameters LawParameters::from(const Material& m) {
   LawParameters p;
+  p.law = m.contact_law;
   p.tan_mu = tan_deg(m.mu_deg);
   p.beta = m.beta;
   p.eta = m.eta;

@@ -12,11 +12,11 @@ namespace triax {
 
 #if defined(TRIAX_X86_LEVELS)
 namespace isa_v3 {  // kernels_v3.cpp, built with -march=x86-64-v3
-ContactKernel contact_kernel_entry();
+ContactKernel contact_kernel_entry(ContactLaw law);
 IntegrationKernel integration_kernel_entry();
 }  // namespace isa_v3
 namespace isa_v4 {  // kernels_v4.cpp, built with -march=x86-64-v4
-ContactKernel contact_kernel_entry();
+ContactKernel contact_kernel_entry(ContactLaw law);
 IntegrationKernel integration_kernel_entry();
 }  // namespace isa_v4
 #endif
@@ -63,13 +63,13 @@ Isa best_isa() {
   return Isa::Baseline;
 }
 
-ContactKernel contact_kernel(Isa isa) {
+ContactKernel contact_kernel(Isa isa, ContactLaw law) {
 #if defined(TRIAX_X86_LEVELS)
-  if (isa == Isa::V4 && isa_supported(isa)) return isa_v4::contact_kernel_entry();
-  if (isa == Isa::V3 && isa_supported(isa)) return isa_v3::contact_kernel_entry();
+  if (isa == Isa::V4 && isa_supported(isa)) return isa_v4::contact_kernel_entry(law);
+  if (isa == Isa::V3 && isa_supported(isa)) return isa_v3::contact_kernel_entry(law);
 #endif
   (void)isa;
-  return isa_baseline::contact_kernel_entry();
+  return isa_baseline::contact_kernel_entry(law);
 }
 
 IntegrationKernel integration_kernel(Isa isa) {

@@ -52,8 +52,9 @@ uint32_t World::add_particle(const Vec3& x, double radius) {
   p_.r[s] = radius;
   p_.inv_m[s] = 1.0 / m;
   p_.inv_i[s] = 1.0 / (0.4 * m * radius * radius);
-  p_.kn[s] = material_.kn;
-  p_.ks[s] = material_.alpha * material_.kn;
+  const ParticleModuli pm = particle_moduli(material_);
+  p_.kn[s] = pm.kn;
+  p_.ks[s] = pm.ks;
   moduli_known_ = false;
   const uint32_t id = static_cast<uint32_t>(slot_of_id_.size());
   p_.id[s] = id;
@@ -73,9 +74,10 @@ void World::set_material(const Material& m) {
   law_ = LawParameters::from(material_);
   wall_law_ = LawParameters::for_walls(material_, wall_material_);
   moduli_known_ = false;
+  const ParticleModuli pm = particle_moduli(m);
   for (size_t s = 0; s < p_.size(); ++s) {
-    p_.kn[s] = m.kn;
-    p_.ks[s] = m.alpha * m.kn;
+    p_.kn[s] = pm.kn;
+    p_.ks[s] = pm.ks;
     if (masses) {
       const double mass = sphere_mass(m.density, p_.r[s]);
       p_.inv_m[s] = 1.0 / mass;
@@ -371,7 +373,8 @@ void World::wall_contacts(uint32_t e0, uint32_t e1) {
   const double* __restrict r = p_.r.data();
   Vec3* __restrict f_out = p_.f.data();
   Vec3* __restrict t_out = p_.t.data();
-  // The wall acts as a sphere of the particle's own stiffness and radius, same sub-models.
+  // The wall acts as a sphere of the particle's own stiffness and radius (Hertz-Mindlin:
+  // a flat of the grain's material), same sub-models (wall_stiffness).
   // A frictionless wall without rolling resistance (the default) gives a normal force only:
   // the shear and rolling sub-models return zeros, at a tenth of the step's time otherwise.
   const bool normal_only = wall_law_.tan_mu == 0 && wall_law_.beta == 0;
@@ -392,8 +395,7 @@ void World::wall_contacts(uint32_t e0, uint32_t e1) {
     ContactKinematics kin;
     kin.n = -wall.inward() * Vec3::Unit(wall.axis);
     kin.overlap = overlap;
-    const PairStiffness st =
-        pair_stiffness(wall_law_, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], r[s], r[s]);
+    const PairStiffness st = wall_stiffness(wall_law_, p_.kn[s], p_.ks[s], r[s], overlap);
     if (normal_only) {  // what evaluate_contact gives then, bit for bit (ft stays zero)
       const double fn = normal_force(st, overlap);
       wc_.fn[e] = fn;
@@ -405,7 +407,9 @@ void World::wall_contacts(uint32_t e0, uint32_t e1) {
       continue;
     }
     const Vec3 vrel = wall.velocity * Vec3::Unit(wall.axis) - v[s] - d * w[s].cross(kin.n);
-    kin.dus = (vrel - vrel.dot(kin.n) * kin.n) * dt;
+    const double vn = vrel.dot(kin.n);
+    kin.dus = (vrel - vn * kin.n) * dt;
+    kin.dovl = -(vn * dt);
     const Vec3 wrel = -w[s];
     kin.dtheta = (wrel - wrel.dot(kin.n) * kin.n) * dt;
     kin.twist = 0.5 * dt * w[s].dot(kin.n);
@@ -535,7 +539,7 @@ void World::advance_particles() {
     c_.plan(static_cast<size_t>(n), parts, max_ring_span_, pool, 16 * grain_);
   const ContactKernelArgs a = contact_args();
   const IntegrationArgs ia = integration_args();
-  const ContactKernel kernel = contact_kernel(isa_);
+  const ContactKernel kernel = contact_kernel(isa_, law_.law);
   const IntegrationKernel integrate = integration_kernel(isa_);
   // Per-thread scratch: a ring spanning a tile and the farthest pair summed in it.
   const size_t ring = std::bit_ceil(size_t(c_.ring_span) + kTile);
@@ -680,11 +684,24 @@ void World::step() {
 double World::critical_time_step() const {
   const size_t n = p_.size();
   std::vector<double> kt(n, 0.0), kr(n, 0.0);
+  // Hertz-Mindlin stiffnesses grow with the overlap (as its square root): a contact counts
+  // at twice its current overlap (its force may grow 2^1.5 = 2.8 times before this bound
+  // is passed, ~1.4 times its stiffness) and at no less than a reference overlap of
+  // kHertzReferenceOverlap R*, which also stands for the one contact of an isolated
+  // particle. The owner recomputes the step as the overlaps grow (TriaxialTest every few
+  // dozen steps under this law). The linear law's stiffnesses do not depend on the overlap.
+  const bool hertz = law_.law == ContactLaw::HertzMindlin;
+  auto hertz_overlap = [](double overlap, double r_star) {
+    return std::max(2.0 * overlap, kHertzReferenceOverlap * r_star);
+  };
   for (size_t k = 0; k < c_.size(); ++k) {
     if (!(c_.flags[k] & kTouching)) continue;
     const uint32_t i = c_.i[k], j = c_.j[k];
     const PairStiffness s =
-        pair_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j]);
+        hertz ? contact_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j],
+                                  hertz_overlap(p_.r[i] + p_.r[j] - (p_.x[j] - p_.x[i]).norm(),
+                                                in_series(p_.r[i], p_.r[j])))
+              : pair_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j]);
     kt[i] += s.kn;
     kt[j] += s.kn;
     kr[i] += s.ks * p_.r[i] * p_.r[i] + s.kr;
@@ -693,8 +710,13 @@ double World::critical_time_step() const {
   for (size_t e = 0; e < wc_.size(); ++e) {
     if (!(wc_.flags[e] & kTouching)) continue;
     const uint32_t s = wc_.slot[e];
-    const PairStiffness st =
-        pair_stiffness(wall_law_, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], p_.r[s], p_.r[s]);
+    double overlap = 0;
+    if (hertz) {
+      const Wall& wall = walls_[wc_.wall[e]];
+      overlap =
+          hertz_overlap(p_.r[s] - wall.inward() * (p_.x[s][wall.axis] - wall.position), p_.r[s]);
+    }
+    const PairStiffness st = wall_stiffness(wall_law_, p_.kn[s], p_.ks[s], p_.r[s], overlap);
     kt[s] += st.kn;
     kr[s] += st.ks * p_.r[s] * p_.r[s] + st.kr;
   }
@@ -702,7 +724,8 @@ double World::critical_time_step() const {
   for (size_t s = 0; s < n; ++s) {
     if (kt[s] == 0) {  // isolated: one contact with a like particle
       const PairStiffness st =
-          pair_stiffness(law_, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], p_.r[s], p_.r[s]);
+          contact_stiffness(law_, p_.kn[s], p_.kn[s], p_.ks[s], p_.ks[s], p_.r[s], p_.r[s],
+                            kHertzReferenceOverlap * 0.5 * p_.r[s]);
       kt[s] = st.kn;
       kr[s] = st.ks * p_.r[s] * p_.r[s] + st.kr;
     }
@@ -810,8 +833,9 @@ Snapshot World::snapshot() const {
     c.normal = (p_.x[j] - p_.x[i]).normalized();
     c.fn = c_.fn[k];
     c.ft = c_.ft[k];
+    const double overlap = p_.r[i] + p_.r[j] - (p_.x[j] - p_.x[i]).norm();
     const PairStiffness st =
-        pair_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j]);
+        contact_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j], overlap);
     c.moment = st.kr * c_.theta[k];
     const double m_pl = law_.eta * st.r_mean * c.fn;
     c.rolling_ratio = m_pl > 0 ? std::min(1.0, c.moment.norm() / m_pl) : 0.0;

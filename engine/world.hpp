@@ -85,7 +85,8 @@ class World {
   void scale_radii(double factor);
   // Sets the radius of one particle by id (overlap removal after growth).
   void set_radius(uint32_t id, double r);
-  // Per-particle stiffness moduli (Pa) and state, by id.
+  // Per-particle stiffness moduli (Pa) and state, by id. Linear law: kn, ks; Hertz-Mindlin:
+  // E/(1 - nu^2) and G/(2 - nu) (particle_moduli), whose series combinations are E*, G*.
   void set_stiffness(uint32_t id, double kn, double ks);
   void set_velocity(uint32_t id, const Vec3& v, const Vec3& w);
   void set_position(uint32_t id, const Vec3& x);
@@ -101,8 +102,10 @@ class World {
     for (int64_t k = 0; k < n; ++k) step();
   }
   // sqrt(m / K) over particles for translation and rotation, K the stiffness of their
-  // contacts (a single contact's for isolated particles).
+  // contacts (a single contact's for isolated particles). Hertz-Mindlin: each contact's
+  // stiffness at twice its overlap, and at least at kHertzReferenceOverlap R*.
   double critical_time_step() const;
+  static constexpr double kHertzReferenceOverlap = 1e-3;
 
   // -- observation
   SnapshotObservables observables() const;
