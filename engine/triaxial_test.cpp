@@ -18,6 +18,13 @@ constexpr int kGrowthCycle = 25;         // steps between growth increments
 constexpr int kConvergenceCheck = 50;    // steps between isotropic convergence checks
 constexpr int kMaxStalledCycles = 400;   // growth cycles without growth before giving up
 constexpr double kServoIntegral = 0.01;  // integral gain of the wall servo, per step
+// Hertz-Mindlin stiffnesses grow with the overlaps: the time step follows them (its bound
+// leaves room for the forces to grow 2.8 times, World::critical_time_step) this often.
+constexpr int kHertzDtInterval = 50;  // steps
+
+bool hertz(const Material& m) {
+  return m.contact_law == ContactLaw::HertzMindlin;
+}
 
 double median_diameter(const World& w) {
   std::vector<double> r = w.particles().r;
@@ -135,6 +142,7 @@ void TriaxialTest::step_generation() {
   World& w = *world_;
   w.step();
   if (++phase_steps_ % kGrowthCycle != 0) return;
+  if (hertz(cfg_.material)) update_dt();
   const double remaining = growth_target_scale_ / current_scale_;
   if (remaining > 1 + 1e-12) {
     // Grow faster while the spheres barely touch, wait while overlaps relax.
@@ -224,6 +232,7 @@ void TriaxialTest::step_isotropic() {
     servo_wall(k, cfg_.test.sigma3, 2 * strain_rate_ * w.walls().length(k / 2));
   w.step();
   ++isotropic_steps_;
+  if (hertz(cfg_.material) && isotropic_steps_ % kHertzDtInterval == 0) update_dt();
   if (isotropic_steps_ % kConvergenceCheck != 0) return;
   double worst = 0;
   for (int k = 0; k < 6; ++k)
@@ -267,6 +276,7 @@ void TriaxialTest::step_shear() {
   for (int k : {0, 1, 4, 5})
     servo_wall(k, cfg_.test.sigma3, 2 * strain_rate_ * w.walls().length(k / 2));
   w.step();
+  if (hertz(cfg_.material) && w.step_count() % kHertzDtInterval == 0) update_dt();
   const double eps1 = (h0_ - w.walls().length(1)) / h0_;
   const bool last = eps1 >= cfg_.test.axial_strain_max;
   if (eps1 >= next_record_ || last) {

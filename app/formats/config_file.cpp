@@ -75,7 +75,7 @@ constexpr auto kWall = &TriaxConfig::wall;
 constexpr auto kSample = &TriaxConfig::sample;
 constexpr auto kTest = &TriaxConfig::test;
 
-// The three keys whose text differs from the field: units, an enum, a vector.
+// The keys whose text differs from the field: units, enums, a vector.
 constexpr Access sigma3_kpa{
     Kind::Number, [](const TriaxConfig& c) { return ConfigValue(c.test.sigma3 / 1e3); },
     [](TriaxConfig& c, const ConfigValue& v) { c.test.sigma3 = std::get<double>(v) * 1e3; }};
@@ -88,6 +88,17 @@ constexpr Access stiffness_reading{
     [](TriaxConfig& c, const ConfigValue& v) {
       c.material.stiffness_reading =
           std::get<std::string>(v) == "full" ? StiffnessReading::Full : StiffnessReading::Paper;
+    }};
+constexpr Access contact_law{
+    Kind::String,
+    [](const TriaxConfig& c) {
+      return ConfigValue(std::string(
+          c.material.contact_law == ContactLaw::HertzMindlin ? "hertz_mindlin" : "linear"));
+    },
+    [](TriaxConfig& c, const ConfigValue& v) {
+      c.material.contact_law = std::get<std::string>(v) == "hertz_mindlin"
+                                   ? ContactLaw::HertzMindlin
+                                   : ContactLaw::Linear;
     }};
 constexpr Access size_m{Kind::Vec3,
                         [](const TriaxConfig& c) {
@@ -129,9 +140,10 @@ const std::vector<KeySpec>& key_specs() {
   // clang-format off
   static const std::vector<KeySpec> specs = {
     {"material.kn_pa", field<kMaterial, &Material::kn>(), gt(0), "Pa",
-     "normal contact stiffness modulus kn"},
+     "normal contact stiffness modulus kn (linear law)"},
     {"material.alpha", field<kMaterial, &Material::alpha>(), open_closed(0, 10), "",
-     "stiffness ratio ks/kn"},
+     "stiffness ratio ks/kn (linear law; unused by hertz_mindlin, where Mindlin fixes "
+     "Ks/Kn = 2(1-nu)/(2-nu) through material.poisson)"},
     {"material.mu_deg", field<kMaterial, &Material::mu_deg>(), closed(0, 89), "deg",
      "inter-particle friction angle"},
     {"material.beta", field<kMaterial, &Material::beta>(), closed(0, 10), "",
@@ -143,7 +155,15 @@ const std::vector<KeySpec>& key_specs() {
     {"material.damping", field<kMaterial, &Material::damping>(), closed_open(0, 1), "",
      "Cundall local non-viscous damping"},
     {"material.stiffness_reading", stiffness_reading, any(), "",
-     "eq. 6: \"paper\" Kn = kn r/2 for equal kn, \"full\" Kn = kn r", {"paper", "full"}},
+     "eq. 6: \"paper\" Kn = kn r/2 for equal kn, \"full\" Kn = kn r (linear law)",
+     {"paper", "full"}},
+    {"material.contact_law", contact_law, any(), "",
+     "\"linear\" (Kn, Ks = alpha Kn) or \"hertz_mindlin\" (Fn = 4/3 E* sqrt(R*) Un^1.5, "
+     "Ks = 8 G* sqrt(R* Un)); mu, beta, eta act alike", {"linear", "hertz_mindlin"}},
+    {"material.young_pa", field<kMaterial, &Material::young>(), gt(0), "Pa",
+     "Young's modulus E of the grains (hertz_mindlin only)"},
+    {"material.poisson", field<kMaterial, &Material::poisson>(), closed(0, 0.5), "",
+     "Poisson ratio nu of the grains (hertz_mindlin only)"},
     {"wall.mu_deg", field<kWall, &WallMaterial::mu_deg>(), closed(0, 89), "deg",
      "wall friction angle (0: smooth walls)"},
     {"wall.rolling", field<kWall, &WallMaterial::rolling>(), any(), "",
@@ -584,6 +604,17 @@ void validate_config(const TriaxConfig& cfg) {
                       ": must be > sample.r_min = " + format_number(cfg.sample.r_min) + " (m)");
 }
 
+std::string config_key_help(const std::string& key) {
+  const KeySpec* s = find_spec(key);
+  if (!s) return {};
+  std::string help = s->doc;
+  if (s->kind != Kind::Boolean && !(s->kind == Kind::String && s->choices.empty()))
+    help += "; " + range_text(*s);
+  else if (*s->unit)
+    help += std::string(" (") + s->unit + ")";
+  return help;
+}
+
 std::vector<std::string> config_keys() {
   std::vector<std::string> keys;
   for (const auto& s : key_specs()) keys.emplace_back(s.key);
@@ -608,12 +639,7 @@ std::string to_toml(const TriaxConfig& cfg) {
       section = sec;
     }
     std::string line = std::string(full.substr(dot + 1)) + " = " + format_value(s.get(cfg), true);
-    std::string comment = s.doc;
-    if (s.kind != Kind::Boolean && !(s.kind == Kind::String && s.choices.empty()))
-      comment += "; " + range_text(s);
-    else if (*s.unit)
-      comment += std::string(" (") + s.unit + ")";
-    out += line + "  # " + comment + "\n";
+    out += line + "  # " + config_key_help(s.key) + "\n";
   }
   return out;
 }

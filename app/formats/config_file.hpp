@@ -30,6 +30,8 @@ TriaxConfig load_config_file(const std::string& path,
 void validate_config(const TriaxConfig& cfg);
 // Every valid key, "section.key", in a stable order (for --help and suggestions).
 std::vector<std::string> config_keys();
+// One key's description and accepted range, as to_toml comments it ("" if unknown).
+std::string config_key_help(const std::string& key);
 // The config as TOML, every key present; parse_config(to_toml(c)) == c.
 std::string to_toml(const TriaxConfig& cfg);
 

@@ -19,7 +19,9 @@ namespace {
 
 // Random pairs: some apart, some touching with random velocities and histories, some at
 // the Coulomb cap or the rolling cap (beta = 0: no rolling stiffness); the particles'
-// moduli vary, so every pair has its own stiffnesses.
+// moduli vary, so every pair has its own stiffnesses. Under Hertz-Mindlin the moduli are
+// the particles' E/(1 - nu^2) and G/(2 - nu) and the stiffnesses depend on the overlap;
+// about half the contacts unload (their shear force shrinks with the contact first).
 struct PairSet {
   std::vector<Vec3> x, v, w;
   std::vector<double> r, kn, ks;
@@ -27,9 +29,11 @@ struct PairSet {
   LawParameters law;
   double dt = 1e-5;
 
-  PairSet(int pairs, uint32_t seed, double beta = 0.12) {
+  PairSet(int pairs, uint32_t seed, double beta = 0.12,
+          ContactLaw contact_law = ContactLaw::Linear) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(-1, 1), pos(0, 1);
+    law.law = contact_law;
     law.tan_mu = std::tan(0.5);
     law.beta = beta;
     law.eta = 0.3;
@@ -129,7 +133,7 @@ struct PairSet {
       std::copy(t.buffer.begin(), t.buffer.begin() + (t1 - t0), t.set->row_sum.begin() + t0);
     };
     out.ctx = &tiles;
-    contact_kernel(isa)(a, out, 2 * k0, 2 * k1);
+    contact_kernel(isa, law.law)(a, out, 2 * k0, 2 * k1);
     EXPECT_EQ(tiles.next, 2 * k1);
   }
 };
@@ -142,11 +146,11 @@ double rel(const Vec3& a, const Vec3& b) {
 
 namespace {
 
-void expect_the_composed_law(double beta) {
-  PairSet s(5000, 42, beta);
+void expect_the_composed_law(double beta, ContactLaw law = ContactLaw::Linear) {
+  PairSet s(5000, 42, beta, law);
   const PairSet before = s;
   s.run(Isa::Baseline, 0, 5000);
-  int touching = 0, sliding = 0, plastic = 0;
+  int touching = 0, sliding = 0, plastic = 0, unloading = 0;
   for (int k = 0; k < 5000; ++k) {
     const uint32_t i = before.c.i[k], j = before.c.j[k];
     const Vec3 d = before.x[j] - before.x[i];
@@ -178,9 +182,11 @@ void expect_the_composed_law(double beta) {
     const Vec3 wrel = before.w[j] - before.w[i];
     kin.dtheta = (wrel - wrel.dot(kin.n) * kin.n) * s.dt;
     kin.twist = 0.5 * s.dt * (before.w[i] + before.w[j]).dot(kin.n);
+    kin.dovl = -(vrel.dot(kin.n) * s.dt);
+    unloading += kin.dovl < 0;
     ContactHistory h{before.c.ft[k], before.c.theta[k]};
-    const PairStiffness st = pair_stiffness(s.law, before.kn[i], before.kn[j], before.ks[i],
-                                            before.ks[j], before.r[i], before.r[j]);
+    const PairStiffness st = contact_stiffness(s.law, before.kn[i], before.kn[j], before.ks[i],
+                                               before.ks[j], before.r[i], before.r[j], kin.overlap);
     const ContactOutcome out = evaluate_contact(s.law, st, kin, h);
     EXPECT_NEAR(s.c.fn[k], out.fn, 1e-13 * out.fn);
     EXPECT_LT(rel(s.c.ft[k], h.ft), 1e-12) << k;
@@ -198,6 +204,8 @@ void expect_the_composed_law(double beta) {
   }
   // the set exercises every branch of the law
   EXPECT_GT(touching, 3500);
+  EXPECT_GT(unloading, 1000);
+  EXPECT_LT(unloading, touching - 1000);
   EXPECT_GT(sliding, 500);
   EXPECT_LT(sliding, touching - 500);
   if (beta > 0) {
@@ -218,15 +226,24 @@ TEST(ContactKernel, AgreesWithTheComposedLawWithoutRollingStiffness) {
   expect_the_composed_law(0.0);
 }
 
-TEST(ContactKernel, EveryInstructionSetAndEverySplitGivesTheSameBits) {
-  PairSet ref(3001, 7);
+TEST(ContactKernel, HertzMindlinAgreesWithTheComposedLawPairByPair) {
+  expect_the_composed_law(0.12, ContactLaw::HertzMindlin);
+}
+
+TEST(ContactKernel, HertzMindlinAgreesWithTheComposedLawWithoutRollingStiffness) {
+  expect_the_composed_law(0.0, ContactLaw::HertzMindlin);
+}
+
+namespace {
+void expect_the_same_bits_everywhere(ContactLaw law) {
+  PairSet ref(3001, 7, 0.12, law);
   ref.run(Isa::Baseline, 0, 3001);
   for (Isa isa : {Isa::Baseline, Isa::V3, Isa::V4}) {
     if (!isa_supported(isa)) {
       std::printf("  %s: not run by this CPU or build\n", isa_name(isa));
       continue;
     }
-    PairSet s(3001, 7);
+    PairSet s(3001, 7, 0.12, law);
     // calls of 333 pairs, in tiles of 100 slots (50 pairs)
     for (int64_t k0 = 0; k0 < 3001; k0 += 333)
       s.run(isa, k0, std::min<int64_t>(k0 + 333, 3001), false, 100);
@@ -245,6 +262,28 @@ TEST(ContactKernel, EveryInstructionSetAndEverySplitGivesTheSameBits) {
                 0)
           << isa_name(isa);
   }
+}
+}  // namespace
+
+TEST(ContactKernel, EveryInstructionSetAndEverySplitGivesTheSameBits) {
+  expect_the_same_bits_everywhere(ContactLaw::Linear);
+}
+
+TEST(ContactKernel, HertzMindlinEveryInstructionSetAndEverySplitGivesTheSameBits) {
+  expect_the_same_bits_everywhere(ContactLaw::HertzMindlin);
+}
+
+TEST(ContactKernel, TheLawsAreDifferentKernels) {
+  // (and the HM pass gives other forces than the linear one on the same pairs)
+  for (Isa isa : {Isa::Baseline, Isa::V3, Isa::V4})
+    EXPECT_NE(contact_kernel(isa, ContactLaw::Linear),
+              contact_kernel(isa, ContactLaw::HertzMindlin));
+  PairSet lin(500, 3), hm(500, 3, 0.12, ContactLaw::HertzMindlin);
+  lin.run(best_isa(), 0, 500);
+  hm.run(best_isa(), 0, 500);
+  int differ = 0;
+  for (int k = 0; k < 500; ++k) differ += lin.c.fn[k] != hm.c.fn[k];
+  EXPECT_GT(differ, 300);
 }
 
 TEST(ContactKernel, UniformModuliAsScalarsGiveTheBitsOfThePerParticleOnes) {

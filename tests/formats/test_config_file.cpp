@@ -26,6 +26,9 @@ void expect_same(const TriaxConfig& a, const TriaxConfig& b) {
   EXPECT_EQ(a.material.density, b.material.density);
   EXPECT_EQ(a.material.damping, b.material.damping);
   EXPECT_EQ(a.material.stiffness_reading, b.material.stiffness_reading);
+  EXPECT_EQ(a.material.contact_law, b.material.contact_law);
+  EXPECT_EQ(a.material.young, b.material.young);
+  EXPECT_EQ(a.material.poisson, b.material.poisson);
   EXPECT_EQ(a.wall.mu_deg, b.wall.mu_deg);
   EXPECT_EQ(a.wall.rolling, b.wall.rolling);
   EXPECT_EQ(a.sample.count, b.sample.count);
@@ -121,7 +124,7 @@ TEST(ConfigFile, ToTomlWritesEveryKey) {
     ASSERT_NE(sec_pos, std::string::npos) << section;
     EXPECT_NE(text.find(line, sec_pos), std::string::npos) << key;
   }
-  EXPECT_EQ(config_keys().size(), 33u);  // 8 material, 2 wall, 9 sample, 14 test
+  EXPECT_EQ(config_keys().size(), 36u);  // 11 material, 2 wall, 9 sample, 14 test
 }
 
 // Tripwire: every field of TriaxConfig must have a key (to_toml writes every key, and
@@ -129,7 +132,7 @@ TEST(ConfigFile, ToTomlWritesEveryKey) {
 // (x86-64, libstdc++); then add its key to the table in app/formats/config_file.cpp and
 // update the numbers here.
 TEST(ConfigFile, EveryConfigFieldHasAKey) {
-  EXPECT_EQ(sizeof(Material), 64u) << "new Material field? add a material.* key";
+  EXPECT_EQ(sizeof(Material), 80u) << "new Material field? add a material.* key";
   EXPECT_EQ(sizeof(WallMaterial), 16u) << "new WallMaterial field? add a wall.* key";
   EXPECT_EQ(sizeof(SampleConfig), 80u + sizeof(std::string)) << "new SampleConfig field?";
   EXPECT_EQ(sizeof(TestConfig), 112u) << "new TestConfig field? add a test.* key";
@@ -444,6 +447,50 @@ TEST(AssetConfigs, QuickIsASmallerBoxOfTheSameSand) {
   EXPECT_EQ(q.sample.size.x(), q.sample.size.z());
   const double needed = q.sample.count * mean_sphere_volume(q.sample) / (1 - q.sample.porosity);
   EXPECT_NEAR(needed / q.sample.size.prod(), 1.0, 0.01);
+}
+
+TEST(ConfigFile, ContactLawKeysParseValidateAndRoundTrip) {
+  const TriaxConfig c = parse_config(
+      "[material]\ncontact_law = \"hertz_mindlin\"\nyoung_pa = 5.5e10\npoisson = 0.2\n", "hm.toml");
+  EXPECT_EQ(c.material.contact_law, ContactLaw::HertzMindlin);
+  EXPECT_EQ(c.material.young, 5.5e10);
+  EXPECT_EQ(c.material.poisson, 0.2);
+  expect_same(parse_config(to_toml(c), "again.toml"), c);
+  EXPECT_EQ(TriaxConfig{}.material.contact_law, ContactLaw::Linear);  // the paper's law
+  EXPECT_EQ(parse_config("", "x", {"material.contact_law=linear"}).material.contact_law,
+            ContactLaw::Linear);
+  EXPECT_EQ(error_of("[material]\ncontact_law = \"hertz\"\n"),
+            "material.contact_law = \"hertz\": must be \"linear\" or \"hertz_mindlin\"");
+  EXPECT_EQ(error_of("[material]\nyoung_pa = 0\n"), "material.young_pa = 0: must be > 0 (Pa)");
+  EXPECT_EQ(error_of("", {"material.poisson=0.6"}), "material.poisson = 0.6: must be in [0, 0.5]");
+  EXPECT_EQ(error_of("", {"material.poisson=-0.1"}),
+            "material.poisson = -0.1: must be in [0, 0.5]");
+  // The keys say which law uses them.
+  EXPECT_NE(config_key_help("material.alpha").find("unused by hertz_mindlin"), std::string::npos);
+  EXPECT_NE(config_key_help("material.young_pa").find("hertz_mindlin only"), std::string::npos);
+  EXPECT_EQ(config_key_help("material.nope"), "");
+}
+
+TEST(AssetConfigs, LabenneHertzIsLabenneWithTheHertzMindlinLaw) {
+  const TriaxConfig l = load_config_file(TRIAX_SOURCE_DIR "/assets/configs/labenne.toml");
+  const TriaxConfig h = load_config_file(TRIAX_SOURCE_DIR "/assets/configs/labenne_hertz.toml");
+  EXPECT_EQ(h.material.contact_law, ContactLaw::HertzMindlin);
+  EXPECT_GT(h.material.young, 1e9);
+  EXPECT_LT(h.material.young, 1e12);
+  EXPECT_EQ(h.material.mu_deg, l.material.mu_deg);
+  // The same rolling stiffness relative to the normal one as Table 2: beta alpha = beta'
+  // Ks/Kn with Mindlin's Ks/Kn = 2(1 - nu)/(2 - nu).
+  const double nu = h.material.poisson;
+  EXPECT_NEAR(h.material.beta, l.material.beta * l.material.alpha / (2 * (1 - nu) / (2 - nu)),
+              1e-12);
+  EXPECT_EQ(h.material.eta, l.material.eta);
+  EXPECT_EQ(h.material.damping, l.material.damping);
+  EXPECT_EQ(h.sample.count, l.sample.count);
+  EXPECT_EQ(h.sample.seed, l.sample.seed);
+  EXPECT_EQ(h.sample.size, l.sample.size);
+  EXPECT_EQ(h.test.axial_strain_max, l.test.axial_strain_max);
+  EXPECT_EQ(h.test.inertial_number, l.test.inertial_number);
+  expect_same(parse_config(to_toml(h), "again.toml"), h);
 }
 
 }  // namespace
