@@ -77,28 +77,28 @@ void evaluate_lanes(Block& b, int lanes, const double tan_mu, const double eta, 
 #pragma GCC ivdep
   for (int l = 0; l < lanes; ++l) {
     const double rm = 0.5 * (b.ri[l] + b.rj[l]);
+    double kn = 0, ks = 0, kr = 0;
+    if constexpr (Law == ContactLaw::Linear) {
+      // pair_stiffness (eqs. 6, 9)
+      kn = series_factor * (b.kni[l] * b.knj[l] / (b.kni[l] + b.knj[l])) * rm;
+      ks = series_factor * (b.ksi[l] * b.ksj[l] / (b.ksi[l] + b.ksj[l])) * rm;
+      kr = beta * ks * rm * rm;
+    }
     const double dist = std::sqrt(b.d2[l]);
     const double inv = 1.0 / dist;
     const double nx = b.dx[l] * inv, ny = b.dy[l] * inv, nz = b.dz[l] * inv;
     const double overlap = (b.ri[l] + b.rj[l]) - dist;
-    double ks, kr, fn;
-    if constexpr (Law == ContactLaw::Linear) {
-      // pair_stiffness (eqs. 6, 9); normal (eq. 5a)
-      const double kn = series_factor * (b.kni[l] * b.knj[l] / (b.kni[l] + b.knj[l])) * rm;
-      ks = series_factor * (b.ksi[l] * b.ksj[l] / (b.ksi[l] + b.ksj[l])) * rm;
-      kr = beta * ks * rm * rm;
-      fn = kn * overlap;
-    } else {
+    const double ai = b.ri[l] - 0.5 * overlap, aj = b.rj[l] - 0.5 * overlap;
+    if constexpr (Law == ContactLaw::HertzMindlin) {
       // hertz_mindlin_stiffness: E*, G*, R* in series, a = sqrt(R* Un); Fn = 4/3 E* a Un
       const double es = b.kni[l] * b.knj[l] / (b.kni[l] + b.knj[l]);
       const double gs = b.ksi[l] * b.ksj[l] / (b.ksi[l] + b.ksj[l]);
       const double rs = b.ri[l] * b.rj[l] / (b.ri[l] + b.rj[l]);
       const double a = std::sqrt(rs * overlap);
-      fn = ((4.0 / 3.0) * es * a) * overlap;
+      kn = (4.0 / 3.0) * es * a;  // the secant Fn / Un
       ks = 8.0 * gs * a;
       kr = beta * ks * rm * rm;
     }
-    const double ai = b.ri[l] - 0.5 * overlap, aj = b.rj[l] - 0.5 * overlap;
     // relative velocity of j's contact point w.r.t. i's: dv - (ai wi + aj wj) x n
     const double cx = ai * b.wix[l] + aj * b.wjx[l];
     const double cy = ai * b.wiy[l] + aj * b.wjy[l];
@@ -114,6 +114,8 @@ void evaluate_lanes(Block& b, int lanes, const double tan_mu, const double eta, 
     const double twist =
         0.5 * dt *
         ((b.wix[l] + b.wjx[l]) * nx + (b.wiy[l] + b.wjy[l]) * ny + (b.wiz[l] + b.wjz[l]) * nz);
+    // normal (eq. 5a)
+    const double fn = kn * overlap;
     // tangential (eqs. 5b, 7)
     double ftx = b.ftx[l], fty = b.fty[l], ftz = b.ftz[l];
     carry(ftx, fty, ftz, nx, ny, nz, twist);
