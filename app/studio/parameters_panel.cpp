@@ -136,9 +136,26 @@ void draw_parameters_panel(StudioApp& app, ImVec2 pos, ImVec2 size) {
   ImGui::PushItemWidth(kInputWidth);
   Material& m = c.material;
   if (ImGui::CollapsingHeader("Material (contact law)", ImGuiTreeNodeFlags_DefaultOpen)) {
-    field("kn [MPa]", &m.kn, 1e-6, 1, 1e6, "%.1f",
-          "Normal contact stiffness modulus kn (Kn = kn r for equal spheres; eq. 6)");
-    field("alpha = ks/kn", &m.alpha, 1, 0.001, 1, "%.3f", "Shear to normal stiffness ratio");
+    int law = m.contact_law == ContactLaw::HertzMindlin ? 1 : 0;
+    ImGui::SetNextItemWidth(kInputWidth);
+    if (ImGui::Combo("contact law", &law, "linear\0Hertz-Mindlin\0"))
+      m.contact_law = law == 1 ? ContactLaw::HertzMindlin : ContactLaw::Linear;
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "linear: the paper's springs Kn, Ks = alpha Kn (eqs. 5-7)\n"
+          "Hertz-Mindlin: Fn = 4/3 E* sqrt(R*) Un^1.5, Ks = 8 G* sqrt(R* Un) from the grains'\n"
+          "E and nu; mu, beta, eta act alike (kr = beta Ks r^2 with the current Ks)");
+    const bool hertz = m.contact_law == ContactLaw::HertzMindlin;
+    if (hertz) {
+      field("E grain [GPa]", &m.young, 1e-9, 0.001, 1e4, "%.1f",
+            "Young's modulus of the grain material (Hertz-Mindlin)");
+      field("nu grain", &m.poisson, 1, 0, 0.5, "%.3f",
+            "Poisson ratio of the grains; fixes Ks/Kn = 2(1-nu)/(2-nu) (alpha is unused)");
+    } else {
+      field("kn [MPa]", &m.kn, 1e-6, 1, 1e6, "%.1f",
+            "Normal contact stiffness modulus kn (Kn = kn r for equal spheres; eq. 6)");
+      field("alpha = ks/kn", &m.alpha, 1, 0.001, 1, "%.3f", "Shear to normal stiffness ratio");
+    }
     if (field("mu [deg]", &m.mu_deg, 1, 0, 60, "%.1f", "Inter-particle friction angle", true) &&
         active)
       app.sim.send({Command::Kind::SetFriction, m.mu_deg});
@@ -153,14 +170,16 @@ void draw_parameters_panel(StudioApp& app, ImVec2 pos, ImVec2 size) {
         active)
       app.sim.send({Command::Kind::SetDamping, m.damping});
     field("density [kg/m3]", &m.density, 1, 100, 20000, "%.0f", "Grain density");
-    int reading = m.stiffness_reading == StiffnessReading::Paper ? 0 : 1;
-    ImGui::SetNextItemWidth(kInputWidth);
-    if (ImGui::Combo("stiffness reading", &reading, "paper\0full\0"))
-      m.stiffness_reading = reading == 0 ? StiffnessReading::Paper : StiffnessReading::Full;
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip(
-          "paper: Kn = knA knB/(knA+knB) r (the text of eq. 6)\n"
-          "full: Kn = kn r for equal kn (twice as stiff)");
+    if (!hertz) {
+      int reading = m.stiffness_reading == StiffnessReading::Paper ? 0 : 1;
+      ImGui::SetNextItemWidth(kInputWidth);
+      if (ImGui::Combo("stiffness reading", &reading, "paper\0full\0"))
+        m.stiffness_reading = reading == 0 ? StiffnessReading::Paper : StiffnessReading::Full;
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "paper: Kn = knA knB/(knA+knB) r (the text of eq. 6)\n"
+            "full: Kn = kn r for equal kn (twice as stiff)");
+    }
     field("wall mu [deg]", &c.wall.mu_deg, 1, 0, 60, "%.1f",
           "Wall friction angle (the paper's walls are smooth: 0)");
   }
