@@ -833,7 +833,8 @@ Snapshot World::snapshot() const {
     c.normal = (p_.x[j] - p_.x[i]).normalized();
     c.fn = c_.fn[k];
     c.ft = c_.ft[k];
-    const double overlap = p_.r[i] + p_.r[j] - (p_.x[j] - p_.x[i]).norm();
+    // (Hertz-Mindlin's kr at the overlap now; a pair the last step moved apart has none)
+    const double overlap = std::max(0.0, p_.r[i] + p_.r[j] - (p_.x[j] - p_.x[i]).norm());
     const PairStiffness st =
         contact_stiffness(law_, p_.kn[i], p_.kn[j], p_.ks[i], p_.ks[j], p_.r[i], p_.r[j], overlap);
     c.moment = st.kr * c_.theta[k];

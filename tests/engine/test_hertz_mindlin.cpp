@@ -175,6 +175,21 @@ TEST(HertzMindlin, UnloadingShrinksTheShearForceWithTheStiffness) {
   EXPECT_EQ(h.ft.y(), ft_unloaded);  // loading: no rescale, no increment without motion
 }
 
+TEST(HertzMindlin, SnapshotOfAPairThatJustSeparatedIsFinite) {
+  // The force pass saw the pair touching; the step's integration moved it apart. The
+  // snapshot's moment uses kr at the overlap now: none, not the square root of a negative.
+  World w = pressed_pair(0.1, 0.1, 1e-7, hertz_mindlin());
+  w.set_dt(1e-6);
+  w.set_velocity(0, Vec3(-1, 0, 0), Vec3(0, 0, 5));
+  w.set_velocity(1, Vec3(1, 0, 0), Vec3(0, 0, -5));
+  w.step();
+  ASSERT_LT(2 * 0.1 - (w.position(1) - w.position(0)).norm(), 0.0);
+  const Snapshot snap = w.snapshot();
+  ASSERT_EQ(snap.contacts.size(), 1u);
+  EXPECT_TRUE(snap.contacts[0].moment.allFinite());
+  EXPECT_TRUE(std::isfinite(snap.contacts[0].rolling_ratio));
+}
+
 TEST(HertzMindlin, RollingStiffnessFollowsTheCurrentKsAndCapsAtEtaRFn) {
   Material m = hertz_mindlin();
   m.beta = 0.12;
