@@ -41,10 +41,11 @@ IntegrationResult integrate_range(const IntegrationArgs& a, int64_t s0, int64_t 
 #pragma GCC ivdep
   for (int64_t s = s0; s < s1; ++s) {
     double fx = f[3 * s], fy = f[3 * s + 1], fz = f[3 * s + 2];
-    if constexpr (kGravity) {
-      fx += gx / inv_m[s];
-      fy += gy / inv_m[s];
-      fz += gz / inv_m[s];
+    if constexpr (kGravity) {  // m g; none on kinematic particles (inv_m = 0)
+      const bool weighs = inv_m[s] > 0;
+      fx += weighs ? gx / inv_m[s] : 0.0;
+      fy += weighs ? gy / inv_m[s] : 0.0;
+      fz += weighs ? gz / inv_m[s] : 0.0;
     }
     const double cm = dt * inv_m[s];
     const double vx = v[3 * s] + cm * damped(fx, v[3 * s], damping);

@@ -82,6 +82,7 @@ void World::set_material(const Material& m) {
       p_.inv_i[s] = 1.0 / (0.4 * mass * p_.r[s] * p_.r[s]);
     }
   }
+  if (masses) keep_kinematic();
 }
 
 void World::scale_radii(double factor) {
@@ -111,6 +112,7 @@ void World::set_radius(uint32_t id, double r) {
   p_.r[s] = r;
   p_.inv_m[s] = 1.0 / m;
   p_.inv_i[s] = 1.0 / (0.4 * m * r * r);
+  keep_kinematic();
   need_rebuild_ = true;
 }
 
@@ -130,6 +132,22 @@ void World::set_velocity(uint32_t id, const Vec3& v, const Vec3& w) {
 void World::set_position(uint32_t id, const Vec3& x) {
   p_.x[slot_of_id_.at(id)] = x;
   need_rebuild_ = true;
+}
+
+void World::set_kinematic(uint32_t id, const Vec3& v, const Vec3& w) {
+  if (kinematic_.size() < slot_of_id_.size()) kinematic_.resize(slot_of_id_.size(), 0);
+  kinematic_.at(id) = 1;
+  keep_kinematic();
+  set_velocity(id, v, w);
+}
+
+void World::keep_kinematic() {
+  for (uint32_t id = 0; id < kinematic_.size(); ++id)
+    if (kinematic_[id]) {
+      const uint32_t s = slot_of_id_[id];
+      p_.inv_m[s] = 0;  // the integration then leaves v and w as they are
+      p_.inv_i[s] = 0;
+    }
 }
 
 void World::rebuild() {
@@ -738,7 +756,8 @@ MemoryUse World::memory_use() const {
 double World::kinetic_energy() const {
   double e = 0;
   for (size_t s = 0; s < p_.size(); ++s)
-    e += 0.5 * (p_.v[s].squaredNorm() / p_.inv_m[s] + p_.w[s].squaredNorm() / p_.inv_i[s]);
+    if (p_.inv_m[s] > 0)  // kinematic particles (infinite mass) are not counted
+      e += 0.5 * (p_.v[s].squaredNorm() / p_.inv_m[s] + p_.w[s].squaredNorm() / p_.inv_i[s]);
   return e;
 }
 
@@ -776,7 +795,8 @@ SnapshotObservables World::observables() const {
       sum_c += std::hypot(wc_.fn[e], wc_.ft[e].norm());
       ++nc;
     }
-  for (size_t s = 0; s < p_.size(); ++s) sum_f += (p_.f[s] + gravity_ / p_.inv_m[s]).norm();
+  for (size_t s = 0; s < p_.size(); ++s)
+    sum_f += p_.inv_m[s] > 0 ? (p_.f[s] + gravity_ / p_.inv_m[s]).norm() : 0.0;
   const double n = static_cast<double>(std::max<size_t>(p_.size(), 1));
   o.unbalanced_ratio = nc > 0 ? (sum_f / n) / (sum_c / nc) : (sum_f > 0 ? 1.0 : 0.0);
   o.coordination = 2.0 * o.contacts / n;

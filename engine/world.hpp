@@ -89,6 +89,11 @@ class World {
   void set_stiffness(uint32_t id, double kn, double ks);
   void set_velocity(uint32_t id, const Vec3& v, const Vec3& w);
   void set_position(uint32_t id, const Vec3& x);
+  // A kinematic particle moves with the velocity and spin given here whatever acts on it
+  // (infinite mass and inertia, no weight): imposed motions and fixed grains. Its contacts
+  // act on the others as usual. set_velocity changes its imposed motion.
+  void set_kinematic(uint32_t id, const Vec3& v, const Vec3& w);
+  bool is_kinematic(uint32_t id) const { return id < kinematic_.size() && kinematic_[id]; }
   Vec3 position(uint32_t id) const { return p_.x[slot_of_id_[id]]; }
   Vec3 velocity(uint32_t id) const { return p_.v[slot_of_id_[id]]; }
   Vec3 angular_velocity(uint32_t id) const { return p_.w[slot_of_id_[id]]; }
@@ -123,6 +128,8 @@ class World {
   const Particles& particles() const { return p_; }
   Particles& particles() { return p_; }
   const ContactStore& contacts() const { return c_; }
+  // Sphere-wall contact entries (by slot) of the last step: fn, history and flags.
+  const WallContacts& wall_contact_list() const { return wc_; }
   const std::vector<uint32_t>& slot_of_id() const { return slot_of_id_; }
   const StepTimings& timings() const { return timings_; }
   MemoryUse memory_use() const;
@@ -171,6 +178,8 @@ class World {
   std::vector<PassScratch> scratch_;
   PoolHandle pool_;  // not part of the state: copies make their own
   std::vector<uint32_t> slot_of_id_;
+  std::vector<uint8_t> kinematic_;  // by id; empty while there is none
+  void keep_kinematic();            // inverse mass and inertia of kinematic particles: 0
   Vec3 gravity_ = Vec3::Zero();
   double dt_ = 1e-5;
   double skin_ = -1;

@@ -11,3 +11,5 @@ add_executable(triax
   config_command.cpp
   render_command.cpp)
 target_link_libraries(triax PRIVATE triax_engine triax_formats triax_render CLI11::CLI11)
+# `triax lesson` (the teaching scenes, engine/lesson*.cpp).
+target_sources(triax PRIVATE lesson_command.cpp)

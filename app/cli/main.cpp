@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
       "  triax render out/quick/results.h5 --out out/frames --view both --movie out/q.mp4\n"
       "  triax bench --packing ../shared/data/packing_10648.txt --steps 2000 --threads 2\n"
       "  triax config --keys\n"
+      "  triax lesson --list\n"
       "`triax SUBCOMMAND --help` lists a subcommand's options.");
   app.set_help_all_flag("--help-all", "Help for every subcommand");
   triax::add_run_command(app);
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   triax::add_bench_command(app);
   triax::add_render_command(app);
   triax::add_config_command(app);
+  triax::add_lesson_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -10,3 +10,6 @@ target_link_libraries(triax_formats
   PUBLIC triax_engine
   PRIVATE hdf5::hdf5_cpp hdf5::hdf5 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_features(triax_formats PUBLIC cxx_std_20)
+# Lesson presets (assets/lessons/*.toml) and outputs (lesson.json, curve.csv).
+target_sources(triax_formats PRIVATE lesson_files.cpp)
+target_compile_definitions(triax_formats PRIVATE TRIAX_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")

@@ -1,0 +1,32 @@
+// A sphere on a floor (the z- wall, the only active one) under gravity: the scene of the
+// rolling-ball and incline lessons. Placed at the static overlap of its weight's normal
+// component, so it starts without a normal oscillation (the law has no normal damping).
+#pragma once
+#include <memory>
+
+#include "engine/contact_law.hpp"
+#include "engine/world.hpp"
+
+namespace triax {
+
+struct FloorBall {
+  std::unique_ptr<World> world;
+  uint32_t id = 0;
+  double radius = 0, mass = 0, inertia = 0;
+  PairStiffness wall;  // the sphere-wall pair (eqs. 2, 6, 9 with a like sphere)
+  double d0 = 0;       // centre height at rest: R - m g_n / Kn
+
+  // State of its floor contact in the last step.
+  struct Contact {
+    bool touching = false, plastic = false, sliding = false;
+    double fn = 0, moment = 0, ratio = 0;  // |M| (N m), |M| / (eta R |Fn|)
+  };
+  Contact floor_contact() const;
+};
+
+// gravity: the full vector (tilted for an incline; the floor normal is +z). dt_safety times
+// the critical time step of the resting ball.
+FloorBall make_floor_ball(const Material& m, const WallMaterial& wm, double radius,
+                          const Vec3& gravity, double x0, double y0, double dt_safety);
+
+}  // namespace triax
