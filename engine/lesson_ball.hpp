@@ -1,6 +1,6 @@
-// A sphere on a floor (the z- wall, the only active one) under gravity: the scene of the
-// rolling-ball and incline lessons. Placed at the static overlap of its weight's normal
-// component, so it starts without a normal oscillation (the law has no normal damping).
+// A sphere on a floor (the y- wall, the only active one; y is up as in the renderer) under gravity:
+// the scene of the rolling-ball and incline lessons. Placed at the static overlap of its weight's
+// normal component, so it starts without a normal oscillation (the law has no normal damping).
 #pragma once
 #include <memory>
 
@@ -24,9 +24,10 @@ struct FloorBall {
   Contact floor_contact() const;
 };
 
-// gravity: the full vector (tilted for an incline; the floor normal is +z). dt_safety times
+// gravity: the full vector (tilted for an incline; the floor normal is +y). The ball sits at
+// (x0, d0, z0); the picture's box spans x in [x0 - 4R, x1 + 4R]. dt_safety times
 // the critical time step of the resting ball.
 FloorBall make_floor_ball(const Material& m, const WallMaterial& wm, double radius,
-                          const Vec3& gravity, double x0, double y0, double dt_safety);
+                          const Vec3& gravity, double x0, double z0, double x1, double dt_safety);
 
 }  // namespace triax

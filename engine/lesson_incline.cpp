@@ -1,5 +1,5 @@
 // Lesson "incline" (MercuryDPM's tutorial T9): three balls on a floor under gravity tilted by
-// theta (the floor stays the z- wall; g = g (sin theta, 0, -cos theta)). Each ball has its
+// theta (the floor stays the y- wall, y up; g = g (sin theta, -cos theta, 0)). Each ball has its
 // own World, since the law's parameters belong to a World: frictionless (it slides with
 // g sin theta), frictional without rolling resistance (it rolls with (5/7) g sin theta), and
 // frictional with rolling resistance (it stays while tan theta <= eta R / d ~ eta). The tilt
@@ -33,15 +33,15 @@ LessonParameters incline_defaults() {
       {"eta", 0.4, 1e-3, 10, "plastic moment coefficient of the third ball"},
       {"wall_mu_deg", 30, 0, 89, "floor friction angle of the second and third balls (deg)"},
       {"g", 9.81, 0.01, 100, "gravity (m/s^2)"},
-      {"tilt_rate_deg_per_s", 20, 0.1, 1000, "how fast the tilt follows its set value"},
-      {"duration_s", 1.5, 0.1, 100, "time held at the tilt, after the tilt is reached"},
+      {"tilt_rate_deg_per_s", 40, 0.1, 1000, "how fast the tilt follows its set value"},
+      {"duration_s", 0.8, 0.1, 100, "time held at the tilt, after the tilt is reached"},
       {"sweep_rate_deg_per_s", 2, 0.05, 100, "slow tilt of the threshold phase"},
       {"dt_safety", 0.2, 1e-3, 0.9, "time step / critical time step"},
   });
 }
 
 Vec3 tilted_gravity(double g, double tilt) {
-  return Vec3(g * std::sin(tilt), 0, -g * std::cos(tilt));
+  return Vec3(g * std::sin(tilt), -g * std::cos(tilt), 0);
 }
 
 class InclineLesson : public Lesson {
@@ -132,11 +132,8 @@ class InclineLesson : public Lesson {
       s.angular_velocities.push_back(o.angular_velocities[0]);
     }
     const double R = balls_[0].radius;
-    s.walls[2].position = -4 * R;
-    s.walls[3].position = 2 * 3 * R + 4 * R;
-    double xmax = 4 * R;
-    for (const Vec3& x : s.positions) xmax = std::max(xmax, x.x() + 2 * R);
-    s.walls[1].position = std::max(s.walls[1].position, xmax);
+    s.walls[4].position = -4 * R;
+    s.walls[5].position = 2 * 3 * R + 4 * R;
     s.test.stage = "tilted";
     return s;
   }
@@ -293,8 +290,12 @@ class InclineLesson : public Lesson {
     const double R = params_.get("radius_m");
     // Gravity's normal part sets the resting overlap: placed for the flat floor; the tilt
     // comes slowly, so the overlap follows.
+    // The picture's box: as far as the sliding ball gets.
+    const double t =
+        params_.get("tilt_deg") / params_.get("tilt_rate_deg_per_s") + params_.get("duration_s");
+    const double reach = 0.5 * g_ * std::sin(params_.get("tilt_deg") * kDeg) * t * t;
     return make_floor_ball(m, wm, R, tilted_gravity(g_, tilt), 0, 3 * R * kind,
-                           params_.get("dt_safety"));
+                           std::min(reach, 100.0), params_.get("dt_safety"));
   }
 
   std::array<double, 3> expected_accelerations() const {

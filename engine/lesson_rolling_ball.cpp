@@ -48,10 +48,13 @@ class RollingBallLesson : public Lesson {
     wm.rolling = true;
     g_ = params_.get("g");
     v0_ = params_.get("v0_m_per_s");
-    ball_ = make_floor_ball(m, wm, params_.get("radius_m"), Vec3(0, 0, -g_), 0, 0,
-                            params_.get("dt_safety"));
+    const double reach =
+        m.eta > 0 && m.beta > 0 ? closed_form::textbook_stop_distance(v0_, m.eta, g_) : 2.0 * v0_;
+    ball_ = make_floor_ball(m, wm, params_.get("radius_m"), Vec3(0, -g_, 0), 0, 0,
+                            std::min(reach, 100.0), params_.get("dt_safety"));
     const double R = ball_.radius, d = ball_.d0, eta = m.eta;
-    ball_.world->set_velocity(ball_.id, Vec3(v0_, 0, 0), Vec3(0, v0_ / d, 0));
+    // Rolling without slip along +x on the floor below: omega = -v / d about z.
+    ball_.world->set_velocity(ball_.id, Vec3(v0_, 0, 0), Vec3(0, 0, -v0_ / d));
     resists_ = m.beta > 0 && eta > 0;
     const double fn = ball_.mass * g_;
     theta_c_ = resists_ ? eta * R * fn / ball_.wall.kr : 0.0;
@@ -192,7 +195,7 @@ class RollingBallLesson : public Lesson {
     const World& w = *ball_.world;
     const FloorBall::Contact c = ball_.floor_contact();
     rows_.push_back({w.time(), w.position(ball_.id).x(), w.velocity(ball_.id).x(),
-                     w.angular_velocity(ball_.id).y(), c.moment, c.ratio, c.plastic});
+                     -w.angular_velocity(ball_.id).z(), c.moment, c.ratio, c.plastic});
   }
 
   FloorBall ball_;

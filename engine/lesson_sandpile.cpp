@@ -18,6 +18,7 @@ namespace triax {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr int kSides[4] = {0, 1, 4, 5};  // x-, x+, z-, z+ (y is up)
 
 LessonParameters sandpile_defaults() {
   return LessonParameters({
@@ -71,12 +72,12 @@ class SandpileLesson : public Lesson {
     if (w < 4 * r1) throw LessonError("sandpile: column_width_m must be at least 4 r_max");
     const double h = vs / (0.25 * w * w);  // placed loosely, at a solid fraction of 0.25
     const Packing pk =
-        place_without_overlap(radii, Vec3(-w / 2, -w / 2, 0), Vec3(w / 2, w / 2, h), rng);
+        place_without_overlap(radii, Vec3(-w / 2, 0, -w / 2), Vec3(w / 2, h, w / 2), rng);
     world_ = std::make_unique<World>(m, wm);
     for (size_t k = 0; k < pk.centers.size(); ++k) world_->add_particle(pk.centers[k], pk.radii[k]);
-    world_->set_box(Vec3(-w / 2, -w / 2, 0), Vec3(w / 2, w / 2, h));
-    world_->walls()[5].active = false;  // open top
-    world_->set_gravity(Vec3(0, 0, -params_.get("g")));
+    world_->set_box(Vec3(-w / 2, 0, -w / 2), Vec3(w / 2, h, w / 2));
+    world_->walls()[3].active = false;  // open top (y is up)
+    world_->set_gravity(Vec3(0, -params_.get("g"), 0));
     world_->set_threads(1);
     world_->step();  // contacts for the time step
     // Under the column's weight a grain has more contacts than when placed: a margin.
@@ -100,7 +101,7 @@ class SandpileLesson : public Lesson {
       const bool check = w.step_count() % 100 == 0;
       if (phase_ == 0 && w.time() >= params_.get("fill_s")) {
         const double v = params_.get("release_speed_m_per_s");
-        for (int j = 0; j < 4; ++j) {
+        for (int j : kSides) {
           if (v > 0)
             w.walls()[j].velocity = -w.walls()[j].inward() * v;  // the box opens slowly
           else
@@ -113,7 +114,7 @@ class SandpileLesson : public Lesson {
         // An opening box is removed once it is far from the pile.
         const double half = 0.5 * params_.get("column_width_m");
         if (w.walls()[1].active && w.walls()[1].position > half + 8 * half) {
-          for (int j = 0; j < 4; ++j) {
+          for (int j : kSides) {
             w.walls()[j].active = false;
             w.walls()[j].velocity = 0;
           }
@@ -140,8 +141,8 @@ class SandpileLesson : public Lesson {
     if (phase_ >= 1) {  // a floor box around the pile for the picture
       const Profile pr = measure();
       const double reach = std::max(pr.reach, params_.get("column_width_m"));
-      s.walls[0].position = s.walls[2].position = -reach;
-      s.walls[1].position = s.walls[3].position = reach;
+      s.walls[0].position = s.walls[4].position = -reach;
+      s.walls[1].position = s.walls[5].position = reach;
     }
     return s;
   }
@@ -215,9 +216,9 @@ class SandpileLesson : public Lesson {
     std::vector<double> top(400, -1);
     for (size_t k = 0; k < s.positions.size(); ++k) {
       const Vec3& x = s.positions[k];
-      const double rho = std::hypot(x.x(), x.y());
+      const double rho = std::hypot(x.x(), x.z());
       const size_t b = static_cast<size_t>(rho / dr);
-      if (b < top.size()) top[b] = std::max(top[b], x.z() + s.radii[k]);
+      if (b < top.size()) top[b] = std::max(top[b], x.y() + s.radii[k]);
     }
     for (size_t b = 0; b < top.size() && top[b] > 0; ++b) {
       pr.rho.push_back((b + 0.5) * dr);

@@ -98,6 +98,10 @@ int run_lesson(const LessonOptions& o) {
       ro.movie_path = o.movie;
       ro.color = render::parse_color_mode(info.color_mode).value_or(render::ColorMode::Radius);
       ro.backend = render::BackendKind::OsMesa;
+      // The standard HUD is the triaxial test's (strains, stresses): the lesson's own
+      // numbers are in lesson.json and on the progress line.
+      ro.scene.hud = false;
+      ro.scene.walls = render::WallStyle::Wire;
       rec = std::make_unique<render::FrameRecorder>(ro);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "triax lesson: error: the movie: %s\n", e.what());

@@ -7,3 +7,8 @@ foreach(t run_outputs bad_input series_envelope render_movie)
                    ${CMAKE_CURRENT_BINARY_DIR}/${t})
   set_tests_properties(cli_${t} PROPERTIES TIMEOUT 600 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endforeach()
+# `triax lesson` (the teaching scenes).
+add_test(NAME cli_lessons
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lessons.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/lessons)
+set_tests_properties(cli_lessons PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
