@@ -88,6 +88,8 @@ class Lesson {
   virtual Snapshot snapshot() const = 0;
   virtual LessonTable table() const = 0;
   virtual LessonPlot plot() const = 0;
+  // More plots of the same run, shown under the first (none by default).
+  virtual std::vector<LessonPlot> extra_plots() const { return {}; }
   // The checks against the closed forms; meaningful once finished().
   virtual std::vector<LessonCheck> checks() const = 0;
   // A few lines for a HUD or a status line: what the scene shows now.

@@ -36,6 +36,9 @@ LessonParameters incline_defaults() {
       {"tilt_rate_deg_per_s", 40, 0.1, 1000, "how fast the tilt follows its set value"},
       {"duration_s", 0.8, 0.1, 100, "time held at the tilt, after the tilt is reached"},
       {"sweep_rate_deg_per_s", 2, 0.05, 100, "slow tilt of the threshold phase"},
+      {"auto_sweep", 1, 0, 1,
+       "threshold phase: 1 tilts on by itself; 0 follows tilt_deg (the teacher's slider)", false,
+       true},
       {"dt_safety", 0.2, 1e-3, 0.9, "time step / critical time step"},
   });
 }
@@ -50,6 +53,7 @@ class InclineLesson : public Lesson {
     g_ = params_.get("g");
     for (int k = 0; k < 3; ++k) balls_[k] = make_ball(k, 0.0);
     sweep_ = make_ball(2, 0.0);
+    sweep_.world->walls()[1].position = 12 * sweep_.radius;  // (inactive: the picture's box)
     const double R = balls_[2].radius;
     threshold_ = closed_form::rolling_threshold(params_.get("eta"), R, balls_[2].mass, g_,
                                                 balls_[2].wall.kn);
@@ -67,7 +71,8 @@ class InclineLesson : public Lesson {
       const double t_total = target() / rate() + params_.get("duration_s");
       return 0.5 * std::min(1.0, time_ / t_total);
     }
-    if (phase_ == 1) return 0.5 + 0.5 * std::min(1.0, sweep_tilt_ / (threshold_ + 3 * kDeg));
+    if (phase_ == 1)
+      return auto_sweep() ? 0.5 + 0.5 * std::min(1.0, sweep_tilt_ / (threshold_ + kDeg)) : 0.75;
     return 1.0;
   }
   double simulated_time() const override { return time_ + sweep_time_; }
@@ -99,7 +104,12 @@ class InclineLesson : public Lesson {
           measured_tilt_ = tilt_;
         }
       } else {
-        sweep_tilt_ += params_.get("sweep_rate_deg_per_s") * kDeg * dt_;
+        const double step = params_.get("sweep_rate_deg_per_s") * kDeg * dt_;
+        if (auto_sweep())
+          sweep_tilt_ += step;
+        else  // the teacher's tilt, followed slowly
+          sweep_tilt_ = sweep_tilt_ < target() ? std::min(target(), sweep_tilt_ + step)
+                                               : std::max(target(), sweep_tilt_ - step);
         sweep_.world->set_gravity(tilted_gravity(g_, sweep_tilt_));
         sweep_.world->step();
         sweep_time_ += dt_;
@@ -108,7 +118,10 @@ class InclineLesson : public Lesson {
         if (steps_ % record_every_ == 0) sweep_rows_.push_back({sweep_tilt_, c.ratio});
         if (c.plastic && onset_ < 0) onset_ = sweep_tilt_;
         // Past the onset by 1 degree (it rolls away), or 5 degrees past the closed form.
-        if ((onset_ >= 0 && sweep_tilt_ > onset_ + 1 * kDeg) || sweep_tilt_ > threshold_ + 5 * kDeg)
+        if (c.plastic && onset_ >= 0 && onset_time_ < 0) onset_time_ = sweep_time_;
+        if (auto_sweep() ? (onset_ >= 0 && sweep_tilt_ > onset_ + 1 * kDeg) ||
+                               sweep_tilt_ > threshold_ + 5 * kDeg
+                         : onset_time_ >= 0 && sweep_time_ > onset_time_ + 1.5)
           phase_ = 2;
       }
     }
@@ -274,6 +287,7 @@ class InclineLesson : public Lesson {
   };
 
   double target() const { return params_.get("tilt_deg") * kDeg; }
+  bool auto_sweep() const { return params_.get("auto_sweep") != 0; }
   double rate() const { return params_.get("tilt_rate_deg_per_s") * kDeg; }
 
   FloorBall make_ball(int kind, double tilt) const {
@@ -333,7 +347,7 @@ class InclineLesson : public Lesson {
   double threshold_ = 0;
   int phase_ = 0;  // 0 the three balls, 1 the threshold sweep, 2 done
   double tilt_ = 0, time_ = 0, held_since_ = -1, measured_tilt_ = 0;
-  double sweep_tilt_ = 0, sweep_time_ = 0, sweep_ratio_ = 0, onset_ = -1;
+  double sweep_tilt_ = 0, sweep_time_ = 0, sweep_ratio_ = 0, onset_ = -1, onset_time_ = -1;
   int64_t steps_ = 0, record_every_ = 1;
   std::vector<Row> rows_;
   std::vector<SweepRow> sweep_rows_;

@@ -6,6 +6,7 @@
 // eta) keeps grains from rolling down the flank: the angle rises with eta.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <sstream>
 
@@ -143,6 +144,10 @@ class SandpileLesson : public Lesson {
       const double reach = std::max(pr.reach, params_.get("column_width_m"));
       s.walls[0].position = s.walls[4].position = -reach;
       s.walls[1].position = s.walls[5].position = reach;
+      double top = 0;
+      for (size_t k = 0; k < s.positions.size(); ++k)
+        top = std::max(top, s.positions[k].y() + s.radii[k]);
+      s.walls[3].position = std::max(top, 0.5 * reach);
     }
     return s;
   }
@@ -163,7 +168,9 @@ class SandpileLesson : public Lesson {
     p.y_label = "height (m)";
     const Profile pr = phase_ == 2 ? final_ : measure();
     LessonLine run{"surface", pr.rho, pr.h, false};
-    LessonLine fit{"fit: angle of repose", {}, {}, true};
+    char label[64];
+    std::snprintf(label, sizeof label, "fit: angle of repose %.1f deg", pr.angle_deg);
+    LessonLine fit{label, {}, {}, true};
     if (pr.fit_n >= 2) {
       fit.x = {pr.fit_rho0, pr.fit_rho1};
       fit.y = {pr.intercept + pr.slope * pr.fit_rho0, pr.intercept + pr.slope * pr.fit_rho1};

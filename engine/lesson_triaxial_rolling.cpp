@@ -162,6 +162,27 @@ class TriaxialRollingLesson : public Lesson {
     return p;
   }
 
+  std::vector<LessonPlot> extra_plots() const override {
+    LessonPlot v{"volumetric strain (compression positive): dilatancy", "eps1 (%)", "epsv (%)", {}};
+    LessonPlot r{
+        "contacts at the plastic rolling limit eta r |Fn|", "eps1 (%)", "rolling-plastic (%)", {}};
+    for (int k = 0; k < 2; ++k) {
+      if (!runs_[k]) continue;
+      std::ostringstream label;
+      label << "beta = " << (k == 0 ? 0.0 : params_.get("beta"));
+      LessonLine lv{label.str(), {}, {}, false}, lr{label.str(), {}, {}, false};
+      for (const CurvePoint& c : runs_[k]->curve()) {
+        lv.x.push_back(100 * c.eps1);
+        lv.y.push_back(100 * c.epsv);
+        lr.x.push_back(100 * c.eps1);
+        lr.y.push_back(100 * c.rolling_fraction);
+      }
+      v.lines.push_back(std::move(lv));
+      r.lines.push_back(std::move(lr));
+    }
+    return {v, r};
+  }
+
   std::vector<LessonCheck> checks() const override {
     std::vector<LessonCheck> out;
     if (!finished()) return out;

@@ -50,7 +50,25 @@ LessonPreset load_lesson_preset(const std::string& dir, const std::string& name)
     throw ConfigError(m.str());
   }
   if (auto v = t["title"].value<std::string>()) p.title = *v;
-  if (auto v = t["caption"].value<std::string>()) p.caption = *v;
+  if (auto v = t["caption"].value<std::string>()) {
+    // Reflowed: single line breaks join lines (the file wraps them for editing), blank
+    // lines separate paragraphs.
+    std::string text;
+    std::istringstream in(*v);
+    std::string line;
+    bool blank = false;
+    while (std::getline(in, line)) {
+      const size_t a = line.find_first_not_of(" \t"), b = line.find_last_not_of(" \t\r");
+      if (a == std::string::npos) {
+        blank = !text.empty();
+        continue;
+      }
+      if (!text.empty()) text += blank ? "\n\n" : " ";
+      text += line.substr(a, b - a + 1);
+      blank = false;
+    }
+    p.caption = text;
+  }
   if (const toml::table* params = t["parameters"].as_table()) {
     for (const auto& [key, node] : *params) {
       const auto d = node.value<double>();

@@ -65,3 +65,6 @@ endif()
 # Fallback for finding assets/ when the executable is not beside the source tree.
 target_compile_definitions(triax-studio PRIVATE
   TRIAX_STUDIO_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+# The lessons: their thread (no GL) in the core library, their panel in the studio.
+target_sources(triax_studio_core PRIVATE lesson_thread.cpp)
+target_sources(triax-studio PRIVATE lessons_panel.cpp)

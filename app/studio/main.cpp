@@ -39,6 +39,8 @@ struct Options {
   std::string report;
   std::string replay;
   std::vector<std::string> keep;
+  std::string lesson;  // open this lesson and start it
+  std::vector<std::string> lesson_sets;
   double max_fps = 25;  // the GUI shares the cores with the engine: 25 fps leaves it ~75 %
 };
 
@@ -88,6 +90,11 @@ int main(int argc, char** argv) {
   cli.add_option("--report", o.report, "Write a JSON report of the run state on exit");
   cli.add_option("--replay", o.replay, "Open a results.h5 for replay");
   cli.add_option("--overlay", o.keep, "Show a results.h5 as a kept run (repeatable)");
+  cli.add_option("--lesson", o.lesson,
+                 "Open a lesson and start it: one-contact, rolling-ball, incline, sandpile, "
+                 "triaxial-rolling");
+  cli.add_option("--lesson-set", o.lesson_sets,
+                 "Override a lesson parameter: key=value (repeatable; `triax lesson --list`)");
   cli.add_option("--max-fps", o.max_fps, "Frame-rate cap (leaves CPU to the engine)")
       ->check(CLI::Range(1.0, 1000.0));
   CLI11_PARSE(cli, argc, argv);
@@ -142,6 +149,10 @@ int main(int argc, char** argv) {
     for (const auto& k : o.keep) app->keep_results_file(k);
     if (!o.replay.empty()) app->open_replay(o.replay);
     if (o.autorun) app->start_run();
+    if (!o.lesson.empty() && !open_lesson(*app, o.lesson, true, o.lesson_sets)) {
+      std::fprintf(stderr, "triax-studio: %s\n", app->message.c_str());
+      rc = 2;
+    }
 
     using clock = std::chrono::steady_clock;
     const auto t_start = clock::now();
@@ -209,6 +220,14 @@ int main(int argc, char** argv) {
         run_state_name(st.state), triax::stage_name(p.stage), static_cast<long long>(p.step),
         p.axial_strain, st.curve_size, st.steps_per_second,
         static_cast<long long>(app->stats.frames), mean_fps, app->stats.frame_ms, elapsed);
+    if (app->lesson_ui.active) {
+      const auto lv = app->lessons.view();
+      std::printf(
+          "triax-studio: lesson=%s state=%s fraction=%.3f simulated_s=%.3f lesson_run_s=%.2f "
+          "steps=%lld\n",
+          lv->name.c_str(), lesson_state_name(lv->state), lv->fraction, lv->simulated_seconds,
+          lv->wall_seconds, static_cast<long long>(lv->steps));
+    }
     std::fflush(stdout);
     if (!o.report.empty()) {
       std::ofstream f(o.report);

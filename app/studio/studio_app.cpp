@@ -199,6 +199,11 @@ void StudioApp::frame(ImVec2 d) {
     say(m, m.rfind("saved", 0) != 0);
   }
 
+  if (lesson_ui.active) {  // a lesson open: the Lessons layout instead
+    draw_lessons_layout(*this, d);
+    if (lesson_ui.active) return;
+  }
+
   // Tiled layout: left column (run + parameters), middle (3D + fabric), right (plots +
   // runs/files), status bar. Proportions hold from 1024x640 up.
   const float status_h = ImGui::GetFrameHeight() + 6;
@@ -226,6 +231,10 @@ void StudioApp::frame(ImVec2 d) {
       }
       if (ImGui::BeginTabItem("Save / replay")) {
         draw_files_panel(*this);
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("Lessons")) {
+        draw_lessons_tab(*this);
         ImGui::EndTabItem();
       }
       ImGui::EndTabBar();

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "app/studio/lesson_thread.hpp"
+#include "app/studio/lesson_ui.hpp"
 #include "app/studio/movie_recorder.hpp"
 #include "app/studio/reference_data.hpp"
 #include "app/studio/simulation_thread.hpp"
@@ -95,6 +97,8 @@ class StudioApp {
   View3DPanel view3d;
   MovieRecorder movie;
   FrameStats stats;
+  LessonThread lessons;  // the teaching scenes (lessons_panel.cpp), in their own thread
+  LessonUi lesson_ui;
 
   // Save results in the background (HDF5 can take a moment); polled by the files panel.
   std::future<std::string> saving;  // returns the message
