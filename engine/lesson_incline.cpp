@@ -104,7 +104,12 @@ class InclineLesson : public Lesson {
           measured_tilt_ = tilt_;
         }
       } else {
-        const double step = params_.get("sweep_rate_deg_per_s") * kDeg * dt_;
+        // Slowly near the threshold; the teacher's tilt (auto_sweep = 0) is reached at the
+        // tilt rate while more than 3 degrees below it.
+        const bool near = sweep_tilt_ > threshold_ - 3 * kDeg;
+        const double step = (auto_sweep() || near ? params_.get("sweep_rate_deg_per_s")
+                                                  : std::min(10.0, rate() / kDeg)) *
+                            kDeg * dt_;
         if (auto_sweep())
           sweep_tilt_ += step;
         else  // the teacher's tilt, followed slowly

@@ -42,8 +42,9 @@ std::vector<Slider> sliders_for(const std::string& name) {
 
 // Simulated seconds shown per wall second (0: as fast as the engine goes).
 double pace_for(const std::string& name) {
-  if (name == "one-contact") return 0.012;                      // the loop takes ~5 s to draw
-  if (name == "rolling-ball" || name == "incline") return 1.0;  // real time
+  if (name == "one-contact") return 0.012;  // the loop takes ~5 s to draw
+  if (name == "rolling-ball") return 1.0;   // real time
+  if (name == "incline") return 0.5;        // slow motion: the three balls take 1.3 s
   return 0;
 }
 
