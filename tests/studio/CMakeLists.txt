@@ -58,3 +58,23 @@ if(NOT TRIAX_TSAN)
   set_tests_properties(studio_simulation_thread_tsan PROPERTIES TIMEOUT 300
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1;OMP_NUM_THREADS=1")
 endif()
+
+# (4) The lesson thread (lessons_panel.cpp's engine side) under ThreadSanitizer, and a
+# lesson in the scripted mode: `triax-studio --lesson NAME` reports how far it got.
+if(NOT TRIAX_TSAN)
+  add_executable(studio_test_lesson_thread_tsan test_lesson_thread.cpp
+    ${PROJECT_SOURCE_DIR}/app/studio/lesson_thread.cpp)
+  target_link_libraries(studio_test_lesson_thread_tsan PRIVATE triax_engine_tsan GTest::gtest_main)
+  add_test(NAME studio_lesson_thread_tsan COMMAND studio_test_lesson_thread_tsan)
+  set_tests_properties(studio_lesson_thread_tsan PROPERTIES TIMEOUT 300
+    ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1")
+endif()
+if(XVFB_RUN AND TARGET triax-studio)
+  add_test(NAME studio_scripted_lesson
+    COMMAND ${CMAKE_COMMAND} -E env LP_NUM_THREADS=2
+      ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+      $<TARGET_FILE:triax-studio> --lesson rolling-ball
+      --screenshot ${CMAKE_CURRENT_BINARY_DIR}/lesson.png --after-seconds 6 --quit)
+  set_tests_properties(studio_scripted_lesson PROPERTIES TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "triax-studio: lesson=rolling-ball state=(running|finished) fraction=0\\.[1-9]|fraction=1\\.000")
+endif()
