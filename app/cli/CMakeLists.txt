@@ -16,3 +16,5 @@ add_executable(triax
 target_link_libraries(triax PRIVATE triax_engine triax_formats triax_render CLI11::CLI11)
 target_link_libraries(triax PRIVATE triax_studies)
 target_link_libraries(triax PRIVATE triax_plots)
+# `triax lesson` (the teaching scenes, engine/lesson*.cpp).
+target_sources(triax PRIVATE lesson_command.cpp)

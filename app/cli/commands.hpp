@@ -14,4 +14,5 @@ void add_bench_command(CLI::App& app);
 void add_config_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_plot_command(CLI::App& app);  // plot_command.cpp
+void add_lesson_command(CLI::App& app);
 }  // namespace triax

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
       "  triax config --keys\n"
       "  triax sweep --config assets/configs/quick.toml --table beta.toml --out out/b --jobs 2\n"
       "  triax plot out/quick --out fig/curves.png   (--what curves|mohr|macro|fabric|sweep)\n"
+      "  triax lesson --list\n"
       "`triax SUBCOMMAND --help` lists a subcommand's options.");
   app.set_help_all_flag("--help-all", "Help for every subcommand");
   triax::add_run_command(app);
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   triax::add_config_command(app);
   triax::add_sweep_command(app);
   triax::add_plot_command(app);
+  triax::add_lesson_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -41,6 +41,8 @@ struct Options {
   std::vector<std::string> keep;
   std::string sweep;  // "KEY=v1,v2,v3"
   int sweep_jobs = 2;
+  std::string lesson;  // open this lesson and start it
+  std::vector<std::string> lesson_sets;
   double max_fps = 25;  // the GUI shares the cores with the engine: 25 fps leaves it ~75 %
 };
 
@@ -95,6 +97,11 @@ int main(int argc, char** argv) {
                  "--quit-when-done: until every row has ended)");
   cli.add_option("--sweep-jobs", o.sweep_jobs, "Rows at once for --sweep")
       ->check(CLI::Range(1, 64));
+  cli.add_option("--lesson", o.lesson,
+                 "Open a lesson and start it: one-contact, rolling-ball, incline, sandpile, "
+                 "triaxial-rolling");
+  cli.add_option("--lesson-set", o.lesson_sets,
+                 "Override a lesson parameter: key=value (repeatable; `triax lesson --list`)");
   cli.add_option("--max-fps", o.max_fps, "Frame-rate cap (leaves CPU to the engine)")
       ->check(CLI::Range(1.0, 1000.0));
   CLI11_PARSE(cli, argc, argv);
@@ -153,6 +160,10 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "triax-studio: --sweep: %s\n", app->message.c_str());
       rc = 2;
       glfwSetWindowShouldClose(window, GLFW_TRUE);
+    }
+    if (!o.lesson.empty() && !open_lesson(*app, o.lesson, true, o.lesson_sets)) {
+      std::fprintf(stderr, "triax-studio: %s\n", app->message.c_str());
+      rc = 2;
     }
 
     using clock = std::chrono::steady_clock;
@@ -224,6 +235,14 @@ int main(int argc, char** argv) {
         p.axial_strain, st.curve_size, st.steps_per_second,
         static_cast<long long>(app->stats.frames), mean_fps, app->stats.frame_ms, elapsed);
     if (!o.sweep.empty()) std::printf("triax-studio: %s\n", sweep_summary(*app).c_str());
+    if (app->lesson_ui.active) {
+      const auto lv = app->lessons.view();
+      std::printf(
+          "triax-studio: lesson=%s state=%s fraction=%.3f simulated_s=%.3f lesson_run_s=%.2f "
+          "steps=%lld\n",
+          lv->name.c_str(), lesson_state_name(lv->state), lv->fraction, lv->simulated_seconds,
+          lv->wall_seconds, static_cast<long long>(lv->steps));
+    }
     std::fflush(stdout);
     if (!o.report.empty()) {
       std::ofstream f(o.report);

@@ -200,6 +200,11 @@ void StudioApp::frame(ImVec2 d) {
     say(m, m.rfind("saved", 0) != 0);
   }
 
+  if (lesson_ui.active) {  // a lesson open: the Lessons layout instead
+    draw_lessons_layout(*this, d);
+    if (lesson_ui.active) return;
+  }
+
   // Tiled layout: left column (run + parameters), middle (3D + fabric), right (plots +
   // runs/files), status bar. Proportions hold from 1024x640 up.
   const float status_h = ImGui::GetFrameHeight() + 6;
@@ -235,6 +240,10 @@ void StudioApp::frame(ImVec2 d) {
         ImGui::EndTabItem();
       }
       select_sweep_tab = false;
+      if (ImGui::BeginTabItem("Lessons")) {
+        draw_lessons_tab(*this);
+        ImGui::EndTabItem();
+      }
       ImGui::EndTabBar();
     }
   }
