@@ -1,4 +1,5 @@
 add_subdirectory(formats)
+add_subdirectory(studies)
 add_subdirectory(cli)
 if(TRIAX_BUILD_STUDIO)
   add_subdirectory(studio)

@@ -11,3 +11,6 @@ add_executable(triax
   config_command.cpp
   render_command.cpp)
 target_link_libraries(triax PRIVATE triax_engine triax_formats triax_render CLI11::CLI11)
+# `triax calibrate` (app/studies).
+target_sources(triax PRIVATE calibrate_command.cpp)
+target_link_libraries(triax PRIVATE triax_studies)

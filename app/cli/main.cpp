@@ -4,6 +4,7 @@
 //   triax bench    engine throughput on a packing (particle-steps per second)
 //   triax render   replay results.h5 snapshots to PNG frames and an H.264 movie
 //   triax config   print the effective config (defaults + file + --set) as TOML
+//   triax calibrate  fit micro parameters to a laboratory table, verify with a series
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   triax::add_bench_command(app);
   triax::add_render_command(app);
   triax::add_config_command(app);
+  triax::add_calibrate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

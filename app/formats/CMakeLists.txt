@@ -10,3 +10,5 @@ target_link_libraries(triax_formats
   PUBLIC triax_engine
   PRIVATE hdf5::hdf5_cpp hdf5::hdf5 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_features(triax_formats PUBLIC cxx_std_20)
+# The calibration evaluation table (CSV + HDF5).
+target_sources(triax_formats PRIVATE table_file.cpp)

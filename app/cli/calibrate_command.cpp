@@ -1,0 +1,129 @@
+// `triax calibrate`: fit the free micro parameters to a laboratory table, then verify the
+// calibrated set with an independent series (app/studies/calibration.hpp).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <thread>
+
+#include "app/cli/commands.hpp"
+#include "app/cli/config_options.hpp"
+#include "app/cli/run_session.hpp"
+#include "app/formats/config_file.hpp"
+#include "app/studies/calibration.hpp"
+#include "app/studies/calibration_evaluator.hpp"
+#include "app/studies/target_table.hpp"
+#include "engine/packing_io.hpp"
+
+namespace triax {
+
+namespace {
+struct CalibrateOptions {
+  ConfigOptions config;
+  std::string target;
+  std::string out;
+  std::vector<std::string> free{"kn", "alpha", "mu", "beta", "eta"};
+  std::vector<std::string> bounds;
+  int jobs = 1;
+  double budget_minutes = 60;
+  int64_t screen_count = -1;
+  double elastic_strain = 0.01;
+  int refine_evaluations = 60;
+  bool quiet = false;
+};
+}  // namespace
+
+void add_calibrate_command(CLI::App& app) {
+  auto opt = std::make_shared<CalibrateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "calibrate",
+      "Find the micro parameters (kn, alpha, mu, beta, eta, or any numeric config key) that "
+      "make the numerical sand match a laboratory table (sigma3_kPa, young_modulus_MPa, "
+      "poisson_ratio, peak_friction_angle_deg, dilatancy_angle_deg; any subset; optional "
+      "weight_* columns), then verify the result with a series on a freshly prepared full "
+      "sample. Writes DIR/calibrated.toml, DIR/calibration.csv + .h5 (every DEM test), "
+      "DIR/candidates.csv, DIR/report.json, DIR/verification/ and DIR/journal.jsonl (a rerun "
+      "with the same arguments continues from it).\nExit codes: 0 done, 2 bad input, "
+      "3 interrupted (best so far written, not verified), 1 other failure.");
+  add_config_options(*cmd, opt->config);
+  cmd->add_option("-t,--target", opt->target, "Laboratory target table (CSV)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-o,--out", opt->out, "Output directory")->required();
+  cmd->add_option("--free", opt->free,
+                  "Free parameters: kn, alpha, mu, beta, eta, or config keys (material.kn_pa)")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--bounds", opt->bounds,
+                  "KEY=LO:HI bounds of a free parameter, e.g. --bounds kn=1e8:1e10,mu=20:40 "
+                  "(defaults: kn base/20..base*20, alpha 0.005..1, mu 5..60, beta 0..1, eta 0..3)")
+      ->delimiter(',');
+  cmd->add_option("--jobs", opt->jobs, "DEM tests run at once (each with its own threads)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  cmd->add_option("--budget-minutes", opt->budget_minutes,
+                  "Wall time for the search; then the best so far is verified")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--screen-count", opt->screen_count,
+                  "Spheres of the screening sample (0: no screening; default count/5 when that "
+                  "is >= 1000)")
+      ->check(CLI::Range(int64_t(0), int64_t(100000000)));
+  cmd->add_option("--elastic-strain", opt->elastic_strain,
+                  "Axial strain of the elastic (E, nu) tests")
+      ->check(CLI::Range(0.001, 0.1))
+      ->capture_default_str();
+  cmd->add_option("--refine-evaluations", opt->refine_evaluations,
+                  "Candidates of the derivative-free refinement at most (0: none)")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
+  cmd->callback([opt]() {
+    const TriaxConfig base = load_config_or_exit(opt->config);
+    studies::TargetTable target;
+    try {
+      target = studies::load_target_table(opt->target);
+    } catch (const studies::TargetError& e) {
+      std::fprintf(stderr, "triax: target error: %s\n", e.what());
+      throw CLI::RuntimeError(2);
+    }
+    studies::CalibrationOptions co;
+    co.out_dir = opt->out;
+    co.config_origin = opt->config.file;
+    co.target_origin = opt->target;
+    co.free = opt->free;
+    co.bounds = opt->bounds;
+    co.budget_minutes = opt->budget_minutes;
+    co.screen_count = opt->screen_count;
+    co.elastic_strain = opt->elastic_strain;
+    co.refine_evaluations = opt->refine_evaluations;
+    co.quiet = opt->quiet;
+    // J tests at once share the cores: each gets cores/J engine threads unless -j says.
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    co.threads_per_test =
+        opt->config.threads >= 0 ? opt->config.threads : std::max(1, cores / opt->jobs);
+    co.stop = &install_interrupt_flag();
+    auto evaluator = studies::make_local_evaluator(opt->jobs, co.stop);
+    studies::CalibrationOutcome r;
+    try {
+      r = studies::run_calibration(base, target, co, *evaluator);
+    } catch (const ConfigError& e) {
+      std::fprintf(stderr, "triax: %s\n", e.what());
+      throw CLI::RuntimeError(2);
+    } catch (const PackingError& e) {
+      std::fprintf(stderr, "triax: %s\n", e.what());
+      throw CLI::RuntimeError(2);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "triax: calibration failed: %s\n", e.what());
+      throw CLI::RuntimeError(1);
+    }
+    std::printf("calibrated set in %s/calibrated.toml (%lld DEM tests run, %lld replayed from "
+                "the journal)%s\n",
+                opt->out.c_str(), static_cast<long long>(r.runs),
+                static_cast<long long>(r.replayed),
+                r.verified ? (r.within_tolerance ? "; verification within tolerance"
+                                                 : "; verification NOT within tolerance (see report.json)")
+                           : "");
+    if (r.exit_code != 0) throw CLI::RuntimeError(r.exit_code);
+  });
+}
+
+}  // namespace triax

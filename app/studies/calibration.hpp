@@ -1,0 +1,66 @@
+// `triax calibrate`: finds the micro parameters that make the numerical sand match a
+// laboratory table (paper §6), then checks the result with an independent series.
+//
+// Algorithm (details in README "Calibration"):
+//   fidelity levels  screen_elastic / screen (a smaller sample, --screen-count spheres) and
+//                    full_elastic / full (the config's sample); "elastic" levels shear only to
+//                    test.axial_strain_max = elastic_strain (1 %): enough for E and nu.
+//   common random numbers: each level's sample is generated once (frictionless growth from
+//                    the base config) and every candidate starts from it (DIR/samples/).
+//   1 elastic    Gauss-Newton on the elastic keys (kn, alpha) against E, nu (screen_elastic)
+//   2 strength   Gauss-Newton on mu, beta, eta against phi, psi (screen)
+//   3 joint      Gauss-Newton on every free key against every measure (screen)
+//   4 full       the screen optimum on the full sample, then Gauss-Newton steps there with
+//                the screen Jacobian (Broyden-updated): the low level's sensitivities, the
+//                high level's residuals
+//   5 refine     NLopt BOBYQA on the full level in normalised coordinates, until
+//                --budget-minutes or the evaluation limit
+//   verify       `triax series` of the calibrated set on a freshly prepared full sample
+// Jacobians are forward differences evaluated as one batch (all candidates x pressures at
+// once on the evaluator), every DEM test is journaled (resume).
+#pragma once
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "app/studies/calibration_evaluator.hpp"
+#include "app/studies/target_table.hpp"
+#include "engine/triaxial_config.hpp"
+
+namespace triax::studies {
+
+struct CalibrationOptions {
+  std::string out_dir;
+  std::string config_origin;  // the base config's file (report)
+  std::string target_origin;  // the target file (report)
+  std::vector<std::string> free{"kn", "alpha", "mu", "beta", "eta"};
+  std::vector<std::string> bounds;   // "key=lo:hi"
+  double budget_minutes = 60;        // search; the verification comes after
+  int64_t screen_count = -1;         // -1: automatic (count / 5 when >= 1000), 0: none
+  double elastic_strain = 0.01;      // shear strain of the elastic levels
+  int refine_evaluations = 60;       // NLopt candidates at most
+  int threads_per_test = 0;          // engine threads of each test (0: the config's)
+  bool quiet = false;
+  const std::atomic<bool>* stop = nullptr;  // SIGINT: stop, keep the best, write outputs
+};
+
+// Acceptance tolerances the error terms are scaled by (the issue's: 10 % on E and nu,
+// 1 degree on phi and psi); a normalised term of 1 is exactly at the tolerance.
+struct Tolerances {
+  double e_rel = 0.10, nu_rel = 0.10, phi_deg = 1.0, psi_deg = 1.0;
+};
+
+struct CalibrationOutcome {
+  int exit_code = 0;  // 0 done, 3 stopped early (outputs written), 1 failure
+  std::vector<double> calibrated;  // values of the free keys
+  int64_t runs = 0, replayed = 0;
+  bool verified = false;
+  bool within_tolerance = false;
+};
+
+// Throws ConfigError (bad --free / --bounds) and std::runtime_error (output directory).
+CalibrationOutcome run_calibration(const TriaxConfig& base, const TargetTable& target,
+                                   const CalibrationOptions& opt, Evaluator& evaluator);
+
+}  // namespace triax::studies

@@ -1,0 +1,40 @@
+# triax calibrate recovers a known kn: the target E is what `triax run` gives with kn = 2e9 on
+# a fixed 300-sphere packing; the calibration starts from kn = 9.6e8 with kn free alone and
+# must find it within 3 %. Its verification and `triax series` of calibrated.toml agree.
+source "$(dirname "$0")/common.sh"
+py=/usr/bin/python3
+pk=(--config "$src/assets/configs/quick.toml" --set "sample.packing_file=$src/tests/cli/data/tiny_packing_300.txt"
+    --set test.axial_strain_max=0.02 --set test.snapshot_interval=0 -j 1)
+"$triax" run "${pk[@]}" --set material.kn_pa=2e9 --set test.sigma3_kpa=150 -q --out "$work/ref" >/dev/null
+E=$($py -c "import json;print(json.load(open('$work/ref/summary.json'))['young_modulus_mpa'])")
+printf '# E of kn = 2e9 on the tiny packing\nsigma3_kPa,young_modulus_MPa\n150,%s\n' "$E" >"$work/target.csv"
+"$triax" calibrate "${pk[@]}" --target "$work/target.csv" --out "$work/cal" --free kn \
+  --refine-evaluations 4 2>"$work/err.txt" >"$work/out.txt" || fail "calibrate exit $?: $(tail -5 "$work/err.txt")"
+for f in calibrated.toml calibration.csv calibration.h5 candidates.csv report.json journal.jsonl \
+         verification/sigma3_150kPa/curve.csv; do
+  [ -s "$work/cal/$f" ] || fail "missing $f"
+done
+$py - "$work/cal/report.json" "$E" <<'PY' || fail "kn not recovered: $(cat "$work/cal/report.json")"
+import json, sys
+r = json.load(open(sys.argv[1])); E = float(sys.argv[2])
+kn = r["free"][0]["calibrated"]
+print(f"calibrated kn = {kn:.4g} (true 2e9), {r['runs']['total']} DEM tests")
+assert r["free"][0]["key"] == "material.kn_pa"
+assert abs(kn / 2e9 - 1) < 0.03, kn
+v = r["verification"]["per_target"][0]
+assert abs(v["young_modulus_MPa"] / E - 1) < 0.01, v
+assert r["runs"]["by_level"]["full_elastic"] >= 2 and r["runs"]["total"] <= 16, r["runs"]
+PY
+# calibrated.toml runs as is, and `triax series` of it gives the verification's numbers.
+"$triax" series --config "$work/cal/calibrated.toml" --pressures 150 -q -j 1 --out "$work/series" >"$work/series.txt"
+$py - "$work/cal/report.json" "$work/series/envelope.json" <<'PY' || fail "series differs from the verification"
+import json, sys
+v = json.load(open(sys.argv[1]))["verification"]["per_target"][0]
+s = json.load(open(sys.argv[2]))["tests"][0]
+assert abs(s["young_modulus_mpa"] - v["young_modulus_MPa"]) < 1e-9 * abs(v["young_modulus_MPa"]), (s, v)
+PY
+# the evaluation table: one row per DEM test with its fidelity level and errors
+head -1 "$work/cal/calibration.csv" | grep -q "phase,level,evaluation,candidate,source,material.kn_pa,sigma3_kPa" \
+  || fail "calibration.csv header: $(head -1 "$work/cal/calibration.csv")"
+h5dump -H "$work/cal/calibration.h5" | grep -q '"young_modulus_MPa"' || fail "calibration.h5 lacks columns"
+echo "cli calibrate kn: ok"
