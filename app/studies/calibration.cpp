@@ -242,9 +242,17 @@ void Calibration::setup_levels() {
     s.sample.count = n_screen;
     // Same porosity, radii and slenderness: the box scales with the cube root of the count.
     s.sample.size *= std::cbrt(static_cast<double>(n_screen) / base_.sample.count);
-    screen_ = {"screen", false, false, prepare_level_sample("screen", s)};
-    screen_elastic_ = {"screen_elastic", true, false, screen_.packing};
-  } else {
+    try {
+      screen_ = {"screen", false, false, prepare_level_sample("screen", s)};
+      screen_elastic_ = {"screen_elastic", true, false, screen_.packing};
+    } catch (const SimulationError& e) {
+      log("no screening: the %lld-sphere screen sample could not be made (%s)",
+          static_cast<long long>(n_screen), e.what());
+      screening_ = false;
+      screen_count_ = 0;
+    }
+  }
+  if (!screening_) {
     screen_ = full_;
     screen_elastic_ = full_elastic_;
   }
@@ -427,7 +435,9 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
       for (size_t s = 0; s < slots_.size(); ++s) {
         if (slots_[s].row != int(r)) continue;
         if (std::find(M.begin(), M.end(), slots_[s].m) == M.end()) continue;
-        const double sim = measure_of(rec.result.summary, slots_[s].m);
+        double sim = measure_of(rec.result.summary, slots_[s].m);
+        // A completed test without a dilatant regime has psi <= 0: 0 is its error's proxy.
+        if (slots_[s].m == Measure::Psi && rec.result.ok && !std::isfinite(sim)) sim = 0;
         const double tgt = row.get(slots_[s].m);
         double term = kNan;
         if (std::isfinite(sim)) switch (slots_[s].m) {
@@ -481,7 +491,7 @@ Candidate Calibration::gauss_newton(const std::string& phase, const Level& L,
                                     const std::vector<int>& P, const std::vector<Measure>& M,
                                     Candidate cur, int max_iter, Eigen::MatrixXd* jac) {
   const int n = static_cast<int>(space_.size());
-  const double h = 0.08;
+  const double h = 0.06;
   auto active = [&](size_t s, const Eigen::VectorXd& r) {
     return std::find(M.begin(), M.end(), slots_[s].m) != M.end() && std::isfinite(r[s]);
   };
@@ -530,7 +540,7 @@ Candidate Calibration::gauss_newton(const std::string& phase, const Level& L,
         if (c.ok && F(c) < F(cur)) cur = c;
     }
   }
-  double lambda = 1e-3, trust = 0.3;
+  double lambda = 1e-3, trust = 0.2;
   for (int it = 0; it < max_iter && !out_of_time(); ++it) {
     const double f0 = F(cur);
     if (f0 < 1e-4) break;  // terms at 1 % of their tolerance: nothing left to gain
