@@ -114,7 +114,7 @@ ParameterSpace::ParameterSpace(const TriaxConfig& base, const std::vector<std::s
       throw ConfigError("--bounds " + name + ": expected two numbers LO:HI, got '" +
                         b.substr(eq + 1) + "'");
     if (!(lo < hi))
-      throw ConfigError("--bounds " + name + ": the range " + fmt(lo) + ":" + fmt(hi) +
+      throw ConfigError("--bounds " + name + ": the range " + b.substr(eq + 1) +
                         " is empty (need LO < HI)");
     FreeParameter& p = params_[k];
     p.lo = lo, p.hi = hi;

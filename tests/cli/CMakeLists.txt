@@ -7,3 +7,11 @@ foreach(t run_outputs bad_input series_envelope render_movie)
                    ${CMAKE_CURRENT_BINARY_DIR}/${t})
   set_tests_properties(cli_${t} PROPERTIES TIMEOUT 600 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endforeach()
+# `triax calibrate` (issue 12): kn recovered on a fixed tiny packing, resume from the
+# journal after a kill, bad target files and bounds.
+foreach(t calibrate_kn calibrate_resume calibrate_bad_input)
+  add_test(NAME cli_${t}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/${t})
+  set_tests_properties(cli_${t} PROPERTIES TIMEOUT 600 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+endforeach()
