@@ -12,5 +12,6 @@ void add_run_command(CLI::App& app);
 void add_series_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_config_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 }  // namespace triax
