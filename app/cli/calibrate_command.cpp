@@ -9,7 +9,8 @@
 #include "app/cli/run_session.hpp"
 #include "app/formats/config_file.hpp"
 #include "app/studies/calibration.hpp"
-#include "app/studies/calibration_evaluator.hpp"
+#include "app/studies/calibration_farm.hpp"
+#include "app/studies/farm.hpp"
 #include "app/studies/target_table.hpp"
 #include "engine/packing_io.hpp"
 
@@ -101,7 +102,21 @@ void add_calibrate_command(CLI::App& app) {
     co.threads_per_test =
         opt->config.threads >= 0 ? opt->config.threads : std::max(1, cores / opt->jobs);
     co.stop = &install_interrupt_flag();
-    auto evaluator = studies::make_local_evaluator(opt->jobs, co.stop);
+    studies::FarmOptions fo;
+    fo.jobs = opt->jobs;
+    fo.stop = co.stop;
+    std::unique_ptr<studies::Farm> farm;
+    try {
+      farm = studies::make_farm(fo);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "triax: %s\n", e.what());
+      throw CLI::RuntimeError(1);
+    }
+    if (!farm->is_root()) {  // MPI worker rank: run what rank 0 sends until it is done
+      farm->serve();
+      return;
+    }
+    auto evaluator = studies::make_farm_evaluator(*farm);
     studies::CalibrationOutcome r;
     try {
       r = studies::run_calibration(base, target, co, *evaluator);

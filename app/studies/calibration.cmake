@@ -1,13 +1,13 @@
 # `triax calibrate` (issue 12): target tables, the free-parameter space, the evaluation
-# interface with its in-process back end, the journal and the algorithm. Included from
+# interface and its adapter to the farm, the journal and the algorithm. Included from
 # app/studies/CMakeLists.txt into the studies library.
 find_package(NLopt REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 target_sources(triax_studies PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/target_table.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration_space.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/calibration_evaluator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration_journal.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/calibration_farm.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration.cpp)
 target_link_libraries(triax_studies
   PUBLIC triax_engine triax_formats

@@ -388,7 +388,9 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
       rec.result.curve.clear();
       rec.elapsed = now_elapsed();
       elapsed_ = std::max(elapsed_, rec.elapsed);
-      if (res.error != "not started") {
+      // A test cut short by the stop request is not a result: it runs again on resume.
+      const bool cut = !res.ok && opt_.stop && opt_.stop->load();
+      if (res.error != "not started" && !cut) {
         ++runs_;
         JournalEntry e;
         e.key = job_key(L.name, jobs[res.id].config);
@@ -751,7 +753,8 @@ bool Calibration::verify(const std::vector<double>& x, json& out) {
           done[k] ? "" : "  FAILED: ", errors[k].c_str());
     }
   };
-  const int workers = std::min<int>(std::max(1, ev_.workers()), static_cast<int>(n));
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers = std::min({std::max(1, ev_.workers()), static_cast<int>(n), cores});
   std::vector<std::thread> pool;
   for (int t = 1; t < workers; ++t) pool.emplace_back(work);
   work();

@@ -1,9 +1,8 @@
 // What the calibration needs from an evaluation back end: "run this batch of complete test
-// configs, give me each one's summary (and curve)". The in-process implementation here runs
-// J tests at once on threads; the sweep farm (app/studies/farm.hpp) plugs in behind the same
-// interface through a thin adapter when it is built.
+// configs, give me each one's summary (and curve)". The sweep farm (farm.hpp: local J tests
+// at once, or MPI ranks) plugs in through calibration_farm.hpp; tests or other back ends can
+// implement it directly.
 #pragma once
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -43,11 +42,5 @@ class Evaluator {
   virtual int workers() const = 0;
   virtual std::string describe() const = 0;
 };
-
-// `jobs` tests at once in this process (each with its config's test.threads).
-std::unique_ptr<Evaluator> make_local_evaluator(int jobs, const std::atomic<bool>* stop);
-
-// One test, here and now: what every back end's worker does. Never throws.
-EvalResult run_eval_job(const EvalJob& job, const std::atomic<bool>* stop);
 
 }  // namespace triax::studies
