@@ -29,6 +29,7 @@ struct CalibrateOptions {
   double elastic_strain = 0.01;
   int refine_evaluations = 60;
   bool quiet = false;
+  bool no_sensitivity = false;
 };
 }  // namespace
 
@@ -76,6 +77,8 @@ void add_calibrate_command(CLI::App& app) {
                   "Candidates of the derivative-free refinement at most (0: none)")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
+  cmd->add_flag("--no-sensitivity", opt->no_sensitivity,
+                "Skip the one-at-a-time runs around the result (DIR/figures/sensitivity.csv)");
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
   cmd->callback([opt]() {
     const TriaxConfig base = load_config_or_exit(opt->config);
@@ -97,6 +100,7 @@ void add_calibrate_command(CLI::App& app) {
     co.elastic_strain = opt->elastic_strain;
     co.refine_evaluations = opt->refine_evaluations;
     co.quiet = opt->quiet;
+    co.sensitivity = !opt->no_sensitivity;
     // J tests at once share the cores: each gets cores/J engine threads unless -j says.
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     co.threads_per_test =

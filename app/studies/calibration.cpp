@@ -155,6 +155,7 @@ class Calibration {
   // --- outputs
   void write_tables() const;
   bool verify(const std::vector<double>& x, json& out);
+  void sensitivity(const Candidate& best);
   void write_outputs(const Candidate& best, const json& verification, bool verified,
                      const std::string& stopped_by) const;
 
@@ -818,6 +819,51 @@ bool Calibration::verify(const std::vector<double>& x, json& out) {
   return all_done;
 }
 
+// The paper's Fig. 11 at the calibrated point: each free parameter moved alone to the ends
+// of a +-0.1 step in unit coordinates (the bounds' log/linear scale), the others at their
+// calibrated values, at the screen level (full strain), every target pressure. Writes
+// DIR/figures/sensitivity.csv (one row per test: the moved key and its value, sigma3, E,
+// nu, phi, psi; moved = "" for the centre).
+void Calibration::sensitivity(const Candidate& best) {
+  const Level& L = screen_;
+  log("sensitivity: each free parameter alone around the calibrated point (%s level)",
+      L.name.c_str());
+  std::vector<std::vector<double>> us{best.u};
+  std::vector<int> moved{-1};
+  for (size_t p = 0; p < space_.size(); ++p)
+    for (double d : {-0.1, 0.1}) {
+      std::vector<double> u = best.u;
+      u[p] = std::clamp(u[p] + d, 0.0, 1.0);
+      if (u[p] == best.u[p]) continue;
+      us.push_back(u);
+      moved.push_back(int(p));
+    }
+  const size_t first = tests_.size();
+  const std::vector<Candidate> cs = evaluate("sensitivity", L, us);
+  Table t;
+  for (const char* c : {"moved_key", "level"}) t.columns.push_back({c, "", true, {}, {}});
+  for (const FreeParameter& p : space_.params()) t.columns.push_back({p.key, "", false, {}, {}});
+  for (const char* c : {"sigma3_kPa", "young_modulus_MPa", "poisson_ratio",
+                        "peak_friction_angle_deg", "dilatancy_angle_deg", "completed"})
+    t.columns.push_back({c, "", false, {}, {}});
+  for (size_t k = first; k < tests_.size(); ++k) {
+    const TestRecord& r = tests_[k];
+    size_t ci = 0;
+    for (size_t c = 0; c < cs.size(); ++c)
+      if (cs[c].id == r.candidate) ci = c;
+    const MacroParameters& m = r.result.summary.macro;
+    size_t c = 0;
+    t.columns[c++].texts.push_back(moved[ci] < 0 ? "" : space_.params()[moved[ci]].key);
+    t.columns[c++].texts.push_back(L.name);
+    for (double v : r.params) t.columns[c++].numbers.push_back(v);
+    for (double v : {r.sigma3 / 1e3, m.young_modulus / 1e6, m.poisson_ratio, m.peak_friction_deg,
+                     m.dilatancy_deg, r.result.ok ? 1.0 : 0.0})
+      t.columns[c++].numbers.push_back(v);
+  }
+  fs::create_directories(dir_ / "figures");
+  write_table_csv((dir_ / "figures" / "sensitivity.csv").string(), t);
+}
+
 void Calibration::write_outputs(const Candidate& best, const json& verification, bool verified,
                                 const std::string& stopped_by) const {
   const TriaxConfig cal = space_.apply(best.x);
@@ -1003,6 +1049,7 @@ CalibrationOutcome Calibration::run() {
   if (!interrupted) {
     write_outputs(best, verification, false, stopped_by);  // something usable before the check
     verified = verify(best.x, verification);
+    if (opt_.sensitivity && !(opt_.stop && opt_.stop->load())) sensitivity(best);
   }
   write_tables();
   write_outputs(best, verification, verified, stopped_by);

@@ -16,6 +16,7 @@
 //   5 refine     NLopt BOBYQA on the full level in normalised coordinates, until
 //                --budget-minutes or the evaluation limit
 //   verify       `triax series` of the calibrated set on a freshly prepared full sample
+//   sensitivity  each free key alone around the result (paper Fig. 11), screen level
 // Jacobians are forward differences evaluated as one batch (all candidates x pressures at
 // once on the evaluator), every DEM test is journaled (resume).
 #pragma once
@@ -41,6 +42,7 @@ struct CalibrationOptions {
   double elastic_strain = 0.01;      // shear strain of the elastic levels
   int refine_evaluations = 60;       // NLopt candidates at most
   int threads_per_test = 0;          // engine threads of each test (0: the config's)
+  bool sensitivity = true;           // after the verification: DIR/figures/sensitivity.csv
   bool quiet = false;
   const std::atomic<bool>* stop = nullptr;  // SIGINT: stop, keep the best, write outputs
 };

@@ -23,7 +23,14 @@ assert r["free"][0]["key"] == "material.kn_pa"
 assert abs(kn / 2e9 - 1) < 0.03, kn
 v = r["verification"]["per_target"][0]
 assert abs(v["young_modulus_MPa"] / E - 1) < 0.01, v
-assert r["runs"]["by_level"]["full_elastic"] >= 2 and r["runs"]["total"] <= 16, r["runs"]
+assert r["runs"]["by_level"]["full_elastic"] >= 2 and r["runs"]["total"] <= 18, r["runs"]
+PY
+# Fig. 11 data around the result: E rises with kn (E ~ kn for the linear law)
+$py - "$work/cal/figures/sensitivity.csv" <<'PY' || fail "sensitivity.csv: $(cat "$work/cal/figures/sensitivity.csv")"
+import csv, sys
+rows = sorted((float(r["material.kn_pa"]), float(r["young_modulus_MPa"])) for r in csv.DictReader(open(sys.argv[1])))
+assert len(rows) == 3, rows
+assert rows[0][1] < rows[1][1] < rows[2][1], rows
 PY
 # calibrated.toml runs as is, and `triax series` of it gives the verification's numbers.
 "$triax" series --config "$work/cal/calibrated.toml" --pressures 150 -q -j 1 --out "$work/series" >"$work/series.txt"
