@@ -134,13 +134,13 @@ void add_calibrate_command(CLI::App& app) {
       std::fprintf(stderr, "triax: calibration failed: %s\n", e.what());
       throw CLI::RuntimeError(1);
     }
-    std::printf("calibrated set in %s/calibrated.toml (%lld DEM tests run, %lld replayed from "
-                "the journal)%s\n",
-                opt->out.c_str(), static_cast<long long>(r.runs),
-                static_cast<long long>(r.replayed),
-                r.verified ? (r.within_tolerance ? "; verification within tolerance"
-                                                 : "; verification NOT within tolerance (see report.json)")
-                           : "");
+    std::printf(
+        "calibrated set in %s/calibrated.toml (%lld DEM tests run, %lld replayed from "
+        "the journal)%s\n",
+        opt->out.c_str(), static_cast<long long>(r.runs), static_cast<long long>(r.replayed),
+        r.verified ? (r.within_tolerance ? "; verification within tolerance"
+                                         : "; verification NOT within tolerance (see report.json)")
+                   : "");
     if (r.exit_code != 0) throw CLI::RuntimeError(r.exit_code);
   });
 }

@@ -9,9 +9,9 @@ namespace triax {
 
 struct TableColumn {
   std::string name;
-  std::string unit;                 // "" for none
+  std::string unit;  // "" for none
   bool is_text = false;
-  std::vector<double> numbers;      // NaN where there is no value (written as empty in CSV)
+  std::vector<double> numbers;  // NaN where there is no value (written as empty in CSV)
   std::vector<std::string> texts;
 };
 

@@ -2,9 +2,9 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
-#include <cstdarg>
 #include <chrono>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -36,7 +36,7 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 // A fidelity level: which sample, how far the shear goes.
 struct Level {
-  std::string name;     // screen_elastic, screen, full_elastic, full
+  std::string name;      // screen_elastic, screen, full_elastic, full
   bool elastic = false;  // shear only to elastic_strain: E and nu, no peak
   bool full = false;     // the config's own sample
   std::string packing;   // the level's prepared sample (common to every candidate)
@@ -88,7 +88,9 @@ std::string fmtg(double v, int digits = 6) {
   return b;
 }
 
-json jnum(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json jnum(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
 
 double measure_of(const TestSummary& s, Measure m) {
   switch (m) {
@@ -311,7 +313,8 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
   std::vector<EvalJob> jobs;
   std::vector<std::pair<size_t, size_t>> job_slot;  // (candidate, row) per job
   std::map<std::string, size_t> key_to_job;
-  std::vector<std::vector<int64_t>> test_of(us.size(), std::vector<int64_t>(target_.rows.size(), -1));
+  std::vector<std::vector<int64_t>> test_of(us.size(),
+                                            std::vector<int64_t>(target_.rows.size(), -1));
   std::vector<std::string> keys;
   for (size_t k = 0; k < us.size(); ++k) {
     Candidate c;
@@ -375,7 +378,8 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
     const TriaxConfig& c = jobs[k].config;
     return c.test.axial_strain_max / std::sqrt(c.test.sigma3) * (L.full ? 5.0 : 1.0);
   };
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cost(a) > cost(b); });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return cost(a) > cost(b); });
   std::vector<EvalJob> sorted;
   for (size_t k : order) sorted.push_back(jobs[k]);
   if (!jobs.empty()) {
@@ -408,8 +412,8 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
       const MacroParameters& m = res.summary.macro;
       log("  [%d/%zu] %-40s E %6.1f MPa  nu %.3f  phi %5.2f  psi %5.2f  %5.1f s%s%s", done,
           jobs.size(), jobs[res.id].label.c_str(), m.young_modulus / 1e6, m.poisson_ratio,
-          m.peak_friction_deg, m.dilatancy_deg, res.wall_seconds, res.ok ? "" : "  FAILED: ",
-          res.ok ? "" : res.error.c_str());
+          m.peak_friction_deg, m.dilatancy_deg, res.wall_seconds,
+          res.ok ? "" : "  FAILED: ", res.ok ? "" : res.error.c_str());
     });
   }
   // Residuals, objective, table rows.
@@ -433,7 +437,8 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
       for (int m = 0; m < kMeasures; ++m) {
         if (!row.has(Measure(m))) continue;
         if (L.elastic && (Measure(m) == Measure::Phi || Measure(m) == Measure::Psi)) continue;
-        rec.error[m] = raw_error(Measure(m), measure_of(rec.result.summary, Measure(m)), row.get(Measure(m)));
+        rec.error[m] =
+            raw_error(Measure(m), measure_of(rec.result.summary, Measure(m)), row.get(Measure(m)));
       }
       for (size_t s = 0; s < slots_.size(); ++s) {
         if (slots_[s].row != int(r)) continue;
@@ -467,13 +472,14 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
     if (!c.ok) c.objective = std::numeric_limits<double>::infinity();
     c.max_term = 0;
     for (size_t s = 0; s < slots_.size(); ++s)
-      if (std::isfinite(c.r[s])) c.max_term = std::max(c.max_term, std::abs(c.r[s]) / std::sqrt(slots_[s].weight));
+      if (std::isfinite(c.r[s]))
+        c.max_term = std::max(c.max_term, std::abs(c.r[s]) / std::sqrt(slots_[s].weight));
     consider_best(c);
     std::string xs;
     for (size_t p = 0; p < c.x.size(); ++p)
       xs += (p ? " " : "") + space_.params()[p].name + "=" + fmtg(c.x[p], 4);
-    log("candidate %lld (%s, %s): %s -> error %.4g (largest term %.3g; best %.4g)",
-        (long long)c.id, phase.c_str(), L.name.c_str(), xs.c_str(), c.objective, c.max_term,
+    log("candidate %lld (%s, %s): %s -> error %.4g (largest term %.3g; best %.4g)", (long long)c.id,
+        phase.c_str(), L.name.c_str(), xs.c_str(), c.objective, c.max_term,
         best_any_.id >= 0 ? best_any_.objective : kNan);
     candidates_.push_back(c);
   }
@@ -649,8 +655,10 @@ void Calibration::write_tables() const {
   txt("phase"), txt("level"), num("evaluation", ""), num("candidate", ""), txt("source");
   for (const FreeParameter& p : space_.params()) num(p.key, "");
   num("sigma3_kPa", "kPa"), num("completed", ""), num("young_modulus_MPa", "MPa");
-  num("poisson_ratio", ""), num("peak_friction_angle_deg", "deg"), num("dilatancy_angle_deg", "deg");
-  num("peak_deviator_kPa", "kPa"), num("initial_porosity", ""), num("particles", ""), num("steps", "");
+  num("poisson_ratio", ""), num("peak_friction_angle_deg", "deg"),
+      num("dilatancy_angle_deg", "deg");
+  num("peak_deviator_kPa", "kPa"), num("initial_porosity", ""), num("particles", ""),
+      num("steps", "");
   num("err_E_rel", ""), num("err_nu_rel", ""), num("err_phi_deg", "deg"), num("err_psi_deg", "deg");
   num("wall_s", "s"), num("elapsed_s", "s");
   txt("error");
@@ -709,7 +717,8 @@ bool Calibration::verify(const std::vector<double>& x, json& out) {
   TriaxConfig cfg = space_.apply(x);
   const fs::path vdir = dir_ / "verification";
   fs::create_directories(vdir);
-  log("verification: a series of the calibrated set on the config's own sample (freshly generated, or its packing file)");
+  log("verification: a series of the calibrated set on the config's own sample (freshly generated, "
+      "or its packing file)");
   const auto t0 = std::chrono::steady_clock::now();
   std::unique_ptr<TriaxialTest> prep;
   try {
@@ -809,13 +818,14 @@ bool Calibration::verify(const std::vector<double>& x, json& out) {
   }
   const CoulombEnvelope env = fit_envelope(circles);
   write_text_file((vdir / "envelope.json").string(), envelope_json(env, wall, sums));
-  out = {{"per_target", rows},
-         {"worst_abs_error", worst},
-         {"within_tolerance", within && all_done},
-         {"envelope_friction_angle_deg", jnum(env.friction_angle_deg)},
-         {"wall_seconds", wall},
-         {"completed", all_done},
-         {"sample", "generated from calibrated.toml (its [sample] section), as `triax series` does"}};
+  out = {
+      {"per_target", rows},
+      {"worst_abs_error", worst},
+      {"within_tolerance", within && all_done},
+      {"envelope_friction_angle_deg", jnum(env.friction_angle_deg)},
+      {"wall_seconds", wall},
+      {"completed", all_done},
+      {"sample", "generated from calibrated.toml (its [sample] section), as `triax series` does"}};
   return all_done;
 }
 
@@ -883,13 +893,20 @@ void Calibration::write_outputs(const Candidate& best, const json& verification,
   rep["target"] = opt_.target_origin;
   rep["base_config"] = opt_.config_origin;
   rep["contact_law"] = "linear";
-  rep["tolerances"] = {{"E_rel", tol_.e_rel}, {"nu_rel", tol_.nu_rel},
-                       {"phi_deg", tol_.phi_deg}, {"psi_deg", tol_.psi_deg}};
+  rep["tolerances"] = {{"E_rel", tol_.e_rel},
+                       {"nu_rel", tol_.nu_rel},
+                       {"phi_deg", tol_.phi_deg},
+                       {"psi_deg", tol_.psi_deg}};
   json fp = json::array();
   for (size_t p = 0; p < space_.size(); ++p) {
     const FreeParameter& f = space_.params()[p];
-    fp.push_back({{"name", f.name}, {"key", f.key}, {"lo", f.lo}, {"hi", f.hi},
-                  {"log_scale", f.log_scale}, {"start", f.start}, {"calibrated", best.x[p]}});
+    fp.push_back({{"name", f.name},
+                  {"key", f.key},
+                  {"lo", f.lo},
+                  {"hi", f.hi},
+                  {"log_scale", f.log_scale},
+                  {"start", f.start},
+                  {"calibrated", best.x[p]}});
   }
   rep["free"] = fp;
   std::map<std::string, int64_t> by_level;
@@ -907,7 +924,9 @@ void Calibration::write_outputs(const Candidate& best, const json& verification,
   rep["stopped_by"] = stopped_by;
   rep["screen_count"] = screening_ ? json(screen_count_) : json(nullptr);
   // The best candidate on the calibration's own (common) sample.
-  json cs = {{"candidate", best.id},       {"level", best.level}, {"objective", jnum(best.objective)},
+  json cs = {{"candidate", best.id},
+             {"level", best.level},
+             {"objective", jnum(best.objective)},
              {"largest_term", jnum(best.max_term)}};
   json per = json::array();
   for (const TestRecord& r : tests_) {
@@ -927,9 +946,9 @@ void Calibration::write_outputs(const Candidate& best, const json& verification,
   rep["calibration_sample"] = cs;
   rep["verification"] = verification;
   rep["search_wall_seconds"] = elapsed_;
-  rep["wall_seconds"] = elapsed_ + (verification.contains("wall_seconds")
-                                        ? verification["wall_seconds"].get<double>()
-                                        : 0.0);
+  rep["wall_seconds"] =
+      elapsed_ +
+      (verification.contains("wall_seconds") ? verification["wall_seconds"].get<double>() : 0.0);
   rep["evaluator"] = ev_.describe();
   write_text_file((dir_ / "report.json").string(), rep.dump(2) + "\n");
 }
@@ -938,7 +957,9 @@ CalibrationOutcome Calibration::run() {
   dir_ = opt_.out_dir;
   std::error_code ec;
   fs::create_directories(dir_, ec);
-  if (ec) throw std::runtime_error("cannot create output directory '" + dir_.string() + "': " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot create output directory '" + dir_.string() +
+                             "': " + ec.message());
   // The journal's identity: everything that decides which tests run.
   std::ostringstream args;
   args << to_toml(base_) << "\ntarget=" << opt_.target_origin << "\nfree=";
@@ -954,8 +975,8 @@ CalibrationOutcome Calibration::run() {
         journal_->header_matches() ? "" : "; the arguments differ: only identical tests replay");
   }
   t_session_ = std::chrono::steady_clock::now();
-  log("%zu free parameters, %zu error terms at %zu pressures; evaluator: %s",
-      space_.size(), slots_.size(), target_.rows.size(), ev_.describe().c_str());
+  log("%zu free parameters, %zu error terms at %zu pressures; evaluator: %s", space_.size(),
+      slots_.size(), target_.rows.size(), ev_.describe().c_str());
   for (const FreeParameter& p : space_.params())
     log("  %-18s start %-10s bounds [%s, %s]%s", p.key.c_str(), fmtg(p.start).c_str(),
         fmtg(p.lo).c_str(), fmtg(p.hi).c_str(), p.log_scale ? " (log)" : "");
@@ -1060,10 +1081,12 @@ CalibrationOutcome Calibration::run() {
   out.within_tolerance = verified && verification.value("within_tolerance", false);
   if (verified && !opt_.quiet) {
     std::fprintf(stderr, "calibrate: verification (the series of calibrated.toml):\n");
-    std::printf("%10s %10s %10s %8s %8s %9s %9s %9s %9s\n", "sigma3_kPa", "E_MPa", "E_lab",
-                "nu", "nu_lab", "phi_deg", "phi_lab", "psi_deg", "psi_lab");
+    std::printf("%10s %10s %10s %8s %8s %9s %9s %9s %9s\n", "sigma3_kPa", "E_MPa", "E_lab", "nu",
+                "nu_lab", "phi_deg", "phi_lab", "psi_deg", "psi_lab");
     for (const json& r : verification["per_target"]) {
-      auto g = [&](const char* k) { return r.contains(k) && !r[k].is_null() ? r[k].get<double>() : kNan; };
+      auto g = [&](const char* k) {
+        return r.contains(k) && !r[k].is_null() ? r[k].get<double>() : kNan;
+      };
       std::printf("%10.0f %10.2f %10.2f %8.3f %8.3f %9.2f %9.2f %9.2f %9.2f\n", g("sigma3_kPa"),
                   g("young_modulus_MPa"), g("target_young_modulus_MPa"), g("poisson_ratio"),
                   g("target_poisson_ratio"), g("peak_friction_angle_deg"),

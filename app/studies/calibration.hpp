@@ -36,13 +36,13 @@ struct CalibrationOptions {
   std::string config_origin;  // the base config's file (report)
   std::string target_origin;  // the target file (report)
   std::vector<std::string> free{"kn", "alpha", "mu", "beta", "eta"};
-  std::vector<std::string> bounds;   // "key=lo:hi"
-  double budget_minutes = 60;        // search; the verification comes after
-  int64_t screen_count = -1;         // -1: automatic (count / 5 when >= 1000), 0: none
-  double elastic_strain = 0.01;      // shear strain of the elastic levels
-  int refine_evaluations = 60;       // NLopt candidates at most
-  int threads_per_test = 0;          // engine threads of each test (0: the config's)
-  bool sensitivity = true;           // after the verification: DIR/figures/sensitivity.csv
+  std::vector<std::string> bounds;  // "key=lo:hi"
+  double budget_minutes = 60;       // search; the verification comes after
+  int64_t screen_count = -1;        // -1: automatic (count / 5 when >= 1000), 0: none
+  double elastic_strain = 0.01;     // shear strain of the elastic levels
+  int refine_evaluations = 60;      // NLopt candidates at most
+  int threads_per_test = 0;         // engine threads of each test (0: the config's)
+  bool sensitivity = true;          // after the verification: DIR/figures/sensitivity.csv
   bool quiet = false;
   const std::atomic<bool>* stop = nullptr;  // SIGINT: stop, keep the best, write outputs
 };
@@ -54,7 +54,7 @@ struct Tolerances {
 };
 
 struct CalibrationOutcome {
-  int exit_code = 0;  // 0 done, 3 stopped early (outputs written), 1 failure
+  int exit_code = 0;               // 0 done, 3 stopped early (outputs written), 1 failure
   std::vector<double> calibrated;  // values of the free keys
   int64_t runs = 0, replayed = 0;
   bool verified = false;

@@ -24,8 +24,8 @@ struct EvalJob {
 
 struct EvalResult {
   int64_t id = 0;
-  bool ok = false;     // the test reached its end
-  std::string error;   // why not
+  bool ok = false;      // the test reached its end
+  std::string error;    // why not
   TestSummary summary;  // NaN measures where the test did not get that far
   std::vector<CurvePoint> curve;
   double wall_seconds = 0;
@@ -37,8 +37,8 @@ class Evaluator {
   // Runs every job; `on_done` is called once per job as it finishes (serialised, on any
   // thread). Returns the results in the order of `jobs`. Jobs not started because `stop`
   // was set come back with ok = false and error "not started".
-  virtual std::vector<EvalResult> evaluate(const std::vector<EvalJob>& jobs,
-                                           const std::function<void(const EvalResult&)>& on_done) = 0;
+  virtual std::vector<EvalResult> evaluate(
+      const std::vector<EvalJob>& jobs, const std::function<void(const EvalResult&)>& on_done) = 0;
   virtual int workers() const = 0;
   virtual std::string describe() const = 0;
 };

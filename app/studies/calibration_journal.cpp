@@ -14,7 +14,9 @@ namespace {
 using json = nlohmann::json;
 
 // JSON has no NaN: measures a test did not reach are written as null.
-json num(double v) { return v == v ? json(v) : json(nullptr); }
+json num(double v) {
+  return v == v ? json(v) : json(nullptr);
+}
 double from(const json& j, const char* k) {
   if (!j.contains(k) || j[k].is_null()) return MacroParameters::nan;
   return j[k].get<double>();

@@ -16,11 +16,11 @@
 namespace triax::studies {
 
 struct JournalEntry {
-  std::string key;    // job_key()
-  std::string level;  // fidelity level
-  double sigma3 = 0;  // Pa
-  EvalResult result;  // without the curve
-  double elapsed = 0;  // s of calibration time when it finished (all sessions)
+  std::string key;        // job_key()
+  std::string level;      // fidelity level
+  double sigma3 = 0;      // Pa
+  EvalResult result;      // without the curve
+  double elapsed = 0;     // s of calibration time when it finished (all sessions)
   bool previous = false;  // read from the file (an earlier session), not appended now
 };
 

@@ -16,9 +16,9 @@ struct Alias {
   const char* name;
   const char* key;
 };
-constexpr Alias kAliases[] = {{"kn", "material.kn_pa"},      {"alpha", "material.alpha"},
-                              {"mu", "material.mu_deg"},     {"beta", "material.beta"},
-                              {"eta", "material.eta"},       {"young", "material.young_pa"},
+constexpr Alias kAliases[] = {{"kn", "material.kn_pa"},       {"alpha", "material.alpha"},
+                              {"mu", "material.mu_deg"},      {"beta", "material.beta"},
+                              {"eta", "material.eta"},        {"young", "material.young_pa"},
                               {"poisson", "material.poisson"}};
 
 bool known_key(const std::string& key) {

@@ -46,8 +46,12 @@ std::string at(const std::string& origin, int line, int col, const std::string& 
 
 }  // namespace
 
-const char* measure_name(Measure m) { return kNames[static_cast<int>(m)]; }
-const char* measure_column(Measure m) { return kColumns[static_cast<int>(m)]; }
+const char* measure_name(Measure m) {
+  return kNames[static_cast<int>(m)];
+}
+const char* measure_column(Measure m) {
+  return kColumns[static_cast<int>(m)];
+}
 
 std::vector<double> TargetTable::pressures() const {
   std::vector<double> p;
@@ -62,7 +66,8 @@ TargetTable parse_target_table(const std::string& text, const std::string& origi
   std::string raw;
   int line_no = 0, header_line = 0;
   std::vector<std::string> header;
-  // role of each column: -1 ignored, 0 sigma3, 1..4 measure, 11..14 weight of measure, 20 row weight
+  // role of each column: -1 ignored, 0 sigma3, 1..4 measure, 11..14 weight of measure, 20 row
+  // weight
   std::vector<int> role;
   std::map<double, int> seen;  // sigma3 (Pa) -> line
   while (std::getline(in, raw)) {
@@ -78,16 +83,19 @@ TargetTable parse_target_table(const std::string& text, const std::string& origi
       for (size_t c = 0; c < f.size(); ++c) {
         const std::string& name = f[c];
         if (name.empty())
-          throw TargetError(at(origin, line_no, int(c) + 1, "") + "empty column name in the header");
+          throw TargetError(at(origin, line_no, int(c) + 1, "") +
+                            "empty column name in the header");
         if (where.count(name))
-          throw TargetError(at(origin, line_no, int(c) + 1, name) + "column named twice (also column " +
-                            std::to_string(where[name] + 1) + ")");
+          throw TargetError(at(origin, line_no, int(c) + 1, name) +
+                            "column named twice (also column " + std::to_string(where[name] + 1) +
+                            ")");
         where[name] = int(c);
         if (name == "sigma3_kPa") role[c] = 0;
         if (name == "weight") role[c] = 20;
         for (int m = 0; m < kMeasures; ++m) {
           if (name == kColumns[m]) role[c] = 1 + m;
-          if (name == std::string("weight_") + kColumns[m] || name == std::string("weight_") + kNames[m])
+          if (name == std::string("weight_") + kColumns[m] ||
+              name == std::string("weight_") + kNames[m])
             role[c] = 11 + m;
         }
         if (role[c] == -1) t.ignored_columns.push_back(name);
@@ -163,7 +171,8 @@ TargetTable parse_target_table(const std::string& text, const std::string& origi
   }
   if (header.empty()) throw TargetError(origin + ": no header line (the file is empty)");
   if (t.rows.empty())
-    throw TargetError(origin + ":" + std::to_string(header_line) + ": no data rows after the header");
+    throw TargetError(origin + ":" + std::to_string(header_line) +
+                      ": no data rows after the header");
   return t;
 }
 

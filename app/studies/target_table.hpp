@@ -40,8 +40,8 @@ struct TargetRow {
 };
 
 struct TargetTable {
-  std::string origin;           // file name
-  std::vector<TargetRow> rows;  // in file order
+  std::string origin;                     // file name
+  std::vector<TargetRow> rows;            // in file order
   std::array<bool, kMeasures> present{};  // measure columns in the file
   std::vector<std::string> ignored_columns;
   bool has(Measure m) const { return present[static_cast<int>(m)]; }
