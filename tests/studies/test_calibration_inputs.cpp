@@ -1,0 +1,109 @@
+// triax calibrate's inputs: the target table (columns, weights, errors by line and column)
+// and the free-parameter space (names, default and given bounds, unit coordinates).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "app/formats/config_file.hpp"
+#include "app/studies/calibration_space.hpp"
+#include "app/studies/target_table.hpp"
+
+using namespace triax;
+using namespace triax::studies;
+
+namespace {
+std::string error_of(const std::string& text) {
+  try {
+    parse_target_table(text, "t.csv");
+  } catch (const TargetError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(TargetTable, ReadsTheLabenneFile) {
+  const TargetTable t = load_target_table(std::string(TRIAX_SOURCE_DIR) +
+                                          "/assets/reference/labenne_sand_experiment.csv");
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_DOUBLE_EQ(t.rows[1].sigma3, 200e3);
+  EXPECT_DOUBLE_EQ(t.rows[1].get(Measure::E), 95.6e6);
+  EXPECT_DOUBLE_EQ(t.rows[2].get(Measure::Nu), 0.38);
+  EXPECT_DOUBLE_EQ(t.rows[0].get(Measure::Phi), 35.56);
+  EXPECT_DOUBLE_EQ(t.rows[0].get(Measure::Psi), 11.096);
+  EXPECT_TRUE(t.has(Measure::E) && t.has(Measure::Psi));
+  EXPECT_EQ(t.ignored_columns.size(), 2u);  // initial_porosity, initial_unit_weight_kN_m3
+  EXPECT_EQ(t.rows[0].line, 3);
+}
+
+TEST(TargetTable, SubsetsWeightsAndEmptyCells) {
+  const TargetTable t = parse_target_table(
+      "dilatancy_angle_deg,sigma3_kPa,weight_psi,weight\n12,100,2,0.5\n,200,,\n", "t.csv");
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_FALSE(t.has(Measure::E));
+  EXPECT_TRUE(t.rows[0].has(Measure::Psi));
+  EXPECT_FALSE(t.rows[1].has(Measure::Psi));
+  EXPECT_DOUBLE_EQ(t.rows[0].w(Measure::Psi), 1.0);  // 2 * 0.5
+  EXPECT_DOUBLE_EQ(t.rows[1].w(Measure::Psi), 1.0);
+}
+
+TEST(TargetTable, ErrorsNameLineAndColumn) {
+  EXPECT_EQ(error_of("sigma3_kPa,poisson_ratio\n100,0.3\n100,0.2\n"),
+            "t.csv:3: column 1 (sigma3_kPa): sigma3 = 100 kPa appears twice (first on line 2)");
+  EXPECT_EQ(error_of("sigma3_kPa,young_modulus_MPa\n100,-5\n"),
+            "t.csv:2: column 2 (young_modulus_MPa): the Young modulus must be > 0 MPa, got -5");
+  EXPECT_EQ(error_of("sigma3_kPa,young_modulus_MPa\n100,6O\n"),
+            "t.csv:2: column 2 (young_modulus_MPa): expected a number, got '6O'");
+  EXPECT_NE(error_of("# c\nyoung_modulus_MPa\n60\n")
+                .find("t.csv:2: the header has no column 'sigma3_kPa'"),
+            std::string::npos);
+  EXPECT_EQ(error_of("sigma3_kPa,young_modulus_MPa\n100,60,7\n"),
+            "t.csv:2: column 3: 3 fields, but the header (line 1) has 2");
+  EXPECT_NE(error_of("sigma3_kPa,weight_E,poisson_ratio\n100,1,0.3\n").find("column 2 (weight_E)"),
+            std::string::npos);
+  EXPECT_NE(error_of("sigma3_kPa,peak_friction_angle_deg\n100,95\n").find("(0, 90)"),
+            std::string::npos);
+  EXPECT_NE(error_of("sigma3_kPa,young_modulus_MPa\n").find("no data rows"), std::string::npos);
+}
+
+TEST(ParameterSpace, NamesBoundsAndUnitCoordinates) {
+  const TriaxConfig base = parse_config("", "<defaults>");
+  const ParameterSpace s(base, {"kn", "mu", "material.beta"}, {"mu=20:40"});
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s.params()[0].key, "material.kn_pa");
+  EXPECT_TRUE(s.params()[0].log_scale);
+  EXPECT_DOUBLE_EQ(s.params()[0].lo, base.material.kn / 20);
+  EXPECT_DOUBLE_EQ(s.params()[1].lo, 20);
+  EXPECT_DOUBLE_EQ(s.params()[1].hi, 40);
+  // The log coordinate: kn * 20 is at u = 1, kn at u = 0.5.
+  const std::vector<double> u = s.to_unit(s.start());
+  EXPECT_NEAR(u[0], 0.5, 1e-12);
+  EXPECT_NEAR(u[1], 0.5, 1e-12);
+  const std::vector<double> x = s.from_unit({1.0, 0.0, 0.25});
+  EXPECT_NEAR(x[0], base.material.kn * 20, 1e-3);
+  EXPECT_DOUBLE_EQ(x[1], 20);
+  EXPECT_DOUBLE_EQ(x[2], 0.25);
+  const TriaxConfig c = s.apply(x);
+  EXPECT_NEAR(c.material.kn, base.material.kn * 20, 1e-3);
+  EXPECT_DOUBLE_EQ(c.material.mu_deg, 20);
+  EXPECT_DOUBLE_EQ(c.material.beta, 0.25);
+  EXPECT_DOUBLE_EQ(c.material.alpha, base.material.alpha);  // not free: untouched
+}
+
+TEST(ParameterSpace, RefusesBadNamesAndBounds) {
+  const TriaxConfig base = parse_config("", "<defaults>");
+  auto msg = [&](std::vector<std::string> f, std::vector<std::string> b) {
+    try {
+      ParameterSpace s(base, f, b);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(msg({"kappa"}, {}).find("unknown free parameter 'kappa'"), std::string::npos);
+  EXPECT_NE(msg({"kn", "material.kn_pa"}, {}).find("named twice"), std::string::npos);
+  EXPECT_NE(msg({"kn"}, {"alpha=0.01:0.1"}).find("not a free parameter"), std::string::npos);
+  EXPECT_NE(msg({"kn"}, {"kn=2:1"}).find("is empty"), std::string::npos);
+  EXPECT_NE(msg({"kn"}, {"kn=0:1e9"}).find("material.kn_pa"), std::string::npos);  // kn > 0
+  EXPECT_EQ(msg({"test.sigma3_kpa"}, {}), "");  // any numeric key is accepted
+}
