@@ -15,8 +15,8 @@ foreach(t sweep_jobs sweep_mpi sweep_resume sweep_failures sweep_array)
   set_tests_properties(cli_${t} PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endforeach()
 # `triax calibrate` (issue 12): kn recovered on a fixed tiny packing, resume from the
-# journal after a kill, bad target files and bounds.
-foreach(t calibrate_kn calibrate_resume calibrate_bad_input)
+# journal after a kill, bad target files and bounds, the MPI farm.
+foreach(t calibrate_kn calibrate_resume calibrate_bad_input calibrate_mpi)
   add_test(NAME cli_${t}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/${t})
