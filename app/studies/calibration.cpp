@@ -50,6 +50,7 @@ struct TestRecord {
   double sigma3 = 0;
   EvalResult result;
   std::string source = "run";  // run (this session), journal (an earlier one), reused
+  bool counted = false;        // a finished DEM test (run or replayed), not one cut short
   double elapsed = 0;
   std::array<double, kMeasures> error{kNan, kNan, kNan, kNan};  // raw: rel, rel, deg, deg
 };
@@ -348,6 +349,7 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
       if (const JournalEntry* e = journal_->find(key)) {
         rec.result = e->result;
         rec.source = e->previous ? "journal" : "reused";
+        rec.counted = e->previous;
         rec.elapsed = e->elapsed;
         elapsed_ = std::max(elapsed_, e->elapsed);
         ++(e->previous ? replayed_ : reused_);
@@ -397,6 +399,7 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
       const bool cut = !res.ok && opt_.stop && opt_.stop->load();
       if (res.error != "not started" && !cut) {
         ++runs_;
+        rec.counted = true;
         JournalEntry e;
         e.key = job_key(L.name, jobs[res.id].config);
         e.level = L.name;
@@ -912,7 +915,7 @@ void Calibration::write_outputs(const Candidate& best, const json& verification,
   std::map<std::string, int64_t> by_level;
   int64_t total = 0;
   for (const TestRecord& r : tests_)
-    if (r.result.error != "not started" && r.source != "reused") ++by_level[r.level], ++total;
+    if (r.counted) ++by_level[r.level], ++total;
   if (verified || verification.contains("per_target"))
     by_level["verify"] += static_cast<int64_t>(target_.rows.size()), total += target_.rows.size();
   rep["runs"] = {{"total", total},
