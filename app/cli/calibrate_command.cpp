@@ -43,7 +43,8 @@ void add_calibrate_command(CLI::App& app) {
       "weight_* columns), then verify the result with a series on a freshly prepared full "
       "sample. Writes DIR/calibrated.toml, DIR/calibration.csv + .h5 (every DEM test), "
       "DIR/candidates.csv, DIR/report.json, DIR/verification/ and DIR/journal.jsonl (a rerun "
-      "with the same arguments continues from it).\nExit codes: 0 done, 2 bad input, "
+      "with the same arguments continues from it). Under `mpirun -n N` the DEM tests go to the MPI "
+      "ranks (--jobs is then ignored).\nExit codes: 0 done, 2 bad input, "
       "3 interrupted (best so far written, not verified), 1 other failure.");
   add_config_options(*cmd, opt->config);
   cmd->add_option("-t,--target", opt->target, "Laboratory target table (CSV)")

@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
       "  triax bench --packing ../shared/data/packing_10648.txt --steps 2000 --threads 2\n"
       "  triax config --keys\n"
       "  triax sweep --config assets/configs/quick.toml --table beta.toml --out out/b --jobs 2\n"
+      "  triax calibrate --config assets/configs/quick.toml --target "
+      "assets/reference/labenne_sand_experiment.csv --out out/cal --jobs 2\n"
       "`triax SUBCOMMAND --help` lists a subcommand's options.");
   app.set_help_all_flag("--help-all", "Help for every subcommand");
   triax::add_run_command(app);
