@@ -14,6 +14,8 @@ add_executable(triax
   plot_command.cpp
   render_panels.cpp)
 target_link_libraries(triax PRIVATE triax_engine triax_formats triax_render CLI11::CLI11)
+# `triax calibrate` (app/studies).
+target_sources(triax PRIVATE calibrate_command.cpp)
 target_link_libraries(triax PRIVATE triax_studies)
 target_link_libraries(triax PRIVATE triax_plots)
 # `triax lesson` (the teaching scenes, engine/lesson*.cpp).

@@ -6,6 +6,7 @@
 //   triax config   print the effective config (defaults + file + --set) as TOML
 //   triax sweep    one test per row of a table, J at once or under mpirun, resumable
 //   triax plot     figures (PNG/SVG) of a run, series, sweep or calibration
+//   triax calibrate  fit micro parameters to a laboratory table, verify with a series
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
@@ -28,6 +29,8 @@ int main(int argc, char** argv) {
       "  triax sweep --config assets/configs/quick.toml --table beta.toml --out out/b --jobs 2\n"
       "  triax plot out/quick --out fig/curves.png   (--what curves|mohr|macro|fabric|sweep)\n"
       "  triax lesson --list\n"
+      "  triax calibrate --config assets/configs/quick.toml --target "
+      "assets/reference/labenne_sand_experiment.csv --out out/cal --jobs 2\n"
       "`triax SUBCOMMAND --help` lists a subcommand's options.");
   app.set_help_all_flag("--help-all", "Help for every subcommand");
   triax::add_run_command(app);
@@ -38,6 +41,7 @@ int main(int argc, char** argv) {
   triax::add_sweep_command(app);
   triax::add_plot_command(app);
   triax::add_lesson_command(app);
+  triax::add_calibrate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -14,3 +14,5 @@ target_compile_features(triax_formats PUBLIC cxx_std_20)
 # Lesson presets (assets/lessons/*.toml) and outputs (lesson.json, curve.csv).
 target_sources(triax_formats PRIVATE lesson_files.cpp)
 target_compile_definitions(triax_formats PRIVATE TRIAX_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+# The calibration evaluation table (CSV + HDF5).
+target_sources(triax_formats PRIVATE table_file.cpp)

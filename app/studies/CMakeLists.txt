@@ -26,3 +26,5 @@ else()
   message(STATUS "triax_studies: MPI not found, sweeps run locally only (--jobs)")
 endif()
 target_compile_features(triax_studies PUBLIC cxx_std_20)
+# `triax calibrate` (issue 12): its files and NLopt.
+include(${CMAKE_CURRENT_SOURCE_DIR}/calibration.cmake)
