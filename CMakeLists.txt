@@ -13,6 +13,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(TRIAX_BUILD_STUDIO "Build the Dear ImGui studio (needs GLFW)" ON)
 option(TRIAX_BUILD_TESTS "Build the test suite" ON)
 option(TRIAX_TSAN "Build with ThreadSanitizer" OFF)
+option(TRIAX_ASAN "Build with AddressSanitizer + UndefinedBehaviorSanitizer (CI's second build)" OFF)
 
 # Results must not depend on how the compiler fuses multiply-adds (determinism across
 # builds); portable x86-64 baseline unless the user asks for more.
@@ -21,6 +22,12 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 if(TRIAX_TSAN)
   add_compile_options(-fsanitize=thread -g)
   add_link_options(-fsanitize=thread)
+endif()
+if(TRIAX_ASAN)
+  # Any finding stops the test that hit it (UBSan too: no recovery).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -20,7 +20,20 @@ else()
 endif()
 set_property(SOURCE ${TRIAX_KERNEL_BASE} APPEND PROPERTY COMPILE_OPTIONS
              "-fno-math-errno;-fno-trapping-math")
-add_library(triax_engine STATIC ${TRIAX_ENGINE_SOURCES})
+# The engine version a checkpoint records (state_archive.hpp): a digest of these sources,
+# regenerated whenever one of them changes.
+file(GLOB TRIAX_ENGINE_ALL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/*.inc)
+set(TRIAX_DIGEST_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_command(
+  OUTPUT ${TRIAX_DIGEST_DIR}/engine_source_digest.h
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}
+          -DOUT=${TRIAX_DIGEST_DIR}/engine_source_digest.h
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/source_digest.cmake
+  DEPENDS ${TRIAX_ENGINE_ALL_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/source_digest.cmake
+  COMMENT "Engine source digest (checkpoint engine version)")
+add_library(triax_engine STATIC ${TRIAX_ENGINE_SOURCES} ${TRIAX_DIGEST_DIR}/engine_source_digest.h)
+target_include_directories(triax_engine PRIVATE ${TRIAX_DIGEST_DIR})
 if(TRIAX_X86_LEVELS)
   target_compile_definitions(triax_engine PRIVATE TRIAX_X86_LEVELS)
 endif()

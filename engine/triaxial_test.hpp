@@ -15,6 +15,7 @@
 #include "engine/fabric.hpp"
 #include "engine/macro.hpp"
 #include "engine/snapshot.hpp"
+#include "engine/state_archive.hpp"
 #include "engine/triaxial_config.hpp"
 
 namespace triax {
@@ -88,7 +89,18 @@ class TriaxialTest {
   double strain_rate() const { return strain_rate_; }
   void request_stop(const std::string& why);
 
+  // -- checkpoints (triaxial_test_state.cpp): the driver's state (stage, servo integrals,
+  // generation counters, shear reference and marks, the curve so far, the live material)
+  // under "test/" and its world's under "world/". The sample's random numbers are all
+  // drawn in the constructor: no generator state is left to store.
+  void save_state(StateWriter& out) const;
+  // A test that continues a saved one bitwise, for cfg (its thread count is used).
+  // Throws StateError if the state is incomplete or inconsistent.
+  static std::unique_ptr<TriaxialTest> restore(const TriaxConfig& cfg, const StateReader& in);
+
  private:
+  struct RestoreTag {};
+  TriaxialTest(const TriaxConfig& cfg, RestoreTag);
   void begin_isotropic();
   void begin_shear();
   void step_generation();

@@ -19,6 +19,7 @@
 #include "engine/pair_search.hpp"
 #include "engine/particles.hpp"
 #include "engine/snapshot.hpp"
+#include "engine/state_archive.hpp"
 #include "engine/thread_pool.hpp"
 #include "engine/walls.hpp"
 
@@ -129,6 +130,14 @@ class World {
   void reset_timings() { timings_ = {}; }
   // Forces a neighbour-list rebuild before the next step (positions or radii changed).
   void invalidate_neighbors() { need_rebuild_ = true; }
+
+  // -- checkpoints (world_state.cpp): every array and value the next step reads, under
+  // `prefix` ("world/..."): particles in slot order with their half-step velocities, the
+  // Verlet list with its history and rebuild bookkeeping, wall contacts, walls. Loading
+  // replaces the whole state (thread count, ISA and grain stay this world's: results do
+  // not depend on them); the next steps are then bitwise those of the saved world.
+  void save_state(StateWriter& out, const std::string& prefix) const;
+  void load_state(const StateReader& in, const std::string& prefix);  // throws StateError
 
  private:
   void rebuild();

@@ -41,7 +41,7 @@ endif()
 
 # (3) ThreadSanitizer build of the engine <-> GUI exchange: the engine sources and the
 # simulation thread compiled again with -fsanitize=thread, driven from another thread.
-if(NOT TRIAX_TSAN)
+if(NOT TRIAX_TSAN AND NOT TRIAX_ASAN)  # one sanitizer per binary
   file(GLOB _engine_tsan_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/*.cpp)
   set(_tsan_flags -fsanitize=thread -g -O1)
   add_library(triax_engine_tsan STATIC ${_engine_tsan_sources})
