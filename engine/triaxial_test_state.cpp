@@ -40,12 +40,47 @@ std::vector<double> material_values(const Material& m) {
   return {m.kn, m.alpha, m.mu_deg, m.beta, m.eta, m.density, m.damping};
 }
 
+// The test parameters the driver reads, as bits: a config that went through text (kPa,
+// decimal) could come back an ulp away.
+constexpr int kTestDoubles = 12;
+std::vector<double> test_values(const TestConfig& t) {
+  return {t.sigma3,
+          t.axial_strain_max,
+          t.inertial_number,
+          t.strain_rate,
+          t.record_interval,
+          t.snapshot_interval,
+          t.small_strain,
+          t.stress_tolerance,
+          t.unbalanced_tolerance,
+          t.dt_safety,
+          t.dt,
+          t.servo_gain};
+}
+void set_test_values(TestConfig& t, const std::vector<double>& v) {
+  double* fields[kTestDoubles] = {&t.sigma3,
+                                  &t.axial_strain_max,
+                                  &t.inertial_number,
+                                  &t.strain_rate,
+                                  &t.record_interval,
+                                  &t.snapshot_interval,
+                                  &t.small_strain,
+                                  &t.stress_tolerance,
+                                  &t.unbalanced_tolerance,
+                                  &t.dt_safety,
+                                  &t.dt,
+                                  &t.servo_gain};
+  for (int k = 0; k < kTestDoubles; ++k) *fields[k] = v[k];
+}
+
 }  // namespace
 
 void TriaxialTest::save_state(StateWriter& out) const {
   put_value(out, "test/stage", int64_t(stage_));
   put_array(out, "test/message", std::vector<uint8_t>(message_.begin(), message_.end()));
   put_array(out, "test/material", material_values(cfg_.material));
+  put_array(out, "test/config_test", test_values(cfg_.test));
+  put_value(out, "test/config_max_isotropic_steps", cfg_.test.max_isotropic_steps);
   put_value(out, "test/strain_rate", strain_rate_);
   put_value(out, "test/step0", step0_);
   put_value(out, "test/growth_target_scale", growth_target_scale_);
@@ -96,6 +131,10 @@ std::unique_ptr<TriaxialTest> TriaxialTest::restore(const TriaxConfig& cfg, cons
   m.eta = mat[4];
   m.density = mat[5];
   m.damping = mat[6];
+  std::vector<double> test_config;
+  get_array(in, "test/config_test", test_config, kTestDoubles);
+  set_test_values(t->cfg_.test, test_config);  // the thread count stays cfg's
+  t->cfg_.test.max_isotropic_steps = get_value<int64_t>(in, "test/config_max_isotropic_steps");
   t->strain_rate_ = get_value<double>(in, "test/strain_rate");
   t->step0_ = get_value<int64_t>(in, "test/step0");
   t->growth_target_scale_ = get_value<double>(in, "test/growth_target_scale");

@@ -9,5 +9,7 @@ add_executable(triax
   series_command.cpp
   bench_command.cpp
   config_command.cpp
-  render_command.cpp)
+  render_command.cpp
+  checkpointing.cpp
+  resume_command.cpp)
 target_link_libraries(triax PRIVATE triax_engine triax_formats triax_render CLI11::CLI11)

@@ -12,4 +12,5 @@ void add_run_command(CLI::App& app);
 void add_series_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_config_command(CLI::App& app);
+void add_resume_command(CLI::App& app);
 }  // namespace triax

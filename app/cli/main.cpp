@@ -4,6 +4,7 @@
 //   triax bench    engine throughput on a packing (particle-steps per second)
 //   triax render   replay results.h5 snapshots to PNG frames and an H.264 movie
 //   triax config   print the effective config (defaults + file + --set) as TOML
+//   triax resume   continue a run from its checkpoint, bitwise
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
       "  triax render out/quick/results.h5 --out out/frames --view both --movie out/q.mp4\n"
       "  triax bench --packing ../shared/data/packing_10648.txt --steps 2000 --threads 2\n"
       "  triax config --keys\n"
+      "  triax resume out/quick -j 2\n"
       "`triax SUBCOMMAND --help` lists a subcommand's options.");
   app.set_help_all_flag("--help-all", "Help for every subcommand");
   triax::add_run_command(app);
@@ -30,6 +32,7 @@ int main(int argc, char** argv) {
   triax::add_bench_command(app);
   triax::add_render_command(app);
   triax::add_config_command(app);
+  triax::add_resume_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

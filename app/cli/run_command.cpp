@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "app/cli/checkpoint_options.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/config_options.hpp"
 #include "app/cli/run_session.hpp"
@@ -18,6 +19,7 @@ struct RunOptions {
   std::string out;
   std::string movie;
   bool quiet = false;
+  std::string checkpoint_every;
 };
 
 void print_summary(const TestSummary& s) {
@@ -46,6 +48,7 @@ int run_one(const TriaxConfig& cfg, const SessionOptions& so) {
     return 2;
   }
   print_summary(r.summary);
+  std::printf("state hash %016llx\n", static_cast<unsigned long long>(r.state_hash));
   std::printf("results in %s (results.h5, curve.csv, summary.json)\n", so.out_dir.c_str());
   if (!r.completed) {
     std::fprintf(stderr, "triax: the test did not complete: %s (what was recorded is saved)\n",
@@ -68,9 +71,11 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("-o,--out", opt->out, "Output directory")->required();
   cmd->add_option("--movie", opt->movie, "Also render an H.264 movie of the run (off-screen)");
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
+  add_checkpoint_option(*cmd, opt->checkpoint_every);
   cmd->callback([opt]() {
     const TriaxConfig cfg = load_config_or_exit(opt->config);
     SessionOptions so;
+    so.checkpoint = checkpoint_policy_or_exit(opt->checkpoint_every);
     so.out_dir = opt->out;
     so.movie = opt->movie;
     so.quiet = opt->quiet;

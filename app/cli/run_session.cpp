@@ -12,6 +12,7 @@
 #include "app/cli/progress_line.hpp"
 #include "app/formats/results_file.hpp"
 #include "engine/error.hpp"
+#include "engine/state_hash.hpp"
 #include "engine/world.hpp"
 #include "render/frame_recorder.hpp"
 
@@ -48,7 +49,14 @@ SessionResult run_session(const TriaxConfig& cfg, const SessionOptions& opt,
   ensure_output_dir(opt.out_dir);
   const fs::path out(opt.out_dir);
   SessionResult result;
+  // A checkpoint is checked whole before results.h5 is touched (a bad one changes nothing).
+  ResumePoint resumed =
+      opt.resume_from.empty() ? ResumePoint{} : load_resume_point(opt.resume_from, cfg);
+  const std::string old_results = opt.resume_from.empty() ? "" : set_aside_results(opt.out_dir);
   ResultsWriter writer((out / "results.h5").string(), cfg);
+  if (resumed.test)
+    restore_results(writer, old_results, *resumed.test, resumed.snapshots, opt.quiet);
+  Checkpointer checkpointer(opt.checkpoint, opt.out_dir, cfg, !resumed.test);
   std::unique_ptr<render::FrameRecorder> movie;
   if (!opt.movie.empty()) {
     render::RecorderOptions ro;
@@ -56,8 +64,9 @@ SessionResult run_session(const TriaxConfig& cfg, const SessionOptions& opt,
     ro.movie_path = opt.movie;
     movie = std::make_unique<render::FrameRecorder>(ro);
   }
-  std::unique_ptr<TriaxialTest> test = prepared ? std::make_unique<TriaxialTest>(cfg, *prepared)
-                                                : std::make_unique<TriaxialTest>(cfg);
+  std::unique_ptr<TriaxialTest> test = resumed.test ? std::move(resumed.test)
+                                       : prepared   ? std::make_unique<TriaxialTest>(cfg, *prepared)
+                                                    : std::make_unique<TriaxialTest>(cfg);
   ProgressLine progress(opt.label, opt.quiet);
   TestEvents ev;
   // Movie frames at every curve point (0.1 % strain by default), stored snapshots at the
@@ -75,6 +84,8 @@ SessionResult run_session(const TriaxConfig& cfg, const SessionOptions& opt,
   try {
     while (test->advance(kChunk)) {
       progress.update(*test);
+      checkpointer.after_chunk(*test, writer);
+      if (opt.interrupted && opt.interrupted->load()) checkpointer.save(*test, writer);
       if (opt.interrupted && opt.interrupted->load()) test->request_stop("interrupted by signal");
     }
   } catch (const SimulationError& e) {
@@ -89,6 +100,8 @@ SessionResult run_session(const TriaxConfig& cfg, const SessionOptions& opt,
   // Whatever happened, write what was recorded.
   writer.write_fabric("final", test->fabric());
   result.summary = test->summary();
+  result.state_hash = state_hash(test->world());
+  result.checkpoints = checkpointer.written();
   writer.write_summary(result.summary);
   writer.flush();
   write_curve_csv((out / "curve.csv").string(), test->curve());

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <string>
 
+#include "app/cli/checkpointing.hpp"
 #include "engine/triaxial_config.hpp"
 #include "engine/triaxial_test.hpp"
 
@@ -18,12 +19,18 @@ struct SessionOptions {
   std::string label;  // prefix of progress lines (e.g. "100 kPa")
   bool quiet = false;
   const std::atomic<bool>* interrupted = nullptr;  // set by SIGINT
+  CheckpointPolicy checkpoint;  // DIR/checkpoint.h5 (checkpointing.hpp); also on SIGINT
+  // A checkpoint to continue (triax resume): cfg must be its config (the thread count may
+  // differ); results.h5 is rebuilt as it was then and the run goes on, bitwise.
+  std::string resume_from;
 };
 
 struct SessionResult {
   TestSummary summary;
   bool completed = false;
   std::string error;  // why it did not complete
+  uint64_t state_hash = 0;  // of the final state (engine/state_hash.hpp)
+  int checkpoints = 0;      // checkpoints written
 };
 
 // Runs a test built from cfg (or from a prepared world when `prepared` is set).

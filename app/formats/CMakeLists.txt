@@ -4,7 +4,8 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 
-add_library(triax_formats STATIC config_file.cpp results_file.cpp)
+add_library(triax_formats STATIC config_file.cpp results_file.cpp checkpoint_file.cpp
+            hdf5_integrity.cpp)
 target_include_directories(triax_formats PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(triax_formats
   PUBLIC triax_engine

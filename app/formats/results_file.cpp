@@ -308,6 +308,10 @@ const std::string& ResultsWriter::path() const {
   return impl_->path;
 }
 
+size_t ResultsWriter::snapshot_count() const {
+  return impl_->snapshots;
+}
+
 void ResultsWriter::flush() {
   guard(impl_->path, "flushing", [&] { impl_->file->flush(H5F_SCOPE_GLOBAL); });
 }

@@ -44,6 +44,7 @@ class ResultsWriter {
   void write_summary(const TestSummary& s);
   void flush();
   const std::string& path() const;
+  size_t snapshot_count() const;  // snapshots written so far (a checkpoint records it)
 
  private:
   struct Impl;

@@ -1,0 +1,224 @@
+#include "app/cli/checkpointing.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "app/formats/checkpoint_file.hpp"
+#include "app/formats/config_file.hpp"
+#include "app/formats/results_file.hpp"
+#include "engine/world.hpp"
+
+namespace triax {
+
+namespace fs = std::filesystem;
+
+CheckpointPolicy parse_checkpoint_every(const std::string& text) {
+  CheckpointPolicy p;
+  p.adaptive = false;
+  if (text == "off" || text == "0") {
+    p.off = true;
+    return p;
+  }
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  const std::string unit = text.substr(used);
+  const double scale = unit == "s"     ? 1.0
+                       : unit == "min" ? 60.0
+                       : unit == "h"   ? 3600.0
+                       : unit == "%"   ? -0.01
+                                       : 0.0;
+  if (used == 0 || scale == 0 || !(v > 0) || !std::isfinite(v))
+    throw std::invalid_argument("--checkpoint-every '" + text +
+                                "': expected wall time (30s, 5min, 1h), axial strain (0.5%) "
+                                "or off, with a positive number");
+  if (scale < 0)
+    p.every_strain = -scale * v;
+  else
+    p.every_seconds = scale * v;
+  return p;
+}
+
+std::string checkpoint_path(const std::string& dir, bool previous) {
+  const std::string p = (fs::path(dir) / "checkpoint.h5").string();
+  return previous ? previous_checkpoint_path(p) : p;
+}
+
+namespace {
+std::string value_text(const ConfigValue& v) {
+  struct Print {
+    std::string operator()(bool b) const { return b ? "true" : "false"; }
+    std::string operator()(int64_t i) const { return std::to_string(i); }
+    std::string operator()(double d) const {
+      char buf[32];
+      const auto r = std::to_chars(buf, buf + sizeof buf, d);  // shortest exact text
+      return std::string(buf, r.ptr);
+    }
+    std::string operator()(const std::string& s) const { return '"' + s + '"'; }
+    std::string operator()(const std::array<double, 3>& a) const {
+      std::string out = "[";
+      for (int k = 0; k < 3; ++k) out.append(k ? ", " : "").append((*this)(a[k]));
+      return out.append("]");
+    }
+  };
+  return std::visit(Print{}, v);
+}
+
+std::string config_text(TriaxConfig cfg) {
+  cfg.test.threads = 0;  // results do not depend on it: any count may resume
+  return to_toml(cfg);
+}
+}  // namespace
+
+Checkpointer::Checkpointer(const CheckpointPolicy& policy, const std::string& dir,
+                           const TriaxConfig& cfg, bool fresh)
+    : policy_(policy),
+      path_(checkpoint_path(dir)),
+      config_toml_(config_text(cfg)),
+      last_(Clock::now()) {
+  if (fresh) {
+    std::error_code ec;
+    fs::remove(path_, ec);
+    fs::remove(previous_checkpoint_path(path_), ec);
+  }
+  if (policy_.every_strain > 0) next_strain_ = policy_.every_strain;
+}
+
+void Checkpointer::after_chunk(const TriaxialTest& test, const ResultsWriter& results) {
+  if (policy_.off) return;
+  if (policy_.every_strain > 0) {
+    if (test.stage() != Stage::Shear) return;
+    const double eps = test.progress().axial_strain;
+    // At the start of the shear stage, then at each multiple of the interval.
+    if (shear_seen_ && eps < next_strain_) return;
+    shear_seen_ = true;
+    while (next_strain_ <= eps) next_strain_ += policy_.every_strain;
+    save(test, results);
+    return;
+  }
+  const double since = std::chrono::duration<double>(Clock::now() - last_).count();
+  const double interval =
+      policy_.adaptive ? std::max(policy_.every_seconds, 50 * last_cost_) : policy_.every_seconds;
+  if (since >= interval) save(test, results);
+}
+
+void Checkpointer::save(const TriaxialTest& test, const ResultsWriter& results) {
+  if (policy_.off) return;
+  const auto t0 = Clock::now();
+  try {
+    const int64_t snapshots = static_cast<int64_t>(results.snapshot_count());
+    write_checkpoint(path_, config_toml_, [&](StateWriter& w) {
+      test.save_state(w);
+      put_value(w, "session/snapshots", snapshots);
+    });
+    ++written_;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "triax: warning: checkpoint not written (the run goes on): %s\n",
+                 e.what());
+  }
+  last_ = Clock::now();
+  last_cost_ = std::chrono::duration<double>(last_ - t0).count();
+}
+
+TriaxConfig checkpoint_config(const std::string& path) {
+  const CheckpointReader r(path, false);
+  return parse_config(r.config_toml(), path + ":/config_toml");
+}
+
+void check_same_config(const TriaxConfig& cfg, const TriaxConfig& checkpoint_cfg,
+                       const std::string& what) {
+  const std::vector<ConfigEntry> a = config_entries(cfg), b = config_entries(checkpoint_cfg);
+  std::string diff;
+  for (size_t k = 0; k < a.size() && k < b.size(); ++k) {
+    if (a[k].key == "test.threads" || a[k].value == b[k].value) continue;
+    diff += (diff.empty() ? "" : ", ") + a[k].key + " = " + value_text(a[k].value) + " here, " +
+            value_text(b[k].value) + " in the checkpoint";
+  }
+  if (a.size() != b.size()) diff += (diff.empty() ? "" : ", ") + std::string("(key count)");
+  if (!diff.empty())
+    throw CheckpointError(what + ": the config does not match the checkpoint's (differs in " +
+                          diff + "); a checkpoint continues only the run that wrote it");
+}
+
+ResumePoint load_resume_point(const std::string& path, const TriaxConfig& cfg) {
+  const CheckpointReader r(path);
+  if (r.engine_version() != engine_version())
+    throw CheckpointError(path + ": written by " + r.engine_version() + ", this is " +
+                          engine_version() +
+                          ": another engine would not continue it bitwise; resume it with the "
+                          "triax that wrote it, or start the run again");
+  TriaxConfig saved;
+  try {
+    saved = parse_config(r.config_toml(), path + ":/config_toml");
+  } catch (const ConfigError& e) {
+    throw CheckpointError(path + ": its config does not parse: " + e.what());
+  }
+  check_same_config(cfg, saved, path);
+  ResumePoint rp;
+  try {
+    rp.test = TriaxialTest::restore(cfg, r);
+    const int64_t snapshots = get_value<int64_t>(r, "session/snapshots");
+    if (snapshots < 0) throw StateError("session/snapshots is negative");
+    rp.snapshots = static_cast<size_t>(snapshots);
+  } catch (const StateError& e) {
+    throw CheckpointError(path + ": " + e.what());
+  }
+  return rp;
+}
+
+std::string set_aside_results(const std::string& dir) {
+  const fs::path results = fs::path(dir) / "results.h5";
+  const fs::path aside = fs::path(dir) / "results_before_resume.h5";
+  std::error_code ec;
+  // A resume that was itself stopped left the original aside: keep that one.
+  if (!fs::exists(aside, ec) && fs::exists(results, ec)) fs::rename(results, aside, ec);
+  if (ec) throw std::runtime_error(results.string() + ": cannot move aside: " + ec.message());
+  return aside.string();
+}
+
+void restore_results(ResultsWriter& writer, const std::string& old_results,
+                     const TriaxialTest& test, size_t snapshots, bool quiet) {
+  for (const CurvePoint& p : test.curve()) writer.append_curve(p);
+  std::string problem;
+  size_t copied = 0;
+  std::error_code ec;
+  if (snapshots > 0 || !test.curve().empty()) {
+    if (!fs::exists(old_results, ec)) {
+      problem = "no results.h5 from before the checkpoint";
+    } else {
+      try {
+        const ResultsReader old(old_results);
+        const size_t have = old.snapshot_count();
+        for (; copied < snapshots && copied < have; ++copied)
+          writer.write_snapshot(old.snapshot(copied));
+        if (copied < snapshots)
+          problem = "results.h5 held " + std::to_string(have) + " of the " +
+                    std::to_string(snapshots) + " snapshots written before the checkpoint";
+        if (!test.curve().empty())
+          if (const std::optional<Fabric> f = old.fabric("isotropic"))
+            writer.write_fabric("isotropic", *f);
+      } catch (const ResultsError& e) {
+        problem = e.what();
+      }
+    }
+  }
+  if (!problem.empty())
+    std::fprintf(stderr,
+                 "triax: warning: %s; results.h5 has the whole curve but only %zu of the %zu "
+                 "snapshots before the checkpoint\n",
+                 problem.c_str(), copied, snapshots);
+  else if (!quiet)
+    std::fprintf(stderr, "resume: step %lld, %zu curve rows and %zu snapshots carried over\n",
+                 static_cast<long long>(test.world().step_count()), test.curve().size(), copied);
+  writer.flush();
+  if (problem.empty()) fs::remove(old_results, ec);
+}
+
+}  // namespace triax

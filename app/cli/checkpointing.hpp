@@ -1,0 +1,84 @@
+// Checkpoints of a running session (`triax run --checkpoint-every`) and continuing one
+// (`triax resume`, `series --resume`): when to write DIR/checkpoint.h5, what goes in it
+// besides the engine's state (the results.h5 snapshots written so far), and how a resumed
+// session rebuilds results.h5 as it was at the checkpoint, so that the finished files are
+// those of the uninterrupted run.
+#pragma once
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "engine/triaxial_config.hpp"
+#include "engine/triaxial_test.hpp"
+
+namespace triax {
+
+class ResultsWriter;
+
+struct CheckpointPolicy {
+  // Wall seconds between checkpoints. The default (60 s) also keeps a checkpoint's cost
+  // under 2 % of the run (the interval grows to 50 times the last write's time), so runs
+  // shorter than a minute write none.
+  double every_seconds = 60;
+  bool adaptive = true;     // the 2 % rule (off when the user chose the interval)
+  double every_strain = 0;  // > 0: every this much axial strain in shear instead
+  bool off = false;
+};
+// "30s", "5min", "1h", "0.5%" (axial strain), "off" or "0"; throws std::invalid_argument
+// with a message naming the value.
+CheckpointPolicy parse_checkpoint_every(const std::string& text);
+
+class Checkpointer {
+ public:
+  // `fresh`: a new run in dir, whose old checkpoints (of another run) are removed.
+  Checkpointer(const CheckpointPolicy& policy, const std::string& dir, const TriaxConfig& cfg,
+               bool fresh);
+  // Between chunks: writes DIR/checkpoint.h5 if the policy says it is time.
+  void after_chunk(const TriaxialTest& test, const ResultsWriter& results);
+  // Writes one now (on SIGINT/SIGTERM), unless checkpoints are off. A failed write is
+  // reported on stderr and the run goes on.
+  void save(const TriaxialTest& test, const ResultsWriter& results);
+  int written() const { return written_; }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  CheckpointPolicy policy_;
+  std::string path_, config_toml_;
+  Clock::time_point last_;
+  double last_cost_ = 0;  // seconds the last write took
+  double next_strain_ = 0;
+  bool shear_seen_ = false;
+  int written_ = 0;
+};
+
+// DIR/checkpoint.h5 (or checkpoint_prev.h5 with `previous`).
+std::string checkpoint_path(const std::string& dir, bool previous = false);
+
+// The config a checkpoint was written with (reads only its header). Throws
+// CheckpointError (format version, not a checkpoint, truncated) or ConfigError.
+TriaxConfig checkpoint_config(const std::string& path);
+
+// Checks that `cfg` is the checkpoint's config (all keys but test.threads); throws
+// CheckpointError listing the keys that differ.
+void check_same_config(const TriaxConfig& cfg, const TriaxConfig& checkpoint_cfg,
+                       const std::string& what);
+
+struct ResumePoint {
+  std::unique_ptr<TriaxialTest> test;
+  size_t snapshots = 0;  // results.h5 snapshots written before the checkpoint
+};
+// Opens the checkpoint (every dataset checked), checks its engine version and config
+// against cfg, and restores the test with cfg's thread count. Throws CheckpointError.
+ResumePoint load_resume_point(const std::string& path, const TriaxConfig& cfg);
+
+// Moves DIR/results.h5 aside (DIR/results_before_resume.h5, unless a resume already
+// did) and returns that path: the resumed session writes a new results.h5.
+std::string set_aside_results(const std::string& dir);
+// Writes into `writer` (a new results.h5) what the old file held at the checkpoint: the
+// checkpoint's curve, the first `snapshots` snapshots and the isotropic fabric. Whatever
+// the old file cannot give is said on stderr (the curve is always complete); the old
+// file is removed once copied.
+void restore_results(ResultsWriter& writer, const std::string& old_results,
+                     const TriaxialTest& test, size_t snapshots, bool quiet);
+
+}  // namespace triax

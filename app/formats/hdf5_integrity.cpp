@@ -1,0 +1,47 @@
+#include "app/formats/hdf5_integrity.hpp"
+
+#include <algorithm>
+
+namespace triax {
+
+hid_t integrity_fapl() {
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_V110, H5F_LIBVER_LATEST);
+  return fapl;
+}
+
+hid_t checksummed_dcpl(int rank, const unsigned long long* dims, size_t row_bytes) {
+  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  hsize_t chunk[8];
+  constexpr size_t kChunkBytes = 256 * 1024;
+  const size_t rows = std::max<size_t>(1, kChunkBytes / std::max<size_t>(row_bytes, 1));
+  chunk[0] = std::max<hsize_t>(1, std::min<hsize_t>(dims[0], rows));
+  for (int d = 1; d < rank; ++d) chunk[d] = std::max<hsize_t>(1, dims[d]);
+  H5Pset_chunk(dcpl, rank, chunk);
+  H5Pset_fletcher32(dcpl);
+  return dcpl;
+}
+
+namespace {
+herr_t collect(unsigned, const H5E_error2_t* e, void* data) {
+  auto* out = static_cast<std::string*>(data);
+  if (e->desc && *e->desc) {
+    if (!out->empty()) *out += "; ";
+    *out += e->desc;
+  }
+  return 0;
+}
+}  // namespace
+
+std::string hdf5_error_stack() {
+  std::string out;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect, &out);
+  return out;
+}
+
+bool hdf5_checksum_failed(const std::string& stack) {
+  return stack.find("checksum") != std::string::npos ||
+         stack.find("Fletcher32") != std::string::npos;
+}
+
+}  // namespace triax

@@ -1,0 +1,25 @@
+// Integrity settings shared by results.h5 and checkpoint.h5, and the HDF5 error text.
+// Every dataset is chunked with the Fletcher-32 filter (H5Dread then fails on a damaged
+// chunk) and files use the 1.10 format, whose metadata blocks (object headers, chunk
+// indexes, heaps) carry checksums too. Attributes are not covered by Fletcher-32: data
+// held there also goes into a checksummed dataset (see the two files' layouts).
+#pragma once
+#include <hdf5.h>
+
+#include <cstddef>
+#include <string>
+
+namespace triax {
+
+// A file-access property list for the 1.10 format (caller closes it).
+hid_t integrity_fapl();
+// A dataset-creation property list: chunked along the first dimension (`rows` rows of
+// `row_bytes` bytes, chunks of about 256 KiB), Fletcher-32 (caller closes it).
+hid_t checksummed_dcpl(int rank, const unsigned long long* dims, size_t row_bytes);
+// The messages of the current HDF5 error stack, innermost last, "; "-separated
+// (e.g. "... data error detected by Fletcher32 checksum"); empty if none.
+std::string hdf5_error_stack();
+// True if the error stack says a checksum failed (a damaged file).
+bool hdf5_checksum_failed(const std::string& stack);
+
+}  // namespace triax
