@@ -72,6 +72,7 @@ int run_render_command(const RenderCommandOptions& o) {
   size_t n = 0;
   try {
     reader = std::make_unique<ResultsReader>(o.results);
+    reader->verify();  // a damaged file is refused whole, never drawn in part
     n = reader->snapshot_count();
   } catch (const std::exception& e) {
     return fail(2, "cannot read " + o.results + ": " + e.what());

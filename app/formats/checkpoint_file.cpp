@@ -125,7 +125,7 @@ size_t write_checkpoint(const std::string& path, const std::string& config_toml,
   const std::string tmp = path + ".tmp";
   size_t bytes = 0;
   {
-    Handle fapl(integrity_fapl(), H5Pclose);
+    Handle fapl(integrity_fapl(true), H5Pclose);
     H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
     Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose);
     if (file.id < 0) throw CheckpointError(tmp + ": cannot create: " + hdf5_detail());
@@ -236,7 +236,7 @@ CheckpointReader::CheckpointReader(const std::string& path, bool verify)
   if (!fs::is_regular_file(path, ec)) m.fail("no such file");
   if (H5Fis_hdf5(path.c_str()) <= 0) m.fail("not an HDF5 file (truncated or damaged?)");
   {
-    Handle fapl(integrity_fapl(), H5Pclose);
+    Handle fapl(integrity_fapl(true), H5Pclose);
     m.file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
     // (read the error before the next call clears it)
     if (m.file < 0) m.fail("cannot open (truncated or damaged?): " + hdf5_detail());

@@ -1,5 +1,5 @@
 // checkpoint.h5: a run's complete state, to continue it bitwise (`triax resume`).
-// Layout (HDF5 1.10 file format, so every metadata block carries a checksum):
+// Layout (HDF5 1.10 file format: every metadata block, chunk indexes too, has a checksum):
 //   /format_version   int64[1]   kCheckpointFormatVersion
 //   /state_layout     int64[1]   the engine's kStateLayoutVersion
 //   /engine_version   uint8[]    text: the engine (a digest of its sources) that wrote it

@@ -4,9 +4,12 @@
 
 namespace triax {
 
-hid_t integrity_fapl() {
+hid_t integrity_fapl(bool v110) {
   const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-  H5Pset_libver_bounds(fapl, H5F_LIBVER_V110, H5F_LIBVER_LATEST);
+  if (v110)
+    H5Pset_libver_bounds(fapl, H5F_LIBVER_V110, H5F_LIBVER_LATEST);
+  else
+    H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18);
   return fapl;
 }
 
@@ -42,6 +45,35 @@ std::string hdf5_error_stack() {
 bool hdf5_checksum_failed(const std::string& stack) {
   return stack.find("checksum") != std::string::npos ||
          stack.find("Fletcher32") != std::string::npos;
+}
+
+}  // namespace triax
+
+#include <stdexcept>
+
+#include "app/formats/dataset_location.hpp"
+
+namespace triax {
+
+ByteRange first_chunk(const std::string& file, const std::string& dataset) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) throw std::runtime_error(file + ": cannot open");
+  const hid_t d = H5Dopen2(f, dataset.c_str(), H5P_DEFAULT);
+  ByteRange r;
+  haddr_t addr = HADDR_UNDEF;
+  hsize_t size = 0, offset[8] = {};
+  unsigned mask = 0;
+  const hid_t space = d >= 0 ? H5Dget_space(d) : -1;
+  const bool ok = space >= 0 && H5Dget_chunk_info(d, space, 0, offset, &mask, &addr, &size) >= 0 &&
+                  addr != HADDR_UNDEF;
+  if (space >= 0) H5Sclose(space);
+  if (d >= 0) H5Dclose(d);
+  H5Fclose(f);
+  if (!ok) throw std::runtime_error(file + ": " + dataset + ": no chunk found");
+  r.offset = addr;
+  r.size = size;
+  return r;
 }
 
 }  // namespace triax

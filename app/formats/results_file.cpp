@@ -21,6 +21,7 @@
 #include <utility>
 
 #include "app/formats/config_file.hpp"
+#include "app/formats/hdf5_integrity.hpp"
 
 namespace triax {
 namespace {
@@ -34,10 +35,18 @@ constexpr hsize_t kCurveChunk = 256;  // rows; ~29 KiB per chunk
 
 // ---------- errors ----------
 
+// A dataset that fails its read or checksum, or attributes that fail their digest: the
+// message names it (guard adds the file).
+struct DamagedData : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 template <class F>
 auto guard(const std::string& path, const std::string& what, F&& f) -> decltype(f()) {
   try {
     return f();
+  } catch (const DamagedData& e) {
+    throw ResultsError(path + ": " + e.what());
   } catch (const H5::Exception& e) {
     std::string detail = e.getDetailMsg();
     if (detail.empty()) detail = e.getFuncName();
@@ -177,13 +186,119 @@ std::string get_string(const H5::H5Object& o, const std::string& name) {
 
 // ---------- datasets ----------
 
-// A contiguous dataset of `rows` x `cols` (cols == 0: one-dimensional).
+// A dataset of `rows` x `cols` (cols == 0: one-dimensional), chunked with a Fletcher-32
+// checksum (hdf5_integrity.hpp).
+H5::DSetCreatPropList checksummed(int rank, const hsize_t* dims, size_t row_bytes) {
+  const hid_t id = checksummed_dcpl(rank, dims, row_bytes);
+  H5::DSetCreatPropList p(id);
+  H5Pclose(id);
+  return p;
+}
+
 void put_array(Group& g, const std::string& name, const PredType& file_type,
                const PredType& mem_type, const void* data, hsize_t rows, hsize_t cols = 0) {
   const hsize_t dims[2] = {rows, cols};
-  DataSpace space(cols == 0 ? 1 : 2, dims);
-  DataSet d = g.createDataSet(name, file_type, space);
+  const hsize_t maxdims[2] = {H5S_UNLIMITED, cols};  // (a chunked empty array needs it)
+  DataSpace space(cols == 0 ? 1 : 2, dims, maxdims);
+  DataSet d = g.createDataSet(
+      name, file_type, space,
+      checksummed(cols == 0 ? 1 : 2, dims, file_type.getSize() * (cols == 0 ? 1 : cols)));
   if (rows > 0) d.write(data, mem_type);  // empty arrays: nothing to write (buffer may be null)
+}
+
+// A dataset read whose failure names the dataset and says when its checksum failed.
+void read_checked(const DataSet& d, void* buf, const H5::DataType& mem, const std::string& name) {
+  try {
+    d.read(buf, mem);
+  } catch (const H5::Exception&) {
+    const std::string stack = hdf5_error_stack();
+    throw DamagedData(name + (hdf5_checksum_failed(stack)
+                                  ? ": damaged (Fletcher-32 checksum mismatch)"
+                                  : ": cannot be read (" + stack + ")"));
+  }
+}
+
+// Attributes carry no checksum: each group that holds some (/config, /summary, a
+// snapshot, a fabric) gets a dataset "attributes_fnv1a" with a 64-bit FNV-1a digest of
+// its attributes and those of its datasets (by name, values as read), checked on read.
+constexpr const char* kDigestName = "attributes_fnv1a";
+
+struct Fnv64 {
+  uint64_t h = 1469598103934665603ull;
+  void bytes(const void* p, size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
+  }
+  void text(const std::string& s) {
+    const uint64_t n = s.size();
+    bytes(&n, 8);
+    bytes(s.data(), s.size());
+  }
+};
+
+void digest_attributes(const H5::H5Object& o, const std::string& prefix, Fnv64& f) {
+  std::vector<std::string> names;
+  const int n = o.getNumAttrs();
+  for (int k = 0; k < n; ++k) names.push_back(o.openAttribute(static_cast<unsigned>(k)).getName());
+  std::sort(names.begin(), names.end());
+  for (const std::string& name : names) {
+    H5::Attribute a = o.openAttribute(name);
+    f.text(prefix + name);
+    const H5T_class_t cls = a.getTypeClass();
+    const hssize_t count = a.getSpace().getSimpleExtentNpoints();
+    if (cls == H5T_STRING) {
+      std::string v;
+      a.read(a.getStrType(), v);
+      f.text(v);
+    } else if (cls == H5T_FLOAT && count > 0 && count < 64) {
+      std::vector<double> v(static_cast<size_t>(count));
+      a.read(PredType::NATIVE_DOUBLE, v.data());
+      f.bytes(v.data(), v.size() * 8);
+    } else if (cls == H5T_INTEGER && count > 0 && count < 64) {
+      std::vector<int64_t> v(static_cast<size_t>(count));
+      a.read(PredType::NATIVE_INT64, v.data());
+      f.bytes(v.data(), v.size() * 8);
+    } else {
+      f.text("?");
+    }
+  }
+}
+
+uint64_t group_digest(const Group& g) {
+  Fnv64 f;
+  digest_attributes(g, "", f);
+  std::vector<std::string> children;
+  for (hsize_t k = 0; k < g.getNumObjs(); ++k)
+    if (g.getObjTypeByIdx(k) == H5G_DATASET) children.push_back(g.getObjnameByIdx(k));
+  std::sort(children.begin(), children.end());
+  for (const std::string& c : children)
+    if (c != kDigestName) digest_attributes(g.openDataSet(c), c + "/", f);
+  return f.h;
+}
+
+void put_digest(Group& g) {
+  const uint64_t h = group_digest(g);
+  if (g.nameExists(kDigestName)) g.unlink(kDigestName);
+  const hsize_t one = 1;
+  const hsize_t maxdims = H5S_UNLIMITED;
+  g.createDataSet(kDigestName, PredType::STD_U64LE, DataSpace(1, &one, &maxdims),
+                  checksummed(1, &one, 8))
+      .write(&h, PredType::NATIVE_UINT64);
+}
+
+// Checks a group's digest if it has one (files from before digests have none).
+void check_digest(const Group& g) {
+  if (!g.nameExists(kDigestName)) return;
+  DataSet d = g.openDataSet(kDigestName);
+  uint64_t stored = 0;
+  hsize_t n = 0;
+  d.getSpace().getSimpleExtentDims(&n);
+  const std::string name = g.getObjName() + "/" + kDigestName;
+  if (n != 1) throw DamagedData(name + ": not a single digest");
+  read_checked(d, &stored, PredType::NATIVE_UINT64, name);
+  if (stored != group_digest(g))
+    throw DamagedData(g.getObjName() + ": attributes damaged (their digest " + name +
+                      " does not match)");
 }
 
 // Reads a rows x cols (cols == 0: 1-D) array, checking its shape.
@@ -202,7 +317,7 @@ std::vector<T> get_array(const Group& g, const std::string& name, const PredType
         name + ": expected " +
             (cols == 0 ? std::string("a 1-D array") : "an N x " + std::to_string(cols) + " array"));
   std::vector<T> v(dims[0] * (cols == 0 ? 1 : cols));
-  if (!v.empty()) d.read(v.data(), mem_type);
+  if (!v.empty()) read_checked(d, v.data(), mem_type, g.getObjName() + "/" + name);
   *rows_out = dims[0];
   return v;
 }
@@ -274,12 +389,22 @@ ResultsWriter::ResultsWriter(const std::string& path, const TriaxConfig& cfg)
   const auto dir = std::filesystem::path(path).parent_path();
   if (!dir.empty() && !std::filesystem::is_directory(dir))
     throw ResultsError(path + ": cannot create: no such directory '" + dir.string() + "'");
-  guard(path, "cannot create", [&] { impl_->file.emplace(path, H5F_ACC_TRUNC); });
+  guard(path, "cannot create", [&] {
+    // The 1.8 format: checksums on the metadata too (hdf5_integrity.hpp).
+    const hid_t fapl_id = integrity_fapl();
+    H5::FileAccPropList fapl(fapl_id);
+    H5Pclose(fapl_id);
+    impl_->file.emplace(path, H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT, fapl);
+  });
   guard(path, "writing /config", [&] {
     Group g = impl_->file->createGroup("/config");
     put(g, "toml", to_toml(cfg));
     for (const auto& e : config_entries(cfg))
       std::visit([&](const auto& v) { put(g, e.key, v); }, e.value);
+    // The config again in a checksummed dataset (the reader's source), and the digest.
+    const std::string toml = to_toml(cfg);
+    put_array(g, "toml_text", PredType::STD_U8LE, PredType::NATIVE_UINT8, toml.data(), toml.size());
+    put_digest(g);
   });
   guard(path, "creating /curve", [&] {
     const hsize_t zero = 0, unlimited = H5S_UNLIMITED, chunk = kCurveChunk;
@@ -288,6 +413,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const TriaxConfig& cfg)
     props.setChunk(1, &chunk);
     props.setShuffle();
     props.setDeflate(4);
+    props.setFletcher32();
     impl_->curve.emplace(impl_->file->createDataSet("/curve", curve_file_type(), space, props));
     impl_->file->createGroup("/snapshots");
     impl_->file->createGroup("/fabric");
@@ -395,7 +521,8 @@ void ResultsWriter::write_snapshot(const Snapshot& s) {
       walls[w] = {s.walls[w].axis, s.walls[w].side, s.walls[w].position, s.walls[w].force,
                   s.walls[w].stress};
     const hsize_t six = 6;
-    g.createDataSet("walls", wall_file_type(), DataSpace(1, &six)).write(walls, wall_mem_type());
+    g.createDataSet("walls", wall_file_type(), DataSpace(1, &six), checksummed(1, &six, 32))
+        .write(walls, wall_mem_type());
 
     put(g, "time_s", s.time);
     put(g, "stage", s.test.stage);
@@ -413,6 +540,7 @@ void ResultsWriter::write_snapshot(const Snapshot& s) {
     put(g, "particles", static_cast<int64_t>(n));
     // Written last: a reader counts a snapshot only once "step" is there (complete).
     put(g, "step", s.step);
+    put_digest(g);
     impl_->file->flush(H5F_SCOPE_GLOBAL);
   });
   ++impl_->snapshots;
@@ -428,6 +556,7 @@ void ResultsWriter::write_fabric(const std::string& when, const Fabric& f) {
     put_histogram(g, "azimuth", f.azimuth);
     put_histogram(g, "radius", f.radius);
     put_histogram(g, "normal_force", f.normal_force);
+    put_digest(g);
     impl_->file->flush(H5F_SCOPE_GLOBAL);
   });
 }
@@ -452,6 +581,7 @@ void ResultsWriter::write_summary(const TestSummary& s) {
     put(g, "steps", s.steps);
     put(g, "wall_seconds", s.wall_seconds);
     put(g, "status", s.status);
+    put_digest(g);
     impl_->file->flush(H5F_SCOPE_GLOBAL);
   });
 }
@@ -482,8 +612,14 @@ ResultsReader::~ResultsReader() {
 }
 
 std::string ResultsReader::config_toml() const {
-  return guard(impl_->path, "reading /config",
-               [&] { return get_string(impl_->file->openGroup("/config"), "toml"); });
+  return guard(impl_->path, "reading /config", [&] {
+    Group g = impl_->file->openGroup("/config");
+    check_digest(g);
+    if (!g.nameExists("toml_text")) return get_string(g, "toml");  // older files
+    hsize_t n = 0;
+    const std::vector<char> t = get_array<char>(g, "toml_text", PredType::NATIVE_CHAR, 0, &n);
+    return std::string(t.begin(), t.end());
+  });
 }
 
 TriaxConfig ResultsReader::config() const {
@@ -503,7 +639,7 @@ std::vector<CurvePoint> ResultsReader::curve() const {
     hsize_t n = 0;
     space.getSimpleExtentDims(&n);
     std::vector<CurvePoint> rows(n);
-    if (n > 0) d.read(rows.data(), curve_mem_type());
+    if (n > 0) read_checked(d, rows.data(), curve_mem_type(), "/curve");
     return rows;
   });
 }
@@ -512,6 +648,7 @@ std::optional<TestSummary> ResultsReader::summary() const {
   return guard(impl_->path, "reading /summary", [&]() -> std::optional<TestSummary> {
     if (!impl_->file->nameExists("/summary")) return std::nullopt;
     Group g = impl_->file->openGroup("/summary");
+    check_digest(g);
     TestSummary s;
     MacroParameters& m = s.macro;
     s.sigma3 = get_double(g, "sigma3_kpa", kNaN) * 1e3;
@@ -553,6 +690,7 @@ Snapshot ResultsReader::snapshot(size_t k) const {
   const std::string name = snapshot_name(k);
   return guard(impl_->path, "reading " + name, [&] {
     Group g = impl_->file->openGroup(name);
+    check_digest(g);
     Snapshot s;
     hsize_t n = 0, rows = 0;
     s.radii = get_array<double>(g, "radii", PredType::NATIVE_DOUBLE, 0, &n);
@@ -603,7 +741,7 @@ Snapshot ResultsReader::snapshot(size_t k) const {
     wd.getSpace().getSimpleExtentDims(&nw);
     if (nw != 6) throw ResultsError(impl_->path + ": " + name + "/walls must have 6 rows");
     WallRow walls[6];
-    wd.read(walls, wall_mem_type());
+    read_checked(wd, walls, wall_mem_type(), name + "/walls");
     for (int w = 0; w < 6; ++w)
       s.walls[w] = {walls[w].axis, walls[w].side, walls[w].position_m, walls[w].force_n,
                     walls[w].stress_pa};
@@ -626,12 +764,83 @@ Snapshot ResultsReader::snapshot(size_t k) const {
   });
 }
 
+namespace {
+// The innermost cause of the current HDF5 error ("incorrect metadata checksum ...").
+std::string innermost_error() {
+  const std::string stack = hdf5_error_stack();
+  return stack.substr(0, stack.find("; "));
+}
+
+herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* data) {
+  static_cast<std::vector<std::string>*>(data)->push_back(name);
+  return 0;
+}
+
+// Walks `group` (its links by name), reading every dataset and checking every digest;
+// the first damaged object is named.
+void verify_group(hid_t file, const std::string& group) {
+  std::vector<std::string> names;
+  if (H5Literate_by_name(file, group.c_str(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_name,
+                         &names, H5P_DEFAULT) < 0)
+    throw DamagedData(group + ": its metadata is damaged (" + innermost_error() + ")");
+  for (const std::string& n : names) {
+    const std::string path = (group == "/" ? "/" : group + "/") + n;
+    H5O_info_t info;
+    if (H5Oget_info_by_name2(file, path.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0)
+      throw DamagedData(path + ": its metadata is damaged (" + innermost_error() + ")");
+    if (info.type == H5O_TYPE_GROUP) {
+      verify_group(file, path);
+    } else if (info.type == H5O_TYPE_DATASET) {
+      const hid_t d = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+      if (d < 0) throw DamagedData(path + ": its metadata is damaged (" + innermost_error() + ")");
+      const hid_t t = H5Dget_type(d), space = H5Dget_space(d);
+      const hssize_t count = space >= 0 ? H5Sget_simple_extent_npoints(space) : -1;
+      const size_t size = t >= 0 ? H5Tget_size(t) : 0;
+      bool ok = count >= 0 && size > 0 && static_cast<double>(count) * size < 64e9;
+      std::string why = ok ? "" : "implausible shape or type";
+      if (ok && count > 0) {
+        std::vector<unsigned char> buf(static_cast<size_t>(count) * size);
+        ok = H5Dread(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) >= 0;
+        if (!ok) {
+          const std::string stack = hdf5_error_stack();
+          why = hdf5_checksum_failed(stack) && stack.find("Fletcher") != std::string::npos
+                    ? "Fletcher-32 checksum mismatch"
+                    : stack.substr(0, stack.find("; "));
+        }
+      }
+      if (space >= 0) H5Sclose(space);
+      if (t >= 0) H5Tclose(t);
+      H5Dclose(d);
+      if (!ok) throw DamagedData(path + ": damaged (" + why + ")");
+    }
+  }
+}
+}  // namespace
+
+void ResultsReader::verify() const {
+  guard(impl_->path, "checking", [&] {
+    verify_group(impl_->file->getId(), "/");
+    // Attribute digests, group by group (the walk above has read every dataset).
+    std::vector<std::string> groups{"/config", "/summary"};
+    if (impl_->file->nameExists("/fabric")) {
+      Group f = impl_->file->openGroup("/fabric");
+      for (hsize_t k = 0; k < f.getNumObjs(); ++k)
+        groups.push_back("/fabric/" + f.getObjnameByIdx(k));
+    }
+    for (size_t k = 0; impl_->file->nameExists(snapshot_name(k)); ++k)
+      groups.push_back(snapshot_name(k));
+    for (const std::string& g : groups)
+      if (impl_->file->nameExists(g)) check_digest(impl_->file->openGroup(g));
+  });
+}
+
 std::optional<Fabric> ResultsReader::fabric(const std::string& when) const {
   check_fabric_name(impl_->path, when);
   const std::string name = "/fabric/" + when;
   return guard(impl_->path, "reading " + name, [&]() -> std::optional<Fabric> {
     if (!has_path(*impl_->file, name)) return std::nullopt;
     Group g = impl_->file->openGroup(name);
+    check_digest(g);
     Fabric f;
     f.elevation = get_histogram(g, "elevation");
     f.azimuth = get_histogram(g, "azimuth");

@@ -65,6 +65,10 @@ class ResultsReader {
   size_t snapshot_count() const;
   Snapshot snapshot(size_t k) const;  // k in [0, snapshot_count())
   std::optional<Fabric> fabric(const std::string& when) const;
+  // Reads every dataset (Fletcher-32) and checks every group's attribute digest; throws
+  // ResultsError naming the first damaged one. Replays and renders call it first, so a
+  // damaged file is refused whole rather than drawn in part.
+  void verify() const;
 
  private:
   struct Impl;

@@ -128,6 +128,7 @@ void StudioApp::keep_current_run(const std::string& name) {
 void StudioApp::keep_results_file(const std::string& path) {
   try {
     ResultsReader r(path);
+    r.verify();
     KeptRun k;
     k.curve = r.curve();
     try {
@@ -151,6 +152,7 @@ void StudioApp::open_replay(const std::string& path) {
     Replay r;
     r.path = path;
     r.reader = std::make_shared<ResultsReader>(path);
+    r.reader->verify();  // a damaged file is refused with the dataset's name
     r.curve = r.reader->curve();
     r.snapshots = r.reader->snapshot_count();
     r.config_toml = r.reader->config_toml();
