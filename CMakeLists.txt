@@ -37,6 +37,17 @@ find_package(Threads REQUIRED)
 # The shared reference data beside the checkout (tests skip when it is absent).
 get_filename_component(TRIAX_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
 
+option(TRIAX_FUZZ "Build only the readers' libFuzzer targets (clang; make fuzz)" OFF)
+if(TRIAX_FUZZ)
+  # Only the readers and their fuzz targets, instrumented (tests/fuzz/README.md).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -g)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(engine)
+  add_subdirectory(app/formats)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 add_subdirectory(engine)
 add_subdirectory(render)
 add_subdirectory(app)

@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_ARGS ?=
 
-.PHONY: all deps configure build test run bench reproduce clean
+.PHONY: all deps configure build test run bench reproduce clean test-asan fuzz
 
 all: build
 
@@ -19,6 +19,28 @@ build: configure
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900
+
+# The suite under AddressSanitizer + UndefinedBehaviorSanitizer, in its own build (no GUI:
+# the studio's ThreadSanitizer test stays in the Release build, as do the long physics
+# tests listed in ASAN_EXCLUDE).
+ASAN_BUILD ?= build-asan
+ASAN_EXCLUDE ?= ^TriaxialTrends\.|^SharedPacking\.|^cli_series_envelope$$
+test-asan: deps
+	@cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DTRIAX_ASAN=ON \
+	  -DTRIAX_BUILD_STUDIO=OFF $(CMAKE_ARGS)
+	@cmake --build $(ASAN_BUILD) -j $(JOBS)
+	@cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j $(JOBS) --timeout 900 -E '$(ASAN_EXCLUDE)'
+
+# libFuzzer targets of the readers (tests/fuzz/README.md), each run FUZZ_SECONDS.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	@cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang \
+	  -DCMAKE_CXX_COMPILER=clang++ -DTRIAX_FUZZ=ON $(CMAKE_ARGS)
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS)
+	@bash tests/fuzz/run_all.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
 run: build
 	@if [ -n "$$DISPLAY" ] || [ -n "$$WAYLAND_DISPLAY" ]; then \

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Runs every fuzz target of BUILD ($1) for SECONDS ($2) each, one at a time, from its seed
+# corpus tests/fuzz/corpus/NAME/ (read only) plus BUILD/corpus/NAME/ (what it finds);
+# crashes land in BUILD/artifacts/. Prints executions, corpus size and findings per
+# target; exits 1 if any target found something.
+set -uo pipefail
+build="$1"; seconds="${2:-60}"
+src="$(cd "$(dirname "$0")" && pwd)"
+mkdir -p "$build/artifacts"
+status=0
+printf '%-16s %12s %10s %8s %s\n' target executions exec/s corpus findings
+for seeds in "$src"/corpus/*/; do
+  name=$(basename "$seeds")
+  bin="$build/bin/fuzz_$name"
+  [ -x "$bin" ] || { echo "fuzz_$name: not built"; status=1; continue; }
+  mkdir -p "$build/corpus/$name"
+  log="$build/fuzz_$name.log"
+  before=$(ls "$build/artifacts" | grep -c "^$name-" || true)
+  "$bin" -max_total_time="$seconds" -print_final_stats=1 -timeout=20 -rss_limit_mb=2048 \
+    -artifact_prefix="$build/artifacts/$name-" "$build/corpus/$name" "$seeds" >"$log" 2>&1
+  rc=$?
+  after=$(ls "$build/artifacts" | grep -c "^$name-" || true)
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$')
+  speed=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$')
+  corpus=$(ls "$build/corpus/$name" | wc -l)
+  findings=$((after - before))
+  printf '%-16s %12s %10s %8s %s\n' "fuzz_$name" "${execs:-?}" "${speed:-?}" "$corpus" \
+    "$findings$([ $rc -ne 0 ] && echo " (exit $rc, see $log)")"
+  [ $rc -eq 0 ] && [ $findings -eq 0 ] || status=1
+done
+exit $status
