@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "app/cli/checkpoint_options.hpp"
 #include "app/cli/commands.hpp"
@@ -31,6 +32,28 @@ CheckpointPolicy checkpoint_policy_or_exit(const std::string& value) {
     std::fprintf(stderr, "triax: %s\n", e.what());
     throw CLI::RuntimeError(2);
   }
+}
+
+bool series_resume_point(const TriaxConfig& cfg, SessionOptions& so, SessionResult& r) {
+  std::error_code ec;
+  const fs::path results = fs::path(so.out_dir) / "results.h5";
+  if (fs::exists(results, ec)) {
+    try {
+      const ResultsReader old(results.string());
+      const std::optional<TestSummary> s = old.summary();
+      if (s && s->status == "completed") {
+        check_same_config(cfg, old.config(), results.string());
+        old.verify();
+        r.summary = *s;
+        r.completed = true;
+        return true;
+      }
+    } catch (const ResultsError&) {
+      // unreadable: resumed or run again below
+    }
+  }
+  if (fs::exists(checkpoint_path(so.out_dir), ec)) so.resume_from = checkpoint_path(so.out_dir);
+  return false;
 }
 
 namespace {

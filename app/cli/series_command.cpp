@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <memory>
 
+#include "app/cli/checkpoint_options.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/config_options.hpp"
 #include "app/cli/run_session.hpp"
+#include "app/formats/checkpoint_file.hpp"
 #include "app/formats/results_file.hpp"
 #include "engine/error.hpp"
 #include "engine/macro.hpp"
@@ -22,6 +24,8 @@ struct SeriesOptions {
   std::vector<double> pressures_kpa{100, 200, 300};
   std::string out;
   bool quiet = false;
+  std::string checkpoint_every;
+  bool resume = false;
 };
 
 }  // namespace
@@ -40,6 +44,10 @@ void add_series_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("-o,--out", opt->out, "Output directory")->required();
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
+  add_checkpoint_option(*cmd, opt->checkpoint_every);
+  cmd->add_flag("--resume", opt->resume,
+                "Continue an interrupted series in DIR: pressures whose run finished are kept, "
+                "those with a checkpoint.h5 resume from it (bitwise), the others run");
   cmd->callback([opt]() {
     TriaxConfig cfg = load_config_or_exit(opt->config);
     const auto& interrupted = install_interrupt_flag();
@@ -78,9 +86,17 @@ void add_series_command(CLI::App& app) {
       so.label = std::string(name);
       so.quiet = opt->quiet;
       so.interrupted = &interrupted;
+      so.checkpoint = checkpoint_policy_or_exit(opt->checkpoint_every);
       SessionResult r;
       try {
-        r = run_session(c, so, &prep->world());
+        if (opt->resume && series_resume_point(c, so, r)) {
+          // finished before: its summary is kept
+        } else {
+          r = run_session(c, so, &prep->world());
+        }
+      } catch (const CheckpointError& e) {
+        std::fprintf(stderr, "triax: %s: %s\n", name, e.what());
+        throw CLI::RuntimeError(2);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "triax: %s: %s\n", name, e.what());
         throw CLI::RuntimeError(1);

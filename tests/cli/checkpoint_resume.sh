@@ -67,4 +67,18 @@ expect_refused "checkpoint of another run" "test.sigma3_kpa" "$triax" resume "$w
 expect_refused "--set on resume" "material.beta" "$triax" resume "$work/kill12" --set material.beta=0 -q
 expect_refused "no checkpoint" "no checkpoint" "$triax" resume "$work/ref" -q
 expect_refused "bad --checkpoint-every" "checkpoint-every" "$triax" run "${tiny[@]}" --checkpoint-every 5parsecs --out "$work/x" -q
+
+# series --resume: a finished pressure is kept, one that lost its results resumes from its
+# checkpoint to the same curve.
+"$triax" series "${tiny[@]}" --pressures 100,200 --checkpoint-every 0.5% --out "$work/s" -q \
+  >/dev/null || fail "series exit $?"
+cp -r "$work/s" "$work/s_ref"
+rm "$work/s/sigma3_200kPa/results.h5" "$work/s/sigma3_200kPa/curve.csv"
+"$triax" series "${tiny[@]}" --pressures 100,200 --resume --out "$work/s" -q >/dev/null \
+  2>"$work/s.err" || fail "series --resume exit $?"
+grep -q "0 of the 3 snapshots" "$work/s.err" || fail "series --resume did not resume 200 kPa: $(cat "$work/s.err")"
+for p in 100 200; do
+  cmp -s "$work/s_ref/sigma3_${p}kPa/curve.csv" "$work/s/sigma3_${p}kPa/curve.csv" \
+    || fail "series --resume: ${p} kPa curve differs"
+done
 echo "cli checkpoint resume: ok ($killed runs killed)"
