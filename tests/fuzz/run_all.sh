@@ -7,6 +7,7 @@ set -uo pipefail
 build="$1"; seconds="${2:-60}"
 src="$(cd "$(dirname "$0")" && pwd)"
 mkdir -p "$build/artifacts"
+export LSAN_OPTIONS="suppressions=$src/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 status=0
 printf '%-16s %12s %10s %8s %s\n' target executions exec/s corpus findings
 for seeds in "$src"/corpus/*/; do
