@@ -119,12 +119,6 @@ H5::CompType wall_file_type() {
 
 // ---------- attributes ----------
 
-H5::StrType string_type() {
-  H5::StrType t(PredType::C_S1, H5T_VARIABLE);
-  t.setCset(H5T_CSET_UTF8);
-  return t;
-}
-
 void replace_attr(H5::H5Object& o, const std::string& name) {
   if (o.attrExists(name)) o.removeAttr(name);
 }
@@ -150,7 +144,12 @@ void put(H5::H5Object& o, const std::string& name, bool v) {
 
 void put(H5::H5Object& o, const std::string& name, const std::string& v) {
   replace_attr(o, name);
-  const H5::StrType t = string_type();
+  // Fixed-length (UTF-8, its exact size): variable-length strings live in the global heap,
+  // which has no checksum, and libhdf5 1.10.8 overflows a heap buffer reading a damaged
+  // one (H5HG_read, found by fuzz_results). Readers read both kinds.
+  H5::StrType t(PredType::C_S1, std::max<size_t>(v.size(), 1));
+  t.setCset(H5T_CSET_UTF8);
+  t.setStrpad(H5T_STR_NULLPAD);
   o.createAttribute(name, t, DataSpace(H5S_SCALAR)).write(t, v);
 }
 
