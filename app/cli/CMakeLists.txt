@@ -12,7 +12,9 @@ add_executable(triax
   render_command.cpp
   sweep_command.cpp
   plot_command.cpp
-  render_panels.cpp)
+  render_panels.cpp
+  checkpointing.cpp
+  resume_command.cpp)
 target_link_libraries(triax PRIVATE triax_engine triax_formats triax_render CLI11::CLI11)
 # `triax calibrate` (app/studies).
 target_sources(triax PRIVATE calibrate_command.cpp)

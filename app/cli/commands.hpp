@@ -16,4 +16,5 @@ void add_sweep_command(CLI::App& app);
 void add_plot_command(CLI::App& app);  // plot_command.cpp
 void add_lesson_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
+void add_resume_command(CLI::App& app);
 }  // namespace triax

@@ -7,6 +7,7 @@
 //   triax sweep    one test per row of a table, J at once or under mpirun, resumable
 //   triax plot     figures (PNG/SVG) of a run, series, sweep or calibration
 //   triax calibrate  fit micro parameters to a laboratory table, verify with a series
+//   triax resume   continue a run from its checkpoint, bitwise
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
       "  triax lesson --list\n"
       "  triax calibrate --config assets/configs/quick.toml --target "
       "assets/reference/labenne_sand_experiment.csv --out out/cal --jobs 2\n"
+      "  triax resume out/quick -j 2\n"
       "`triax SUBCOMMAND --help` lists a subcommand's options.");
   app.set_help_all_flag("--help-all", "Help for every subcommand");
   triax::add_run_command(app);
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
   triax::add_plot_command(app);
   triax::add_lesson_command(app);
   triax::add_calibrate_command(app);
+  triax::add_resume_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
