@@ -31,6 +31,8 @@ void World::save_state(StateWriter& out, const std::string& prefix) const {
   put_array(out, at("material"),
             std::vector<double>{m.kn, m.alpha, m.mu_deg, m.beta, m.eta, m.density, m.damping});
   put_value(out, at("material_stiffness_reading"), int64_t(m.stiffness_reading));
+  put_value(out, at("material_contact_law"), int64_t(m.contact_law));
+  put_array(out, at("material_hertz"), std::vector<double>{m.young, m.poisson});
   put_value(out, at("wall_material_mu_deg"), wall_material_.mu_deg);
   put_value(out, at("wall_material_rolling"), uint8_t(wall_material_.rolling ? 1 : 0));
 
@@ -48,6 +50,7 @@ void World::save_state(StateWriter& out, const std::string& prefix) const {
   put_array(out, at("particles/id"), p_.id);
   put_array(out, at("particles/x_rebuild"), p_.x_rebuild);
   put_array(out, at("slot_of_id"), slot_of_id_);
+  put_array(out, at("kinematic"), kinematic_);  // by id; empty while there is none
 
   put_array(out, at("contacts/i"), c_.i);
   put_array(out, at("contacts/j"), c_.j);
@@ -116,6 +119,14 @@ void World::load_state(const StateReader& in, const std::string& prefix) {
   if (reading != int64_t(StiffnessReading::Paper) && reading != int64_t(StiffnessReading::Full))
     bad("material_stiffness_reading " + std::to_string(reading));
   m.stiffness_reading = static_cast<StiffnessReading>(reading);
+  const int64_t law = get_value<int64_t>(in, at("material_contact_law"));
+  if (law != int64_t(ContactLaw::Linear) && law != int64_t(ContactLaw::HertzMindlin))
+    bad("material_contact_law " + std::to_string(law));
+  m.contact_law = static_cast<ContactLaw>(law);
+  std::vector<double> hertz;
+  get_array(in, at("material_hertz"), hertz, 2);
+  m.young = hertz[0];
+  m.poisson = hertz[1];
   w.material_ = m;
   w.wall_material_.mu_deg = get_value<double>(in, at("wall_material_mu_deg"));
   w.wall_material_.rolling = get_value<uint8_t>(in, at("wall_material_rolling")) != 0;
@@ -138,6 +149,9 @@ void World::load_state(const StateReader& in, const std::string& prefix) {
   get_array(in, at("particles/id"), p.id, n);
   get_array(in, at("particles/x_rebuild"), p.x_rebuild, n);
   get_array(in, at("slot_of_id"), w.slot_of_id_, n);
+  get_array(in, at("kinematic"), w.kinematic_);
+  if (!w.kinematic_.empty() && w.kinematic_.size() != n)
+    bad("kinematic has " + std::to_string(w.kinematic_.size()) + " entries");
   if (n >= (size_t(1) << 32) - 1) bad("too many particles");
   for (size_t s = 0; s < n; ++s) {
     if (p.id[s] >= n || w.slot_of_id_[p.id[s]] != s) bad("particles/id and slot_of_id disagree");
