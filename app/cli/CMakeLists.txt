@@ -14,6 +14,7 @@ add_executable(triax
   plot_command.cpp
   render_panels.cpp
   checkpointing.cpp
+  child_probe.cpp
   resume_command.cpp)
 target_link_libraries(triax PRIVATE triax_engine triax_formats triax_render CLI11::CLI11)
 # `triax calibrate` (app/studies).

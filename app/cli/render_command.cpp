@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 
+#include "app/cli/child_probe.hpp"
 #include "app/formats/results_file.hpp"
 #include "render/frame_recorder.hpp"
 
@@ -72,6 +73,14 @@ int run_render_command(const RenderCommandOptions& o) {
   if (o.cut && (*o.cut < -1 || *o.cut > 1)) return fail(2, "--cut must be in -1..1");
   if (o.with_plots || o.side_by_side) return run_render_panels(o);
 
+  // Every read this command will make, first in a child process: a file that crashes the
+  // HDF5 library there is refused (exit 2) instead of ending this one.
+  const std::string unreadable = run_in_child([&] {
+    ResultsReader probe(o.results);
+    probe.verify();
+    for (size_t k = 0; k < probe.snapshot_count(); ++k) (void)probe.snapshot(k);
+  });
+  if (!unreadable.empty()) return fail(2, "cannot read " + o.results + ": " + unreadable);
   std::unique_ptr<ResultsReader> reader;
   size_t n = 0;
   try {
@@ -138,6 +147,11 @@ int run_render_command(const RenderCommandOptions& o) {
     }
     if (tty) std::fprintf(stderr, "\n");
     rec->finish();
+  } catch (const ResultsError& e) {
+    // verify() walks what the link tables list; libhdf5 1.10.8 can still fail a later read
+    // of a damaged file (its metadata cache re-reads a block): the input is bad, exit 2.
+    if (tty) std::fprintf(stderr, "\n");
+    return fail(2, "cannot read " + o.results + ": " + e.what());
   } catch (const std::exception& e) {
     if (tty) std::fprintf(stderr, "\n");
     return fail(1, e.what());

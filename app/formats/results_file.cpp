@@ -42,6 +42,12 @@ struct DamagedData : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The innermost cause of the current HDF5 error ("incorrect metadata checksum ...").
+std::string innermost_error() {
+  const std::string stack = hdf5_error_stack();
+  return stack.substr(0, stack.find("; "));
+}
+
 template <class F>
 auto guard(const std::string& path, const std::string& what, F&& f) -> decltype(f()) {
   try {
@@ -305,7 +311,14 @@ void check_digest(const Group& g) {
 template <class T>
 std::vector<T> get_array(const Group& g, const std::string& name, const PredType& mem_type,
                          hsize_t cols, hsize_t* rows_out) {
-  DataSet d = g.openDataSet(name);
+  // A link table damaged on disk can hide a dataset: name it, not just its group.
+  DataSet d;
+  try {
+    d = g.openDataSet(name);
+  } catch (const H5::Exception&) {
+    throw DamagedData(g.getObjName() + "/" + name +
+                      ": cannot be opened (missing or damaged: " + innermost_error() + ")");
+  }
   DataSpace space = d.getSpace();
   const int rank = space.getSimpleExtentNdims();
   hsize_t dims[2] = {0, 0};
@@ -777,11 +790,6 @@ Snapshot ResultsReader::snapshot(size_t k) const {
 }
 
 namespace {
-// The innermost cause of the current HDF5 error ("incorrect metadata checksum ...").
-std::string innermost_error() {
-  const std::string stack = hdf5_error_stack();
-  return stack.substr(0, stack.find("; "));
-}
 
 herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* data) {
   static_cast<std::vector<std::string>*>(data)->push_back(name);
@@ -844,6 +852,13 @@ void ResultsReader::verify() const {
     for (const std::string& g : groups)
       if (impl_->file->nameExists(g)) check_digest(impl_->file->openGroup(g));
   });
+  // The walk sees only what the link tables list: a damaged one can hide a dataset that
+  // the readers below expect. Run them too, so that whatever verify() passes can be read.
+  (void)config();
+  (void)curve();
+  (void)summary();
+  for (const char* when : {"isotropic", "final"}) (void)fabric(when);
+  for (size_t k = 0; k < snapshot_count(); ++k) (void)snapshot(k);
 }
 
 std::optional<Fabric> ResultsReader::fabric(const std::string& when) const {

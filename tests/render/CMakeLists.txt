@@ -14,7 +14,8 @@ endforeach()
 if(TARGET triax_formats AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_render_command.cpp)
   add_executable(render_test_render_command test_render_command.cpp
                  ${PROJECT_SOURCE_DIR}/app/cli/render_command.cpp
-                 ${PROJECT_SOURCE_DIR}/app/cli/render_panels.cpp)
+                 ${PROJECT_SOURCE_DIR}/app/cli/render_panels.cpp
+                 ${PROJECT_SOURCE_DIR}/app/cli/child_probe.cpp)
   find_package(CLI11 REQUIRED)
   target_link_libraries(render_test_render_command PRIVATE triax_render triax_formats
                         CLI11::CLI11 GTest::gtest_main)
