@@ -68,7 +68,7 @@ if(XVFB_RUN AND TARGET triax-studio)
 endif()
 # (4) The lesson thread (lessons_panel.cpp's engine side) under ThreadSanitizer, and a
 # lesson in the scripted mode: `triax-studio --lesson NAME` reports how far it got.
-if(NOT TRIAX_TSAN)
+if(NOT TRIAX_TSAN AND NOT TRIAX_ASAN)  # uses triax_engine_tsan (above)
   add_executable(studio_test_lesson_thread_tsan test_lesson_thread.cpp
     ${PROJECT_SOURCE_DIR}/app/studio/lesson_thread.cpp)
   target_link_libraries(studio_test_lesson_thread_tsan PRIVATE triax_engine_tsan GTest::gtest_main)
