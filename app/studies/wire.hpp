@@ -57,7 +57,7 @@ class Wire {
     const auto n = get<uint64_t>();
     need(n * sizeof(T));
     std::vector<T> v(n);
-    std::memcpy(v.data(), b_.data() + at_, n * sizeof(T));
+    if (n > 0) std::memcpy(v.data(), b_.data() + at_, n * sizeof(T));  // data() may be null
     at_ += n * sizeof(T);
     return v;
   }
