@@ -24,7 +24,9 @@ test: build
 # the studio's ThreadSanitizer test stays in the Release build, as do the long physics
 # tests listed in ASAN_EXCLUDE).
 ASAN_BUILD ?= build-asan
-ASAN_EXCLUDE ?= ^TriaxialTrends\.|^SharedPacking\.|^cli_series_envelope$$
+# The mpirun tests stay in the Release build too: OpenMPI dlcloses its plug-ins, so their
+# allocations reach LeakSanitizer as <unknown module> and cannot be suppressed.
+ASAN_EXCLUDE ?= ^TriaxialTrends\.|^SharedPacking\.|^cli_series_envelope$$|^cli_sweep_mpi$$|^cli_calibrate_mpi$$
 test-asan: deps
 	@cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DTRIAX_ASAN=ON \
 	  -DTRIAX_BUILD_STUDIO=OFF $(CMAKE_ARGS)
