@@ -28,7 +28,7 @@ struct SessionOptions {
 struct SessionResult {
   TestSummary summary;
   bool completed = false;
-  std::string error;  // why it did not complete
+  std::string error;        // why it did not complete
   uint64_t state_hash = 0;  // of the final state (engine/state_hash.hpp)
   int checkpoints = 0;      // checkpoints written
 };

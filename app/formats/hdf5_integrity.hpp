@@ -3,8 +3,9 @@
 // chunk) and files use the 1.8 format or later, whose metadata blocks (superblock, object
 // headers, group heaps and B-trees) carry checksums too; the 1.10 format adds them to the
 // chunk indexes, but a 1.10 file whose writer was killed refuses to open ("already open for
-// write", until h5clear): results.h5, written as the run goes, stays 1.8. Attributes are not covered by Fletcher-32: data
-// held there also goes into a checksummed dataset (see the two files' layouts).
+// write", until h5clear): results.h5, written as the run goes, stays 1.8. Attributes are not
+// covered by Fletcher-32: data held there also goes into a checksummed dataset (see the two files'
+// layouts).
 #pragma once
 #include <hdf5.h>
 

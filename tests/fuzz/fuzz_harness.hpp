@@ -36,10 +36,10 @@ inline std::string input_file(const uint8_t* data, size_t size) {
 // PackingError, ResultsError, ...) or std::invalid_argument: they are the expected
 // outcome of bad input. std::bad_alloc is not: an input that makes a reader allocate
 // without bound is a finding.
-#define TRIAX_FUZZ_CATCH                     \
-  catch (const std::runtime_error&) {        \
-  }                                          \
-  catch (const std::invalid_argument&) {     \
+#define TRIAX_FUZZ_CATCH                 \
+  catch (const std::runtime_error&) {    \
+  }                                      \
+  catch (const std::invalid_argument&) { \
   }
 
 #define TRIAX_FUZZ_TEXT(text)                                                  \
@@ -53,13 +53,13 @@ inline std::string input_file(const uint8_t* data, size_t size) {
   }                                                                            \
   static void triax_fuzz_text(const std::string& text)
 
-#define TRIAX_FUZZ_FILE(path)                                                 \
-  static void triax_fuzz_file(const std::string& path);                       \
-  extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {   \
-    try {                                                                     \
-      triax_fuzz_file(triax::fuzz::input_file(data, size));                   \
-    }                                                                         \
-    TRIAX_FUZZ_CATCH                                                          \
-    return 0;                                                                 \
-  }                                                                           \
+#define TRIAX_FUZZ_FILE(path)                                               \
+  static void triax_fuzz_file(const std::string& path);                     \
+  extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) { \
+    try {                                                                   \
+      triax_fuzz_file(triax::fuzz::input_file(data, size));                 \
+    }                                                                       \
+    TRIAX_FUZZ_CATCH                                                        \
+    return 0;                                                               \
+  }                                                                         \
   static void triax_fuzz_file(const std::string& path)
