@@ -1,6 +1,7 @@
 // TriaxialTest::save_state / restore (triaxial_test.hpp).
 #include <cmath>
 
+#include "engine/material_state.hpp"
 #include "engine/triaxial_test.hpp"
 #include "engine/world.hpp"
 
@@ -34,10 +35,6 @@ CurvePoint curve_point(int64_t step, const double* v) {
   c.sliding_fraction = v[11];
   c.rolling_fraction = v[12];
   return c;
-}
-
-std::vector<double> material_values(const Material& m) {
-  return {m.kn, m.alpha, m.mu_deg, m.beta, m.eta, m.density, m.damping};
 }
 
 // The test parameters the driver reads, as bits: a config that went through text (kPa,
@@ -78,7 +75,7 @@ void set_test_values(TestConfig& t, const std::vector<double>& v) {
 void TriaxialTest::save_state(StateWriter& out) const {
   put_value(out, "test/stage", int64_t(stage_));
   put_array(out, "test/message", std::vector<uint8_t>(message_.begin(), message_.end()));
-  put_array(out, "test/material", material_values(cfg_.material));
+  put_array(out, "test/material", material_state(cfg_.material));
   put_array(out, "test/config_test", test_values(cfg_.test));
   put_value(out, "test/config_max_isotropic_steps", cfg_.test.max_isotropic_steps);
   put_value(out, "test/strain_rate", strain_rate_);
@@ -122,15 +119,9 @@ std::unique_ptr<TriaxialTest> TriaxialTest::restore(const TriaxConfig& cfg, cons
   get_array(in, "test/message", msg);
   t->message_.assign(msg.begin(), msg.end());
   std::vector<double> mat;
-  get_array(in, "test/material", mat, 7);
-  Material& m = t->cfg_.material;  // the live parameters (the studio may change them)
-  m.kn = mat[0];
-  m.alpha = mat[1];
-  m.mu_deg = mat[2];
-  m.beta = mat[3];
-  m.eta = mat[4];
-  m.density = mat[5];
-  m.damping = mat[6];
+  get_array(in, "test/material", mat, kMaterialStateDoubles);
+  // the live parameters (the studio may change them)
+  set_material_state(t->cfg_.material, mat);
   std::vector<double> test_config;
   get_array(in, "test/config_test", test_config, kTestDoubles);
   set_test_values(t->cfg_.test, test_config);  // the thread count stays cfg's

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/material_state.hpp"
 #include "engine/world.hpp"
 
 namespace triax {
@@ -28,8 +29,7 @@ std::string join(const std::string& prefix, const char* name) {
 void World::save_state(StateWriter& out, const std::string& prefix) const {
   auto at = [&](const char* name) { return join(prefix, name); };
   const Material& m = material_;
-  put_array(out, at("material"),
-            std::vector<double>{m.kn, m.alpha, m.mu_deg, m.beta, m.eta, m.density, m.damping});
+  put_array(out, at("material"), material_state(m));
   put_value(out, at("material_stiffness_reading"), int64_t(m.stiffness_reading));
   put_value(out, at("material_contact_law"), int64_t(m.contact_law));
   put_array(out, at("material_hertz"), std::vector<double>{m.young, m.poisson});
@@ -106,15 +106,9 @@ void World::load_state(const StateReader& in, const std::string& prefix) {
   // Read into a fresh world first: a state that fails its checks leaves this one intact.
   World w(*this);
   std::vector<double> mat;
-  get_array(in, at("material"), mat, 7);
+  get_array(in, at("material"), mat, kMaterialStateDoubles);
   Material m = material_;  // fields a later engine adds keep the constructed values
-  m.kn = mat[0];
-  m.alpha = mat[1];
-  m.mu_deg = mat[2];
-  m.beta = mat[3];
-  m.eta = mat[4];
-  m.density = mat[5];
-  m.damping = mat[6];
+  set_material_state(m, mat);
   const int64_t reading = get_value<int64_t>(in, at("material_stiffness_reading"));
   if (reading != int64_t(StiffnessReading::Paper) && reading != int64_t(StiffnessReading::Full))
     bad("material_stiffness_reading " + std::to_string(reading));
