@@ -246,9 +246,15 @@ void TriaxialTest::step_isotropic() {
   }
   if (isotropic_steps_ >= cfg_.test.max_isotropic_steps) {
     std::ostringstream m;
+    // Say which of the two criteria was not met: the walls' stress or the equilibrium.
+    const double unbalanced = w.observables().unbalanced_ratio;
     m << "isotropic compression did not reach sigma3 = " << cfg_.test.sigma3 / 1e3 << " kPa in "
-      << isotropic_steps_ << " steps (worst wall off by " << 100 * worst
-      << " %); raise test.max_isotropic_steps or check the sample";
+      << isotropic_steps_ << " steps (worst wall off by " << 100 * worst << " %, tolerance "
+      << 100 * cfg_.test.stress_tolerance << " %; unbalanced force ratio " << unbalanced
+      << ", tolerance " << cfg_.test.unbalanced_tolerance << "); raise "
+      << (worst >= cfg_.test.stress_tolerance ? "test.max_isotropic_steps"
+                                              : "test.unbalanced_tolerance or test.max_isotropic_steps")
+      << " or check the sample";
     message_ = m.str();
     set_stage(Stage::Failed);
   }

@@ -11,6 +11,7 @@
 #include "app/studies/calibration.hpp"
 #include "app/studies/calibration_farm.hpp"
 #include "app/studies/farm.hpp"
+#include "app/studies/law_comparison.hpp"
 #include "app/studies/target_table.hpp"
 #include "engine/packing_io.hpp"
 
@@ -30,6 +31,7 @@ struct CalibrateOptions {
   int refine_evaluations = 60;
   bool quiet = false;
   bool no_sensitivity = false;
+  std::vector<std::string> laws;  // --laws: calibrate each contact law and compare
 };
 }  // namespace
 
@@ -80,6 +82,12 @@ void add_calibrate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-sensitivity", opt->no_sensitivity,
                 "Skip the one-at-a-time runs around the result (DIR/figures/sensitivity.csv)");
+  cmd->add_option("--laws", opt->laws,
+                  "Calibrate each contact law (linear, hertz_mindlin) in DIR/<law>/ with an even "
+                  "share of the budget and compare their verifications (DIR/laws.json, "
+                  "laws.csv; DIR/calibrated.toml is the better law's). kn and alpha name "
+                  "young and poisson for hertz_mindlin")
+      ->delimiter(',');
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
   cmd->callback([opt]() {
     const TriaxConfig base = load_config_or_exit(opt->config);
@@ -124,7 +132,13 @@ void add_calibrate_command(CLI::App& app) {
     auto evaluator = studies::make_farm_evaluator(*farm);
     studies::CalibrationOutcome r;
     try {
-      r = studies::run_calibration(base, target, co, *evaluator);
+      if (!opt->laws.empty()) {
+        std::vector<ContactLaw> laws;
+        for (const std::string& l : opt->laws) laws.push_back(studies::parse_contact_law(l));
+        r = studies::run_law_comparison(base, target, co, laws, *evaluator);
+      } else {
+        r = studies::run_calibration(base, target, co, *evaluator);
+      }
     } catch (const ConfigError& e) {
       std::fprintf(stderr, "triax: %s\n", e.what());
       throw CLI::RuntimeError(2);

@@ -8,7 +8,8 @@ target_sources(triax_studies PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/calibration_space.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration_journal.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration_farm.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/calibration.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/calibration.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/law_comparison.cpp)
 target_link_libraries(triax_studies
   PUBLIC triax_engine triax_formats
   PRIVATE NLopt::nlopt nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads)

@@ -895,7 +895,8 @@ void Calibration::write_outputs(const Candidate& best, const json& verification,
   json rep;
   rep["target"] = opt_.target_origin;
   rep["base_config"] = opt_.config_origin;
-  rep["contact_law"] = "linear";
+  rep["contact_law"] =
+      base_.material.contact_law == ContactLaw::HertzMindlin ? "hertz_mindlin" : "linear";
   rep["tolerances"] = {{"E_rel", tol_.e_rel},
                        {"nu_rel", tol_.nu_rel},
                        {"phi_deg", tol_.phi_deg},

@@ -14,4 +14,6 @@ triax_add_fuzzer(packing SOURCES fuzz_packing.cpp LIBS triax_engine)
 find_package(HDF5 REQUIRED COMPONENTS C)
 triax_add_fuzzer(results SOURCES fuzz_results.cpp LIBS triax_formats hdf5::hdf5)
 triax_add_fuzzer(reference_csv SOURCES fuzz_reference_csv.cpp
-                 ${PROJECT_SOURCE_DIR}/app/studio/reference_data.cpp)
+                 ${PROJECT_SOURCE_DIR}/app/plots/reference_data.cpp)
+triax_add_fuzzer(sweep_table SOURCES fuzz_sweep_table.cpp LIBS triax_studies)
+triax_add_fuzzer(calibration_target SOURCES fuzz_calibration_target.cpp LIBS triax_studies)

@@ -1,7 +1,7 @@
-// The studio's reference-curve CSV reader (assets/reference/*.csv).
-#include "app/studio/reference_data.hpp"
+// The reference-curve CSV reader (studio and triax plot) (assets/reference/*.csv).
+#include "app/plots/reference_data.hpp"
 #include "tests/fuzz/fuzz_harness.hpp"
 
 TRIAX_FUZZ_TEXT(text) {
-  (void)triax::studio::parse_reference_csv(text, "fuzz", "fuzz.csv");
+  (void)triax::plots::parse_reference_csv(text, "fuzz", "fuzz.csv");
 }

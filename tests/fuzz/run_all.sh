@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Runs every fuzz target of BUILD ($1) for SECONDS ($2) each, one at a time, from its seed
+# Runs every fuzz target of BUILD ($1) (or only the NAMEs after SECONDS) for SECONDS ($2)
+# each, one at a time, from its seed
 # corpus tests/fuzz/corpus/NAME/ (read only) plus BUILD/corpus/NAME/ (what it finds);
 # crashes land in BUILD/artifacts/. Prints executions, corpus size and findings per
 # target; exits 1 if any target found something.
 set -uo pipefail
-build="$1"; seconds="${2:-60}"
+build="$1"; seconds="${2:-60}"; shift 2 || shift $#
+only=" $* "
 src="$(cd "$(dirname "$0")" && pwd)"
 mkdir -p "$build/artifacts"
 export LSAN_OPTIONS="suppressions=$src/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
@@ -12,6 +14,7 @@ status=0
 printf '%-16s %12s %10s %8s %s\n' target executions exec/s corpus findings
 for seeds in "$src"/corpus/*/; do
   name=$(basename "$seeds")
+  [ "$only" = "  " ] || [[ "$only" == *" $name "* ]] || continue
   bin="$build/bin/fuzz_$name"
   [ -x "$bin" ] || { echo "fuzz_$name: not built"; status=1; continue; }
   mkdir -p "$build/corpus/$name"
