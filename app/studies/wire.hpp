@@ -17,6 +17,7 @@ class Wire {
   Wire() = default;
   explicit Wire(std::vector<char> bytes) : b_(std::move(bytes)) {}
   const std::vector<char>& bytes() const { return b_; }
+  size_t remaining() const { return b_.size() - at_; }  // bytes not read yet
 
   template <class T>
   void put(const T& v) {
@@ -55,7 +56,8 @@ class Wire {
   template <class T>
   std::vector<T> get_vector() {
     const auto n = get<uint64_t>();
-    need(n * sizeof(T));
+    // n comes from the message: compare it without multiplying (a huge n must not wrap).
+    if (n > (b_.size() - at_) / sizeof(T)) throw std::runtime_error("truncated farm message");
     std::vector<T> v(n);
     if (n > 0) std::memcpy(v.data(), b_.data() + at_, n * sizeof(T));  // data() may be null
     at_ += n * sizeof(T);
@@ -64,7 +66,7 @@ class Wire {
 
  private:
   void need(size_t n) const {
-    if (at_ + n > b_.size()) throw std::runtime_error("truncated farm message");
+    if (n > b_.size() - at_) throw std::runtime_error("truncated farm message");
   }
   std::vector<char> b_;
   size_t at_ = 0;

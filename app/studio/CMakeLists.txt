@@ -71,3 +71,10 @@ target_compile_definitions(triax-studio PRIVATE
 # The lessons: their thread (no GL) in the core library, their panel in the studio.
 target_sources(triax_studio_core PRIVATE lesson_thread.cpp)
 target_sources(triax-studio PRIVATE lessons_panel.cpp)
+# Replays and kept files read in a helper process (the studio itself, --replay-helper), and
+# the scripted mode (--script): the source library is also linked by tests/studio.
+add_library(triax_studio_replay STATIC replay_source.cpp)
+target_include_directories(triax_studio_replay PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(triax_studio_replay PUBLIC triax_engine triax_formats Threads::Threads)
+target_sources(triax-studio PRIVATE script_runner.cpp)
+target_link_libraries(triax-studio PRIVATE triax_studio_replay)

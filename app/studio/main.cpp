@@ -4,6 +4,9 @@
 //   triax-studio --config FILE --autorun --screenshot out.png --after-seconds S --quit
 // runs the test, saves the whole window to PNG after S seconds and exits 0; a line
 // "triax-studio: ..." on stdout (and --report FILE as JSON) says how far the run got.
+//   triax-studio --script FILE [--report R]
+// applies the user actions listed in FILE between frames (script_runner.hpp) and exits when
+// the script ends (exit 1 if one of its expectations failed).
 #include <glad/gl.h>
 // glad first: it provides the GL declarations GLFW would otherwise pull from GL/gl.h.
 #include <GLFW/glfw3.h>
@@ -22,7 +25,9 @@
 
 #include "app/formats/config_file.hpp"
 #include "app/studio/asset_paths.hpp"
+#include "app/studio/replay_source.hpp"
 #include "app/studio/screenshot.hpp"
+#include "app/studio/script_runner.hpp"
 #include "app/studio/studio_app.hpp"
 
 namespace {
@@ -44,6 +49,7 @@ struct Options {
   std::string lesson;  // open this lesson and start it
   std::vector<std::string> lesson_sets;
   double max_fps = 25;  // the GUI shares the cores with the engine: 25 fps leaves it ~75 %
+  std::string script;   // --script FILE: scripted user actions
 };
 
 void glfw_error(int code, const char* what) {
@@ -72,10 +78,28 @@ std::string json_escape(const std::string& s) {
   return o;
 }
 
+// The replay's part of --report: whether it opened (what it holds) or why it failed.
+std::string replay_report_json(const triax::studio::StudioApp& app) {
+  std::string state = app.replay                  ? "open"
+                      : app.replay_opening        ? "opening"
+                      : !app.replay_error.empty() ? "failed"
+                                                  : "none";
+  std::string j = ", \"replay\": {\"state\": \"" + state + "\"";
+  if (app.replay)
+    j += ", \"path\": \"" + json_escape(app.replay->path) +
+         "\", \"curve_points\": " + std::to_string(app.replay->curve.size()) +
+         ", \"snapshots\": " + std::to_string(app.replay->snapshots);
+  j += ", \"error\": \"" + json_escape(app.replay_error) + "\"}";
+  j += ", \"kept_runs\": " + std::to_string(app.kept.size());
+  return j;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace triax::studio;
+  // Hidden: the studio started by itself to read a replayed file (replay_source.hpp).
+  if (argc >= 2 && std::string(argv[1]) == kReplayHelperFlag) return replay_helper_main(argc, argv);
   Options o;
   CLI::App cli{"Triax Studio: DEM drained triaxial tests with live plots and 3D views"};
   cli.add_option("--config", o.config, "TOML config to start from")->check(CLI::ExistingFile);
@@ -104,7 +128,22 @@ int main(int argc, char** argv) {
                  "Override a lesson parameter: key=value (repeatable; `triax lesson --list`)");
   cli.add_option("--max-fps", o.max_fps, "Frame-rate cap (leaves CPU to the engine)")
       ->check(CLI::Range(1.0, 1000.0));
+  cli.add_option("--script", o.script,
+                 "Apply the user actions in FILE between frames, then exit (start, pause, "
+                 "resume, stop, reset, preset NAME, replay PATH, close-replay, open-dialog NAME, "
+                 "close-dialog, wait-frames N, rss, repeat N ... end; see "
+                 "app/studio/script_runner.hpp)")
+      ->check(CLI::ExistingFile);
   CLI11_PARSE(cli, argc, argv);
+  std::unique_ptr<ScriptRunner> runner;
+  if (!o.script.empty()) {
+    try {
+      runner = std::make_unique<ScriptRunner>(ScriptRunner::load(o.script));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "triax-studio: --script: %s\n", e.what());
+      return 2;
+    }
+  }
   if ((o.quit || !o.screenshot.empty()) && o.after_seconds < 0 && !o.quit_when_done)
     o.after_seconds = 5;
 
@@ -172,11 +211,13 @@ int main(int argc, char** argv) {
     bool shot_done = o.screenshot.empty();
     while (!glfwWindowShouldClose(window)) {
       // Idle: sleep in the event wait; running: poll and redraw at the frame cap.
-      if (app->running() || app->movie.recording() || o.after_seconds >= 0 || sweep_running(*app))
+      if (app->running() || app->movie.recording() || o.after_seconds >= 0 || sweep_running(*app) ||
+          runner)
         glfwPollEvents();
       else
         glfwWaitEventsTimeout(0.1);
       const auto t_frame = clock::now();
+      const bool script_over = runner && !runner->step(*app);
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
@@ -190,6 +231,12 @@ int main(int argc, char** argv) {
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       const float scale = ImGui::GetIO().DisplayFramebufferScale.x;
       app->after_render(fb_w, fb_h, scale > 0 ? scale : 1.0f);
+      if (runner && !runner->screenshot.empty()) {
+        std::string err;
+        if (!save_framebuffer_png(runner->screenshot, fb_w, fb_h, &err))
+          std::fprintf(stderr, "triax-studio: %s\n", err.c_str());
+        runner->screenshot.clear();
+      }
 
       const double elapsed = std::chrono::duration<double>(clock::now() - t_start).count();
       const RunState rs = app->live.status.state;
@@ -221,6 +268,10 @@ int main(int argc, char** argv) {
       if (spent < budget)
         std::this_thread::sleep_for(std::chrono::duration<double>(budget - spent));
       if (due && (o.quit || ended)) break;
+      if (script_over) {
+        if (runner->failed()) rc = 1;
+        break;
+      }
     }
 
     // How far the run got (the scripted-mode test reads this).
@@ -252,7 +303,11 @@ int main(int argc, char** argv) {
         << ", \"steps_per_second\": " << st.steps_per_second
         << ", \"frames\": " << app->stats.frames << ", \"mean_fps\": " << mean_fps
         << ", \"gui_frame_ms\": " << app->stats.frame_ms << ", \"seconds\": " << elapsed
-        << ", \"error\": \"" << json_escape(st.error) << "\"}\n";
+        << ", \"error\": \"" << json_escape(st.error) << "\"" << replay_report_json(*app)
+        << (runner ? ", \"script\": \"" +
+                         json_escape(runner->failed() ? runner->failure() : "done") + "\""
+                   : "")
+        << "}\n";
     }
     // app (and its simulation thread, joined) goes before the GL context.
   }

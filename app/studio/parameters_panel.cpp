@@ -79,6 +79,18 @@ void load_preset(StudioApp& app, const char* file, const char* what) {
 
 }  // namespace
 
+bool apply_preset(StudioApp& app, const std::string& name) {
+  if (name == "labenne")
+    load_preset(app, "labenne.toml", "Labenne sand (paper)");
+  else if (name == "quick")
+    load_preset(app, "quick.toml", "quick sample");
+  else if (name == "no-rolling")
+    app.edit.material.beta = 0;  // as the "No rolling (b=0)" button
+  else
+    return false;
+  return true;
+}
+
 void draw_parameters_panel(StudioApp& app, ImVec2 pos, ImVec2 size) {
   place_window(pos, size);
   if (!ImGui::Begin("Parameters", nullptr, kTiledWindow)) {

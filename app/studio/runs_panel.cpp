@@ -86,7 +86,12 @@ void draw_runs_panel(StudioApp& app) {
       ImGui::SameLine();
       ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(palette_color(k.color)), "%s",
                          k.name.c_str());
+      if (i == 0 && app.open_kept_menu) {  // scripted "open-dialog kept": as a right-click
+        ImGui::OpenPopup("ctx");
+        app.open_kept_menu = false;
+      }
       if (ImGui::BeginPopupContextItem("ctx")) {
+        if (app.close_menus) ImGui::CloseCurrentPopup();
         ImGui::SetNextItemWidth(220);
         ImGui::InputText("name", &k.name);
         if (ImGui::Button("Remove")) remove = static_cast<int>(i);
@@ -99,6 +104,7 @@ void draw_runs_panel(StudioApp& app) {
       ImGui::PopID();
     }
     if (remove >= 0) app.kept.erase(app.kept.begin() + remove);
+    app.close_menus = false;
     reference_row(app.paper, s3);
     reference_row(app.lab, s3);
     ImGui::EndTable();

@@ -126,54 +126,20 @@ void StudioApp::keep_current_run(const std::string& name) {
 }
 
 void StudioApp::keep_results_file(const std::string& path) {
-  try {
-    ResultsReader r(path);
-    r.verify();
-    KeptRun k;
-    k.curve = r.curve();
-    try {
-      k.config = parse_config(r.config_toml(), path);
-    } catch (const std::exception&) {
-      // An older or foreign config: the curve is still worth showing.
-    }
-    k.macro = extract_macro(k.curve, k.config.test.small_strain);
-    const auto dir = std::filesystem::path(path).parent_path().filename().string();
-    k.name = (dir.empty() ? std::string("file") : dir) + ": " + describe_config(k.config);
-    k.color = static_cast<int>(kept.size()) + 1;
-    kept.push_back(std::move(k));
-    say("kept " + path + " as an overlay");
-  } catch (const std::exception& e) {
-    say(std::string("cannot keep results: ") + e.what(), true);
-  }
+  // Read by a helper process like a replay; poll_replay() adds the kept run when it is done.
+  kept_loading.push_back(std::make_shared<ReplaySource>(path));
+  say("reading " + path + " ...");
 }
 
 void StudioApp::open_replay(const std::string& path) {
-  try {
-    Replay r;
-    r.path = path;
-    r.reader = std::make_shared<ResultsReader>(path);
-    r.reader->verify();  // a damaged file is refused with the dataset's name
-    r.curve = r.reader->curve();
-    r.snapshots = r.reader->snapshot_count();
-    r.config_toml = r.reader->config_toml();
-    r.macro = extract_macro(r.curve);
-    if (!r.curve.empty()) r.sigma3 = r.curve.front().sigma3;
-    if (auto s = r.reader->summary()) r.sigma3 = s->sigma3;
-    replay = std::move(r);
-    view3d.set_reference(nullptr);
-    if (replay->snapshots > 0) {
-      view3d.set_reference(std::make_shared<const Snapshot>(replay->reader->snapshot(0)));
-      load_replay_snapshot(0);
-    }
-    say("replaying " + path + " (" + std::to_string(replay->snapshots) + " snapshots, " +
-        std::to_string(replay->curve.size()) + " curve points)");
-  } catch (const std::exception& e) {
-    replay.reset();
-    say(std::string("cannot open results: ") + e.what(), true);
-  }
+  close_replay();
+  replay_error.clear();
+  replay_opening = std::make_shared<ReplaySource>(path);  // opens and verifies in a helper
+  say("opening " + path + " (checked in a helper process) ...");
 }
 
 void StudioApp::close_replay() {
+  replay_opening.reset();
   if (!replay) return;
   replay.reset();
   view3d.set_reference(nullptr);
@@ -184,18 +150,87 @@ void StudioApp::load_replay_snapshot(int k) {
   k = std::clamp(k, 0, static_cast<int>(replay->snapshots) - 1);
   replay->cursor = k;
   if (replay->loaded == k) return;
-  try {
-    replay->snapshot = std::make_shared<const Snapshot>(replay->reader->snapshot(k));
-    replay->fabric = std::make_shared<const Fabric>(compute_fabric(*replay->snapshot));
-    replay->loaded = k;
-  } catch (const std::exception& e) {
-    say(std::string("cannot read snapshot: ") + e.what(), true);
+  replay->source->request_snapshot(static_cast<size_t>(k));  // arrives in poll_replay()
+}
+
+// Every frame: what the helpers handed back. A failed helper (crash, kill, damaged file,
+// garbage) closes its replay with a message; kept runs and the live run go on.
+void StudioApp::poll_replay() {
+  if (replay_opening) {
+    const auto src = replay_opening;
+    const auto state = src->state();
+    if (state == ReplaySource::State::Failed) {
+      replay_error = src->error();
+      replay_opening.reset();
+      say("cannot open results: " + replay_error, true);
+    } else if (state == ReplaySource::State::Ready) {
+      const auto info = src->info();
+      Replay r;
+      r.path = src->path();
+      r.source = src;
+      r.curve = info->curve;
+      r.snapshots = info->snapshots;
+      r.config_toml = info->config_toml;
+      r.macro = extract_macro(r.curve);
+      if (!r.curve.empty()) r.sigma3 = r.curve.front().sigma3;
+      if (info->summary_sigma3) r.sigma3 = *info->summary_sigma3;
+      if (info->first) {
+        r.snapshot = info->first;
+        r.fabric = info->first_fabric;
+        r.loaded = 0;
+      }
+      replay_opening.reset();
+      replay = std::move(r);
+      view3d.set_reference(info->first);
+      say("replaying " + replay->path + " (" + std::to_string(replay->snapshots) + " snapshots, " +
+          std::to_string(replay->curve.size()) + " curve points)");
+    }
+  }
+  if (replay) {
+    if (replay->source->state() == ReplaySource::State::Failed) {
+      replay_error = replay->source->error();
+      const std::string path = replay->path;
+      close_replay();
+      say("replay of " + path + " closed: " + replay_error, true);
+    } else if (auto f = replay->source->take_frame()) {
+      replay->snapshot = f->snapshot;
+      replay->fabric = f->fabric;
+      replay->loaded = static_cast<int>(f->index);
+    }
+  }
+  for (size_t i = 0; i < kept_loading.size();) {
+    const auto src = kept_loading[i];
+    const auto state = src->state();
+    if (state == ReplaySource::State::Opening) {
+      ++i;
+      continue;
+    }
+    kept_loading.erase(kept_loading.begin() + static_cast<std::ptrdiff_t>(i));
+    if (state == ReplaySource::State::Failed) {
+      say("cannot keep results: " + src->error(), true);
+      continue;
+    }
+    const auto info = src->info();
+    KeptRun k;
+    k.curve = info->curve;
+    try {
+      k.config = parse_config(info->config_toml, src->path());
+    } catch (const std::exception&) {
+      // An older or foreign config: the curve is still worth showing.
+    }
+    k.macro = extract_macro(k.curve, k.config.test.small_strain);
+    const auto dir = std::filesystem::path(src->path()).parent_path().filename().string();
+    k.name = (dir.empty() ? std::string("file") : dir) + ": " + describe_config(k.config);
+    k.color = static_cast<int>(kept.size()) + 1;
+    kept.push_back(std::move(k));
+    say("kept " + src->path() + " as an overlay");
   }
 }
 
 void StudioApp::frame(ImVec2 d) {
   poll_simulation();
   poll_sweep(*this);
+  poll_replay();
   sim.set_live_snapshots(!replay);
   if (saving.valid() && saving.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
     const std::string m = saving.get();
@@ -228,26 +263,31 @@ void StudioApp::frame(ImVec2 d) {
   place_window({left_w + mid_w, plots_h}, {right_w, h - plots_h});
   if (ImGui::Begin("Runs", nullptr, kTiledWindow | ImGuiWindowFlags_NoTitleBar)) {
     if (ImGui::BeginTabBar("bottom-right")) {
-      if (ImGui::BeginTabItem("Macro parameters & compare")) {
+      auto tab = [&](const char* name) {  // a scripted "open-dialog NAME" selects the tab
+        return select_tab == name ? ImGuiTabItemFlags_SetSelected : 0;
+      };
+      if (ImGui::BeginTabItem("Macro parameters & compare", nullptr, tab("runs"))) {
         draw_runs_panel(*this);
         ImGui::EndTabItem();
       }
-      if (ImGui::BeginTabItem("Save / replay")) {
+      if (ImGui::BeginTabItem("Save / replay", nullptr, tab("files"))) {
         draw_files_panel(*this);
         ImGui::EndTabItem();
       }
-      if (ImGui::BeginTabItem("Sweep", nullptr,
-                              select_sweep_tab ? ImGuiTabItemFlags_SetSelected : 0)) {
+      if (ImGui::BeginTabItem(
+              "Sweep", nullptr,
+              select_sweep_tab || select_tab == "sweep" ? ImGuiTabItemFlags_SetSelected : 0)) {
         draw_sweep_panel(*this);
         ImGui::EndTabItem();
       }
       select_sweep_tab = false;
-      if (ImGui::BeginTabItem("Lessons")) {
+      if (ImGui::BeginTabItem("Lessons", nullptr, tab("lessons"))) {
         draw_lessons_tab(*this);
         ImGui::EndTabItem();
       }
       ImGui::EndTabBar();
     }
+    select_tab.clear();
   }
   ImGui::End();
   draw_status_bar(*this, {0, h}, {d.x, status_h});

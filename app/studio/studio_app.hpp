@@ -14,6 +14,7 @@
 #include "app/studio/lesson_ui.hpp"
 #include "app/studio/movie_recorder.hpp"
 #include "app/studio/reference_data.hpp"
+#include "app/studio/replay_source.hpp"
 #include "app/studio/simulation_thread.hpp"
 #include "app/studio/view3d_panel.hpp"
 #include "engine/macro.hpp"
@@ -49,10 +50,11 @@ struct KeptRun {
   int color = 0;
 };
 
-// A results.h5 opened for replay: its curve, and snapshots read on demand.
+// A results.h5 opened for replay: its curve, and snapshots read on demand, all through a
+// helper process (replay_source.hpp): no libhdf5 call on the file in the studio.
 struct Replay {
   std::string path;
-  std::shared_ptr<ResultsReader> reader;
+  std::shared_ptr<ReplaySource> source;
   std::vector<CurvePoint> curve;
   MacroParameters macro;
   size_t snapshots = 0;
@@ -131,9 +133,20 @@ class StudioApp {
   void open_replay(const std::string& path);
   void close_replay();
   void load_replay_snapshot(int k);
+  // Replays and kept files being opened by their helpers; the last replay failure (shown in
+  // the status bar, and in --report).
+  std::shared_ptr<ReplaySource> replay_opening;
+  std::vector<std::shared_ptr<ReplaySource>> kept_loading;
+  std::string replay_error;
+  // One-shot UI requests of the scripted mode (script_runner.hpp), honoured by the panels as
+  // a click would be: bring a bottom-right tab forward, open/close a kept run's menu.
+  std::string select_tab;  // "runs", "files", "sweep", "lessons"
+  bool open_kept_menu = false;
+  bool close_menus = false;
 
  private:
   void poll_simulation();
+  void poll_replay();
 };
 
 // Panels (one file each). `pos`/`size` place the window in the tiled layout.
@@ -146,6 +159,8 @@ void draw_runs_panel(StudioApp& app);   // a tab inside the bottom-right window
 void draw_files_panel(StudioApp& app);  // a tab inside the bottom-right window
 void draw_status_bar(StudioApp& app, ImVec2 pos, ImVec2 size);
 void draw_sweep_panel(StudioApp& app);  // a tab inside the bottom-right window
+// The Parameters panel's preset buttons by name ("labenne", "quick", "no-rolling").
+bool apply_preset(StudioApp& app, const std::string& name);
 // Sweeps (sweep_panel.cpp): every frame, the rows' new curve points into their overlays;
 // "KEY=v1,v2,v3" over the edited config (scripted mode); whether one runs / has ended.
 void poll_sweep(StudioApp& app);
