@@ -352,6 +352,19 @@ int replay_helper_main(int argc, char** argv) {
   return rc;
 }
 
+std::vector<char> encode_replay_snapshot(const Snapshot& s) {
+  Wire w;
+  put_snapshot(w, s);
+  return w.bytes();
+}
+
+Snapshot decode_replay_snapshot(std::vector<char> bytes) {
+  Wire w(std::move(bytes));
+  Snapshot s = get_snapshot(w);
+  if (w.remaining() != 0) throw std::runtime_error("trailing bytes after the snapshot");
+  return s;
+}
+
 // --- the studio's side -------------------------------------------------------------------
 
 const char* replay_state_name(ReplaySource::State s) {

@@ -113,6 +113,11 @@ class ReplaySource {
 
 const char* replay_state_name(ReplaySource::State s);
 
+// A snapshot as the helper sends it, and read back with every check the studio makes (throws
+// std::runtime_error on anything inconsistent: lengths, contact ids, radii, wall codes).
+std::vector<char> encode_replay_snapshot(const Snapshot& s);
+Snapshot decode_replay_snapshot(std::vector<char> bytes);
+
 // The helper's side: opens and verifies `path`, then serves requests read from `in_fd` on
 // `out_fd` until end of file. Returns the process exit code (0, or 2 when the file is refused).
 int run_replay_helper(const std::string& path, int in_fd, int out_fd);

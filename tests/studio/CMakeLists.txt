@@ -85,3 +85,10 @@ if(XVFB_RUN AND TARGET triax-studio)
   set_tests_properties(studio_scripted_lesson PROPERTIES TIMEOUT 120
     PASS_REGULAR_EXPRESSION "triax-studio: lesson=rolling-ball state=(running|finished) fraction=0\\.[1-9]|fraction=1\\.000")
 endif()
+# (5) Replays read in a helper process (issue 13): the helper hands back what the reader
+# reads; damaged/truncated files, killed/garbage/hung helpers fail cleanly. No GL.
+if(TARGET triax_studio_replay)
+  add_executable(studio_test_replay_source test_replay_source.cpp)
+  target_link_libraries(studio_test_replay_source PRIVATE triax_studio_replay GTest::gtest)
+  gtest_discover_tests(studio_test_replay_source DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endif()
