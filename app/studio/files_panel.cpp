@@ -117,6 +117,15 @@ void draw_files_panel(StudioApp& app) {
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Add the file's curves to the plots as a kept run (compare runs)");
+  // Replays are read by a helper process (replay_source.hpp): its progress, or why it failed.
+  if (app.replay_opening) {
+    ImGui::TextDisabled("opening %s (checked in a helper process) ...",
+                        app.replay_opening->path().c_str());
+  } else if (!app.replay && !app.replay_error.empty()) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextColored({1, 0.45f, 0.45f, 1}, "replay failed: %s", app.replay_error.c_str());
+    ImGui::PopTextWrapPos();
+  }
   if (app.replay) {
     Replay& r = *app.replay;
     ImGui::BeginDisabled(busy || r.snapshots == 0);

@@ -92,3 +92,9 @@ if(TARGET triax_studio_replay)
   target_link_libraries(studio_test_replay_source PRIVATE triax_studio_replay GTest::gtest)
   gtest_discover_tests(studio_test_replay_source DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endif()
+if(XVFB_RUN AND TARGET triax-studio AND TARGET triax)
+  add_test(NAME studio_replay_scripted
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/replay_scripted.sh $<TARGET_FILE:triax-studio>
+            $<TARGET_FILE:triax> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/replay_scripted)
+  set_tests_properties(studio_replay_scripted PROPERTIES TIMEOUT 300)
+endif()
