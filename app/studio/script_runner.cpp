@@ -1,6 +1,7 @@
 #include "app/studio/script_runner.hpp"
 
 #include <dirent.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -88,6 +89,23 @@ ProcessUsage process_usage() {
       if (e->d_name[0] != '.') ++u.fds;
     closedir(d);
     --u.fds;  // the directory's own descriptor
+  }
+  const std::string self = std::to_string(getpid());
+  if (DIR* d = opendir("/proc")) {
+    while (const dirent* e = readdir(d)) {
+      if (e->d_name[0] < '1' || e->d_name[0] > '9') continue;
+      std::ifstream f(std::string("/proc/") + e->d_name + "/stat");
+      std::string stat;
+      std::getline(f, stat);
+      // "pid (comm) state ppid ...": comm may hold spaces, so read after the last ')'.
+      const size_t close = stat.rfind(')');
+      if (close == std::string::npos) continue;
+      std::istringstream rest(stat.substr(close + 1));
+      std::string state, ppid;
+      rest >> state >> ppid;
+      if (ppid == self) ++u.children;
+    }
+    closedir(d);
   }
   return u;
 }
@@ -359,9 +377,10 @@ bool ScriptRunner::run(StudioApp& app, const ScriptCommand& c) {
       fail(c, std::to_string(app.kept.size()) + " runs are kept");
   } else if (op == "rss") {
     const ProcessUsage u = process_usage();
-    std::printf("triax-studio: rss %s rss_kb=%ld fds=%d threads=%d frames=%lld kept=%zu\n",
-                c.args[0].empty() ? "-" : c.args[0].c_str(), u.rss_kb, u.fds, u.threads,
-                static_cast<long long>(app.stats.frames), app.kept.size());
+    std::printf(
+        "triax-studio: rss %s rss_kb=%ld fds=%d threads=%d children=%d frames=%lld kept=%zu\n",
+        c.args[0].empty() ? "-" : c.args[0].c_str(), u.rss_kb, u.fds, u.threads, u.children,
+        static_cast<long long>(app.stats.frames), app.kept.size());
     std::fflush(stdout);
   } else if (op == "screenshot") {
     screenshot = c.args[0];

@@ -47,6 +47,7 @@ struct ProcessUsage {
   long rss_kb = 0;
   int fds = 0;
   int threads = 0;
+  int children = 0;  // processes whose parent is this one (a helper not reaped shows here)
 };
 ProcessUsage process_usage();
 

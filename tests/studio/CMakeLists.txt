@@ -98,3 +98,11 @@ if(XVFB_RUN AND TARGET triax-studio AND TARGET triax)
             $<TARGET_FILE:triax> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/replay_scripted)
   set_tests_properties(studio_replay_scripted PROPERTIES TIMEOUT 300)
 endif()
+# The soak (tests/studio/soak.sh, 200 cycles by default: minutes, run by hand) in a short
+# 20-cycle variant: RSS growth, descriptors and helper processes after the cycles.
+if(XVFB_RUN AND TARGET triax-studio AND TARGET triax)
+  add_test(NAME studio_soak_short
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh $<TARGET_FILE:triax-studio>
+            $<TARGET_FILE:triax> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/soak_short 20)
+  set_tests_properties(studio_soak_short PROPERTIES TIMEOUT 180)
+endif()
