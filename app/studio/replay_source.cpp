@@ -381,15 +381,8 @@ const char* replay_state_name(ReplaySource::State s) {
 
 ReplaySource::ReplaySource(std::string path, ReplaySourceOptions options)
     : path_(std::move(path)), opt_(std::move(options)) {
-  if (opt_.helper.empty()) {
-    char exe[4096];
-    const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (n <= 0) {
-      fail(std::string("cannot find the studio's executable: ") + std::strerror(errno));
-      return;
-    }
-    opt_.helper = {std::string(exe, static_cast<size_t>(n)), kReplayHelperFlag};
-  }
+  // This very executable, even if its file was replaced since (an upgrade while it runs).
+  if (opt_.helper.empty()) opt_.helper = {"/proc/self/exe", kReplayHelperFlag};
   int sv[2];
   if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) {
     fail(std::string("cannot create the replay helper's socket: ") + std::strerror(errno));
@@ -400,12 +393,15 @@ ReplaySource::ReplaySource(std::string path, ReplaySourceOptions options)
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  // The helper's stdin and stdout are its end of the socket (dup2 clears close-on-exec);
-  // every other descriptor of the studio stays closed in it.
+  // The helper's stdin and stdout are its end of the socket (dup2 clears close-on-exec),
+  // stderr the studio's.
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_adddup2(&fa, sv[1], STDIN_FILENO);
   posix_spawn_file_actions_adddup2(&fa, sv[1], STDOUT_FILENO);
+  // Descriptors the studio opened without close-on-exec (e.g. a results file being saved)
+  // are not the helper's business.
+  posix_spawn_file_actions_addclosefrom_np(&fa, 3);
   pid_t pid = -1;
   const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);

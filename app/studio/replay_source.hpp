@@ -2,7 +2,7 @@
 // the studio: libhdf5 1.10.8 has known crashes on crafted files (its SECURITY.md advises a
 // sandbox), and a studio with kept runs and a live test must survive them.
 //
-// The studio fork+execs itself as `triax-studio --replay-helper FILE` (posix_spawn: the
+// The studio starts itself again as `/proc/self/exe --replay-helper FILE` (posix_spawn: the
 // studio has threads). The helper opens the file, runs ResultsReader::verify() (every
 // dataset's Fletcher-32, every group's digest) and answers requests on a socket pair:
 // curve, config, summary, snapshot k, as length-prefixed plain binary (app/studies/wire.hpp).

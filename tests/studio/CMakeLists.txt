@@ -100,7 +100,8 @@ if(XVFB_RUN AND TARGET triax-studio AND TARGET triax)
 endif()
 # The soak (tests/studio/soak.sh, 200 cycles by default: minutes, run by hand) in a short
 # 20-cycle variant: RSS growth, descriptors and helper processes after the cycles.
-if(XVFB_RUN AND TARGET triax-studio AND TARGET triax)
+# Not under AddressSanitizer: its quarantine holds freed memory, so RSS is no measure there.
+if(XVFB_RUN AND TARGET triax-studio AND TARGET triax AND NOT TRIAX_ASAN)
   add_test(NAME studio_soak_short
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh $<TARGET_FILE:triax-studio>
             $<TARGET_FILE:triax> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/soak_short 20)
