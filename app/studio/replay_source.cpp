@@ -512,6 +512,10 @@ std::string ReplaySource::child_end_reason() {
   int status = 0;
   pid_t got = 0;
   for (int i = 0; i < 200 && got == 0; ++i) {  // up to ~2 s for a helper that is exiting
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      if (stop_) break;  // the studio is closing the replay: do not make it wait
+    }
     got = waitpid(pid_, &status, WNOHANG);
     if (got == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }

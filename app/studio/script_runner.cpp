@@ -351,12 +351,12 @@ bool ScriptRunner::run(StudioApp& app, const ScriptCommand& c) {
     } else {
       app.select_tab = c.args[0];
     }
-    frames_left_ = 2;  // drawn at least once before the next command
+    frames_left_ = 1;  // drawn (opened in this frame) before the next command
     return until(Wait::Frames, 0);
   } else if (op == "close-dialog") {
     app.close_menus = true;
     app.select_tab = "runs";
-    frames_left_ = 2;
+    frames_left_ = 1;
     return until(Wait::Frames, 0);
   } else if (op == "wait-frames") {
     if (c.count == 0) return true;
