@@ -112,4 +112,19 @@ grep -q "signal 9" <<<"$err" || fail "(c) $err"
 [ "$(json "$work/c.json" "d['state']")" = running ] || fail "(c) live run: $(cat "$work/c.json")"
 [ "$(json "$work/c.json" "d['steps'] > 0")" = True ] || fail "(c) no steps: $(cat "$work/c.json")"
 echo "(c) ok: $err; live run $(json "$work/c.json" "d['state'], d['steps']")"
+
+# The scripted mode itself: a bad line is refused before any window opens (exit 2, FILE:LINE);
+# a disabled button fails the script (exit 1), as a click on it would do nothing.
+printf 'repeat 2\n  start\n  wiat-frames 3\nend\n' >"$work/bad.txt"
+rc=0; "$studio" --script "$work/bad.txt" >"$work/bad.out" 2>&1 || rc=$?
+[ $rc -eq 2 ] || fail "bad script: exit $rc"
+grep -q "bad.txt:3: unknown command 'wiat-frames'" "$work/bad.out" || fail "bad script: $(cat "$work/bad.out")"
+printf 'repeat 2\n  start\n' >"$work/open.txt"
+rc=0; "$studio" --script "$work/open.txt" >"$work/open.out" 2>&1 || rc=$?
+[ $rc -eq 2 ] && grep -q "open.txt:1: 'repeat' without 'end'" "$work/open.out" || fail "unclosed repeat: exit $rc $(cat "$work/open.out")"
+printf 'pause\n' >"$work/disabled.txt"
+rc=0; xrun --script "$work/disabled.txt" --report "$work/disabled.json" >"$work/disabled.out" 2>&1 || rc=$?
+[ $rc -eq 1 ] || fail "pause while idle: exit $rc"
+grep -q "disabled.txt:1: pause: the button is disabled (state idle)" "$work/disabled.out" || fail "$(cat "$work/disabled.out")"
+echo "script errors ok"
 echo "studio replay scripted: ok"
