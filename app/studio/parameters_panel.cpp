@@ -80,14 +80,16 @@ void load_preset(StudioApp& app, const char* file, const char* what) {
 }  // namespace
 
 bool apply_preset(StudioApp& app, const std::string& name) {
-  if (name == "labenne")
+  if (name == "labenne") {
     load_preset(app, "labenne.toml", "Labenne sand (paper)");
-  else if (name == "quick")
+  } else if (name == "quick") {
     load_preset(app, "quick.toml", "quick sample");
-  else if (name == "no-rolling")
-    app.edit.material.beta = 0;  // as the "No rolling (b=0)" button
-  else
+  } else if (name == "no-rolling") {  // as the "No rolling (b=0)" button
+    app.edit.material.beta = 0;
+    app.say("beta = 0: no rolling resistance (same sample and seed)");
+  } else {
     return false;
+  }
   return true;
 }
 

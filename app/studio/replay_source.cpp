@@ -509,22 +509,26 @@ void ReplaySource::fail(const std::string& why) {
 
 // Called when the socket ended: how the helper ended (reaps it; kills it if it lingers).
 std::string ReplaySource::child_end_reason() {
+  // waitpid and kill only under m_, together with reaped_: the destructor's kill must never
+  // reach a pid that has been reaped (and may have been reused).
   int status = 0;
   pid_t got = 0;
-  for (int i = 0; i < 200 && got == 0; ++i) {  // up to ~2 s for a helper that is exiting
+  bool closing = false;
+  for (int i = 0; i < 200 && got == 0 && !closing; ++i) {  // ~2 s for a helper that is exiting
     {
       std::lock_guard<std::mutex> lock(m_);
-      if (stop_) break;  // the studio is closing the replay: do not make it wait
+      if (reaped_) return "the replay helper's channel closed";
+      closing = stop_;  // the studio is closing the replay: do not make it wait
+      got = waitpid(pid_, &status, WNOHANG);
+      if (got == pid_) reaped_ = true;
     }
-    got = waitpid(pid_, &status, WNOHANG);
-    if (got == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (got == 0 && !closing) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   if (got == 0) {
-    kill(pid_, SIGKILL);
-    got = waitpid(pid_, &status, 0);
-  }
-  {
     std::lock_guard<std::mutex> lock(m_);
+    kill(pid_, SIGKILL);
+    while ((got = waitpid(pid_, &status, 0)) < 0 && errno == EINTR) {
+    }
     if (got == pid_) reaped_ = true;
   }
   if (got != pid_) return "the replay helper's channel closed";

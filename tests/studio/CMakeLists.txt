@@ -107,3 +107,17 @@ if(XVFB_RUN AND TARGET triax-studio AND TARGET triax AND NOT TRIAX_ASAN)
             $<TARGET_FILE:triax> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/soak_short 20)
   set_tests_properties(studio_soak_short PROPERTIES TIMEOUT 180)
 endif()
+# The replay source's worker thread and the GUI thread under ThreadSanitizer (the source and
+# the test instrumented; the formats and engine libraries as they are).
+if(TARGET triax_studio_replay AND NOT TRIAX_TSAN AND NOT TRIAX_ASAN)
+  add_executable(studio_test_replay_source_tsan test_replay_source.cpp
+    ${PROJECT_SOURCE_DIR}/app/studio/replay_source.cpp)
+  target_include_directories(studio_test_replay_source_tsan PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(studio_test_replay_source_tsan PRIVATE triax_formats triax_engine
+    Threads::Threads GTest::gtest)
+  target_compile_options(studio_test_replay_source_tsan PRIVATE -fsanitize=thread -g -O1)
+  target_link_options(studio_test_replay_source_tsan PRIVATE -fsanitize=thread)
+  add_test(NAME studio_replay_source_tsan COMMAND studio_test_replay_source_tsan)
+  set_tests_properties(studio_replay_source_tsan PROPERTIES TIMEOUT 300
+    ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1")
+endif()
