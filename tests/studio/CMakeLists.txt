@@ -85,3 +85,39 @@ if(XVFB_RUN AND TARGET triax-studio)
   set_tests_properties(studio_scripted_lesson PROPERTIES TIMEOUT 120
     PASS_REGULAR_EXPRESSION "triax-studio: lesson=rolling-ball state=(running|finished) fraction=0\\.[1-9]|fraction=1\\.000")
 endif()
+# (5) Replays read in a helper process (issue 13): the helper hands back what the reader
+# reads; damaged/truncated files, killed/garbage/hung helpers fail cleanly. No GL.
+if(TARGET triax_studio_replay)
+  add_executable(studio_test_replay_source test_replay_source.cpp)
+  target_link_libraries(studio_test_replay_source PRIVATE triax_studio_replay GTest::gtest)
+  gtest_discover_tests(studio_test_replay_source DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endif()
+if(XVFB_RUN AND TARGET triax-studio AND TARGET triax)
+  add_test(NAME studio_replay_scripted
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/replay_scripted.sh $<TARGET_FILE:triax-studio>
+            $<TARGET_FILE:triax> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/replay_scripted)
+  set_tests_properties(studio_replay_scripted PROPERTIES TIMEOUT 300)
+endif()
+# The soak (tests/studio/soak.sh, 200 cycles by default: minutes, run by hand) in a short
+# 20-cycle variant: RSS growth, descriptors and helper processes after the cycles.
+# Not under AddressSanitizer: its quarantine holds freed memory, so RSS is no measure there.
+if(XVFB_RUN AND TARGET triax-studio AND TARGET triax AND NOT TRIAX_ASAN)
+  add_test(NAME studio_soak_short
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh $<TARGET_FILE:triax-studio>
+            $<TARGET_FILE:triax> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/soak_short 20)
+  set_tests_properties(studio_soak_short PROPERTIES TIMEOUT 180)
+endif()
+# The replay source's worker thread and the GUI thread under ThreadSanitizer (the source and
+# the test instrumented; the formats and engine libraries as they are).
+if(TARGET triax_studio_replay AND NOT TRIAX_TSAN AND NOT TRIAX_ASAN)
+  add_executable(studio_test_replay_source_tsan test_replay_source.cpp
+    ${PROJECT_SOURCE_DIR}/app/studio/replay_source.cpp)
+  target_include_directories(studio_test_replay_source_tsan PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(studio_test_replay_source_tsan PRIVATE triax_formats triax_engine
+    Threads::Threads GTest::gtest)
+  target_compile_options(studio_test_replay_source_tsan PRIVATE -fsanitize=thread -g -O1)
+  target_link_options(studio_test_replay_source_tsan PRIVATE -fsanitize=thread)
+  add_test(NAME studio_replay_source_tsan COMMAND studio_test_replay_source_tsan)
+  set_tests_properties(studio_replay_source_tsan PROPERTIES TIMEOUT 300
+    ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1")
+endif()
