@@ -13,7 +13,6 @@ add_executable(triax
   sweep_command.cpp
   plot_command.cpp
   render_panels.cpp
-  checkpointing.cpp
   child_probe.cpp
   resume_command.cpp)
 target_link_libraries(triax PRIVATE triax_engine triax_formats triax_render CLI11::CLI11)

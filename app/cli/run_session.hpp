@@ -5,7 +5,7 @@
 #include <atomic>
 #include <string>
 
-#include "app/cli/checkpointing.hpp"
+#include "app/studies/checkpointing.hpp"
 #include "engine/triaxial_config.hpp"
 #include "engine/triaxial_test.hpp"
 

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 
+#include "app/cli/checkpoint_options.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/config_options.hpp"
 #include "app/cli/run_session.hpp"
@@ -32,6 +33,7 @@ struct SweepOptions {
   int task_index = -1;
   bool force = false;
   bool quiet = false;
+  std::string checkpoint_every;
 };
 
 std::string clock_text(double s) {
@@ -109,6 +111,9 @@ class SweepProgress {
     }
     if (quiet_) return;
     const MacroParameters& m = r.summary.macro;
+    if (r.resumed_from_step >= 0)
+      std::fprintf(stderr, "sweep: %s resumed from its checkpoint at step %lld\n", label.c_str(),
+                   static_cast<long long>(r.resumed_from_step));
     if (r.status == JobStatus::Done)
       std::fprintf(stderr,
                    "sweep: %s done in %.1f s: E = %.1f MPa, nu = %.3f, phi = %.2f deg, "
@@ -170,6 +175,7 @@ int sweep(const SweepOptions& o) {
   }
   if (o.config.threads >= 0)
     for (SweepRow& r : rows) r.config.test.threads = o.config.threads;
+  const CheckpointPolicy checkpoint = checkpoint_policy_or_exit(o.checkpoint_every);
   if (o.task_index >= static_cast<int>(rows.size())) {
     std::fprintf(stderr, "triax: --task-index %d: the table has %zu rows (0 to %zu)\n",
                  o.task_index, rows.size(), rows.size() - 1);
@@ -218,6 +224,8 @@ int sweep(const SweepOptions& o) {
     j.config = r.config;
     j.out_dir = dir;
     j.keep_curve = false;
+    j.checkpoint = checkpoint;
+    j.resume = !o.force;  // a row a killed sweep left unfinished continues from its checkpoint
     std::string cells;
     for (const std::string& s : r.sets) cells += (cells.empty() ? "" : " ") + s;
     j.label = "row " + std::to_string(r.index) + " (" + cells + ")";
@@ -281,8 +289,10 @@ void add_sweep_command(CLI::App& app) {
       "or a TOML grid (TABLE ending .toml), each key a list, rows = the Cartesian product:\n"
       "    material.beta = [0, 0.05, 0.1, 0.15]\n    test.sigma3_kpa = [100, 200, 300]\n"
       "The table is checked before anything runs (a bad key or value names its row and "
-      "column: exit 2). A rerun resumes: rows already done (same config) are skipped; --force "
-      "reruns them. A failing row is recorded as failed and the others go on.\n"
+      "column: exit 2). A rerun resumes: rows already done (same config) are skipped, a row "
+      "left unfinished continues from its DIR/row_NNNN/checkpoint.h5 (--checkpoint-every; "
+      "bitwise the uninterrupted row); --force reruns them all from the start. A failing row is "
+      "recorded as failed and the others go on.\n"
       "Where: --jobs J rows at once here (each with test.threads threads, or --threads); "
       "`mpirun -n N triax sweep ...` hands rows to N ranks as they become free (rank 0 too); "
       "`--task-index K` runs only row K (SLURM `sbatch --array`), then `triax sweep --merge "
@@ -304,6 +314,7 @@ void add_sweep_command(CLI::App& app) {
                   "Only build DIR/sweep.csv and sweep.h5 from the rows' records in DIR")
       ->check(CLI::ExistingDirectory);
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
+  add_checkpoint_option(*cmd, opt->checkpoint_every);
   cmd->footer(
       "Examples:\n"
       "  triax sweep --config assets/configs/quick.toml --table beta.toml --out out/beta --jobs 2\n"

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "app/studies/checkpointing.hpp"
 #include "engine/curve.hpp"
 #include "engine/triaxial_config.hpp"
 #include "engine/triaxial_test.hpp"
@@ -38,6 +39,11 @@ struct FarmJob {
   std::string out_dir;     // results.h5, curve.csv, summary.json, row.json; empty: no files
   std::string label;       // names the job in messages ("row 3")
   bool keep_curve = true;  // return the curve in the result (MPI: sent back to the root)
+  // `triax sweep` rows: out_dir/checkpoint.h5 written by this policy (off unless asked),
+  // and with `resume` a checkpoint of the same config left there by a killed run is
+  // continued (bitwise the uninterrupted row) instead of starting the row again.
+  CheckpointPolicy checkpoint = CheckpointPolicy{.off = true};
+  bool resume = false;
 };
 
 enum class JobStatus { Pending, Done, Failed, Stopped };
@@ -52,6 +58,10 @@ struct FarmResult {
   double wall_seconds = 0;        // on its worker, sample preparation included
   double prepare_seconds = 0;     // sample generation done for this job (0: shared)
   int worker = 0;                 // MPI rank or local slot that ran it
+  // Continued from its checkpoint at this step (-1: run from the start); checkpoints
+  // written by this run of the job.
+  int64_t resumed_from_step = -1;
+  int checkpoints = 0;
 };
 
 struct FarmEvents {

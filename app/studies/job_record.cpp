@@ -71,6 +71,8 @@ std::string job_record_json(const FarmResult& r, const TriaxConfig& cfg) {
   j["steps"] = s.steps;
   j["test_wall_seconds"] = num(s.wall_seconds);
   j["test_status"] = s.status;
+  j["resumed_from_step"] = r.resumed_from_step;  // -1: run from the start
+  j["checkpoints"] = r.checkpoints;
   j["config_toml"] = to_toml(cfg);
   return j.dump(2) + "\n";
 }
@@ -117,6 +119,8 @@ std::optional<JobRecord> read_job_record(const std::string& dir) {
   s.steps = j.value("steps", int64_t{0});
   s.wall_seconds = get_num(j, "test_wall_seconds");
   s.status = j.value("test_status", "");
+  r.resumed_from_step = j.value("resumed_from_step", int64_t{-1});
+  r.checkpoints = j.value("checkpoints", 0);
   rec.config_toml = j.value("config_toml", "");
   return rec;
 }

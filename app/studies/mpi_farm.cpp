@@ -83,6 +83,8 @@ class MpiFarm final : public Farm {
       job.out_dir = w.get_string();
       job.label = w.get_string();
       const std::string toml = w.get_string();
+      job.checkpoint = w.get<CheckpointPolicy>();
+      job.resume = w.get<int32_t>() != 0;
       FarmResult r;
       try {
         job.config = parse_config(toml, job.label.empty() ? "job" : job.label);
@@ -174,6 +176,8 @@ class MpiFarm final : public Farm {
         w.put(job.out_dir);
         w.put(job.label);
         w.put(to_toml(job.config));
+        w.put(job.checkpoint);
+        w.put<int32_t>(job.resume ? 1 : 0);
         send(w, worker - local_slots_ + 1, kTagJob);
       }
       if (ev.on_started)

@@ -1,9 +1,13 @@
-// One job on this worker: the test (from a shared prepared sample where possible), its
-// outputs as `triax run` writes them, and the completion record last.
+// One job on this worker: the test (from a shared prepared sample where possible, or
+// continued from the checkpoint a killed run left), its outputs as `triax run` writes them
+// (checkpoints too, when asked), and the completion record last.
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
+#include "app/formats/checkpoint_file.hpp"
 #include "app/formats/config_file.hpp"
 #include "app/formats/results_file.hpp"
 #include "app/studies/farm.hpp"
@@ -35,28 +39,57 @@ const char* job_status_name(JobStatus s) {
 namespace {
 constexpr int64_t kChunk = 200;  // steps between stop checks, as `triax run`
 
+// The checkpoint a killed run of this job left in its directory (the last one, else the
+// one before), checked whole and against the job's config; none: the row starts again
+// (why is said on stderr: a damaged or foreign checkpoint is never continued).
+ResumePoint row_resume_point(const FarmJob& job) {
+  std::string why;
+  std::error_code ec;
+  for (const bool previous : {false, true}) {
+    const std::string path = checkpoint_path(job.out_dir, previous);
+    if (!fs::exists(path, ec)) continue;
+    try {
+      return load_resume_point(path, job.config);
+    } catch (const CheckpointError& e) {
+      why += (why.empty() ? "" : "; ") + std::string(e.what());
+    }
+  }
+  if (!why.empty())
+    std::fprintf(stderr, "triax: warning: %s: %s; the row starts again\n", job.label.c_str(),
+                 why.c_str());
+  return {};
+}
+
 void run_test(const FarmJob& job, SampleCache* cache, const std::atomic<bool>* stop,
               const std::function<void(const CurvePoint&)>& on_point, FarmResult& r) {
   const TriaxConfig& cfg = job.config;
+  const bool files = !job.out_dir.empty();
+  ResumePoint resumed = files && job.resume ? row_resume_point(job) : ResumePoint{};
   std::shared_ptr<const World> prepared;
-  if (cache) prepared = cache->get(cfg, stop, &r.prepare_seconds);
+  if (cache && !resumed.test) prepared = cache->get(cfg, stop, &r.prepare_seconds);
   if (stop && stop->load()) {
     r.status = JobStatus::Stopped;
     r.error = "stopped before it started";
     return;
   }
-  const bool files = !job.out_dir.empty();
   const fs::path out(job.out_dir);
   std::unique_ptr<ResultsWriter> writer;
+  std::optional<Checkpointer> checkpointer;
   if (files) {
     std::error_code ec;
     fs::create_directories(out, ec);
     if (ec) throw std::runtime_error("cannot create '" + job.out_dir + "': " + ec.message());
     fs::remove(out / "row.json", ec);  // a rerun: the old record goes first
+    // Resumed: results.h5 rebuilt as it was at the checkpoint (as `triax resume` does).
+    const std::string old_results = resumed.test ? set_aside_results(job.out_dir) : "";
     writer = std::make_unique<ResultsWriter>((out / "results.h5").string(), cfg);
+    if (resumed.test) restore_results(*writer, old_results, *resumed.test, resumed.snapshots, true);
+    checkpointer.emplace(job.checkpoint, job.out_dir, cfg, !resumed.test);
   }
-  auto test = prepared ? std::make_unique<TriaxialTest>(cfg, *prepared)
-                       : std::make_unique<TriaxialTest>(cfg);
+  if (resumed.test) r.resumed_from_step = resumed.test->world().step_count();
+  auto test = resumed.test ? std::move(resumed.test)
+              : prepared   ? std::make_unique<TriaxialTest>(cfg, *prepared)
+                           : std::make_unique<TriaxialTest>(cfg);
   TestEvents ev;
   ev.on_record = [&](const CurvePoint& p) {
     if (writer) writer->append_curve(p);
@@ -72,11 +105,17 @@ void run_test(const FarmJob& job, SampleCache* cache, const std::atomic<bool>* s
   test->set_events(ev);
   std::string sim_error;
   try {
-    while (test->advance(kChunk))
-      if (stop && stop->load()) test->request_stop("interrupted by signal");
+    while (test->advance(kChunk)) {
+      if (checkpointer) checkpointer->after_chunk(*test, *writer);
+      if (stop && stop->load()) {
+        if (checkpointer) checkpointer->save(*test, *writer);  // a rerun continues here
+        test->request_stop("interrupted by signal");
+      }
+    }
   } catch (const SimulationError& e) {
     sim_error = e.what();
   }
+  if (checkpointer) r.checkpoints = checkpointer->written();
   r.summary = test->summary();
   if (job.keep_curve) r.curve = test->curve();
   if (test->stage() == Stage::Done) {

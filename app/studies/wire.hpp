@@ -86,6 +86,8 @@ inline void put_result(Wire& w, const FarmResult& r) {
   w.put(r.wall_seconds);
   w.put(r.prepare_seconds);
   w.put(static_cast<int32_t>(r.worker));
+  w.put(r.resumed_from_step);
+  w.put(static_cast<int32_t>(r.checkpoints));
 }
 
 inline FarmResult get_result(Wire& w) {
@@ -105,6 +107,8 @@ inline FarmResult get_result(Wire& w) {
   r.wall_seconds = w.get<double>();
   r.prepare_seconds = w.get<double>();
   r.worker = w.get<int32_t>();
+  r.resumed_from_step = w.get<int64_t>();
+  r.checkpoints = w.get<int32_t>();
   return r;
 }
 

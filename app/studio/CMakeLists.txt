@@ -71,3 +71,5 @@ target_compile_definitions(triax-studio PRIVATE
 # The lessons: their thread (no GL) in the core library, their panel in the studio.
 target_sources(triax_studio_core PRIVATE lesson_thread.cpp)
 target_sources(triax-studio PRIVATE lessons_panel.cpp)
+# Save state / Continue from checkpoint (checkpoint.h5 through app/studies/checkpointing).
+target_sources(triax-studio PRIVATE saved_state.cpp)

@@ -44,6 +44,9 @@ struct Options {
   std::string lesson;  // open this lesson and start it
   std::vector<std::string> lesson_sets;
   double max_fps = 25;  // the GUI shares the cores with the engine: 25 fps leaves it ~75 %
+  double save_state_at_strain = -1;  // Save state once, when the shear reaches this eps1
+  std::string save_dir;              // Save state's DIR
+  std::string continue_from;         // Continue from this checkpoint (DIR or .h5) at start
 };
 
 void glfw_error(int code, const char* what) {
@@ -70,6 +73,12 @@ std::string json_escape(const std::string& s) {
     if (static_cast<unsigned char>(c) >= 0x20) o += c;
   }
   return o;
+}
+
+std::string hash_text(uint64_t h) {
+  char b[24];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
 }
 
 }  // namespace
@@ -104,6 +113,16 @@ int main(int argc, char** argv) {
                  "Override a lesson parameter: key=value (repeatable; `triax lesson --list`)");
   cli.add_option("--max-fps", o.max_fps, "Frame-rate cap (leaves CPU to the engine)")
       ->check(CLI::Range(1.0, 1000.0));
+  cli.add_option("--save-state-at-strain", o.save_state_at_strain,
+                 "Save state (Run panel) once, when the shear reaches this axial strain "
+                 "(0.01 = 1 %), into --save-dir")
+      ->check(CLI::PositiveNumber);
+  cli.add_option("--save-dir", o.save_dir,
+                 "Save state's directory (checkpoint.h5, results.h5, curve.csv, summary.json; "
+                 "default runs/<date>-<time>)");
+  cli.add_option("--continue-from", o.continue_from,
+                 "Continue the run saved in DIR (its checkpoint.h5, or a checkpoint file) at "
+                 "start; a damaged or foreign one is refused in the window");
   CLI11_PARSE(cli, argc, argv);
   if ((o.quit || !o.screenshot.empty()) && o.after_seconds < 0 && !o.quit_when_done)
     o.after_seconds = 5;
@@ -156,6 +175,9 @@ int main(int argc, char** argv) {
     for (const auto& k : o.keep) app->keep_results_file(k);
     if (!o.replay.empty()) app->open_replay(o.replay);
     if (o.autorun) app->start_run();
+    app->saved_states.dir = o.save_dir;
+    if (!o.continue_from.empty()) continue_from_checkpoint(*app, o.continue_from);
+    if (o.save_state_at_strain > 0) request_save_state(*app, o.save_state_at_strain);
     if (!o.sweep.empty() && !start_sweep(*app, o.sweep, o.sweep_jobs)) {
       std::fprintf(stderr, "triax-studio: --sweep: %s\n", app->message.c_str());
       rc = 2;
@@ -235,6 +257,9 @@ int main(int argc, char** argv) {
         p.axial_strain, st.curve_size, st.steps_per_second,
         static_cast<long long>(app->stats.frames), mean_fps, app->stats.frame_ms, elapsed);
     if (!o.sweep.empty()) std::printf("triax-studio: %s\n", sweep_summary(*app).c_str());
+    std::printf("triax-studio: state_hash=%016llx continued=%d saves=%d\n",
+                static_cast<unsigned long long>(st.state_hash), st.continued ? 1 : 0,
+                app->saved_states.saves);
     if (app->lesson_ui.active) {
       const auto lv = app->lessons.view();
       std::printf(
@@ -252,6 +277,10 @@ int main(int argc, char** argv) {
         << ", \"steps_per_second\": " << st.steps_per_second
         << ", \"frames\": " << app->stats.frames << ", \"mean_fps\": " << mean_fps
         << ", \"gui_frame_ms\": " << app->stats.frame_ms << ", \"seconds\": " << elapsed
+        << ", \"state_hash\": \"" << hash_text(st.state_hash) << "\""
+        << ", \"continued\": " << (st.continued ? "true" : "false") << ", \"saved_state_dir\": \""
+        << json_escape(app->saved_states.last_dir) << "\""
+        << ", \"message\": \"" << json_escape(app->message) << "\""
         << ", \"error\": \"" << json_escape(st.error) << "\"}\n";
     }
     // app (and its simulation thread, joined) goes before the GL context.

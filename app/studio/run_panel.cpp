@@ -1,4 +1,8 @@
-// Run controls: start / pause / resume / stop / reset, progress of the stage, keep a run.
+// Run controls: start / pause / resume / stop / reset, progress of the stage, keep a run,
+// save the state / continue from a checkpoint.
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
 #include <cstdio>
 
 #include "app/studio/studio_app.hpp"
@@ -76,6 +80,31 @@ void draw_run_panel(StudioApp& app, ImVec2 pos, ImVec2 size) {
         "table (e.g. beta = 0 against beta = 0.12 on the same sample)");
   ImGui::SameLine();
   ImGui::TextDisabled("%zu kept", app.kept.size());
+
+  // Save the running test's state / continue a saved one (saved_state.hpp).
+  SavedStateUi& ss = app.saved_states;
+  const bool busy = app.saving.valid() || ss.waiting;
+  const float field_w = -1;
+  if (button(busy ? "Saving..." : "Save state",
+             !busy && (s == RunState::Running || s == RunState::Paused) && !app.replay,
+             "Write DIR/checkpoint.h5 (the whole state, at the next step boundary) and the\n"
+             "results so far (results.h5, curve.csv, summary.json) into the folder on the\n"
+             "right (empty: runs/<date>-<time>). `triax resume DIR` or Continue\n"
+             "goes on from there, bitwise as if the run had never stopped."))
+    request_save_state(app);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(field_w);
+  ImGui::InputTextWithHint("##statedir", "runs/<date>-<time>", &ss.dir);
+  if (button("Continue", !app.saving.valid(),
+             "Load DIR/checkpoint.h5 (or the .h5 file named on the right), written by\n"
+             "Save state or `triax run --checkpoint-every`: its config goes into the\n"
+             "parameters panel and the run goes on from there, with its curve so far.\n"
+             "A damaged or foreign checkpoint is refused (the current run stays)."))
+    continue_from_checkpoint(app, ss.continue_path);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(field_w);
+  ImGui::InputTextWithHint("##continue", "checkpoint: runs/NAME or .../checkpoint.h5",
+                           &ss.continue_path);
   ImGui::End();
 }
 

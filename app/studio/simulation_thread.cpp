@@ -4,6 +4,9 @@
 #include <chrono>
 #include <exception>
 
+#include "engine/state_hash.hpp"
+#include "engine/world.hpp"
+
 namespace triax::studio {
 
 namespace {
@@ -65,6 +68,17 @@ void SimulationThread::set_live_snapshots(bool on) {
   live_snapshots_ = on;
 }
 
+void SimulationThread::continue_run(std::shared_ptr<ContinuedRun> run) {
+  Command c{Command::Kind::Continue};
+  c.continued = std::move(run);
+  send(std::move(c));
+}
+
+std::shared_ptr<const SavedState> SimulationThread::saved_state() const {
+  std::lock_guard lk(mu_);
+  return saved_;
+}
+
 SimulationStatus SimulationThread::status() const {
   std::lock_guard lk(mu_);
   return status_;
@@ -111,7 +125,9 @@ void SimulationThread::loop() {
   test_.reset();
 }
 
-void SimulationThread::begin(const TriaxConfig& cfg) {
+// A new run id and clean copies, for a test about to be built or adopted.
+void SimulationThread::new_run(const TriaxConfig& cfg) {
+  if (save_at_strain_ > 0) answer_save("a new run started before the state was saved");
   test_.reset();
   ++run_id_;
   published_points_ = 0;
@@ -134,23 +150,95 @@ void SimulationThread::begin(const TriaxConfig& cfg) {
     status_.live_material = cfg.material;
     status_.progress.message = "building the sample";
   }
+}
+
+void SimulationThread::begin(const TriaxConfig& cfg) {
+  new_run(cfg);
   try {
     test_ = std::make_unique<TriaxialTest>(cfg);
-    TestEvents ev;
-    ev.on_snapshot_due = [this] {
-      if (opt_.keep_snapshots)
-        due_snapshots_.push_back(std::make_shared<const Snapshot>(test_->snapshot()));
-    };
-    ev.on_stage = [this](Stage from, Stage to) {
-      if (from == Stage::Isotropic && to == Stage::Shear)
-        fabric_isotropic_ = std::make_shared<const Fabric>(test_->fabric());
-    };
-    test_->set_events(std::move(ev));
+    set_test_events();
     state_ = RunState::Running;
     publish(true);
   } catch (const std::exception& e) {
     finish(RunState::Failed, e.what());
   }
+}
+
+void SimulationThread::set_test_events() {
+  TestEvents ev;
+  ev.on_snapshot_due = [this] {
+    if (opt_.keep_snapshots)
+      due_snapshots_.push_back(std::make_shared<const Snapshot>(test_->snapshot()));
+  };
+  ev.on_stage = [this](Stage from, Stage to) {
+    if (from == Stage::Isotropic && to == Stage::Shear)
+      fabric_isotropic_ = std::make_shared<const Fabric>(test_->fabric());
+  };
+  test_->set_events(std::move(ev));
+}
+
+// Like begin(), with the restored test: its curve so far is published whole at once.
+void SimulationThread::adopt(ContinuedRun& run) {
+  if (!run.test) return;
+  new_run(run.config);
+  test_ = std::move(run.test);
+  due_snapshots_ = run.snapshots;
+  fabric_isotropic_ = run.fabric_isotropic;
+  {
+    std::lock_guard lk(mu_);
+    status_.continued = true;
+    status_.live_material = test_->world().material();
+  }
+  set_test_events();
+  state_ = test_->stage() == Stage::Done ? RunState::Finished : RunState::Running;
+  if (state_ == RunState::Finished)
+    finish(RunState::Finished, "");
+  else
+    publish(true);
+}
+
+// At a step boundary: everything a checkpoint and results.h5 need, copied, so that the
+// files are written on another thread while this one steps on.
+void SimulationThread::answer_save(const std::string& error) {
+  save_at_strain_ = -1;
+  auto saved = std::make_shared<SavedState>();
+  saved->serial = ++saved_serial_;
+  saved->error = error;
+  std::lock_guard lk(mu_);
+  saved_ = std::move(saved);
+}
+
+void SimulationThread::capture_state() {
+  save_at_strain_ = -1;
+  auto saved = std::make_shared<SavedState>();
+  saved->serial = ++saved_serial_;
+  if (!test_ || !(state_ == RunState::Running || state_ == RunState::Paused)) {
+    saved->error = test_ ? "the run has ended: only a running or paused test can be saved"
+                         : "no test to save: start or continue a run first";
+  } else {
+    try {
+      auto archive = std::make_shared<MemoryArchive>();
+      test_->save_state(*archive);
+      saved->state = std::move(archive);
+      saved->summary = test_->summary();
+      saved->progress = test_->progress();
+      RunRecord& rec = saved->record;
+      {
+        std::lock_guard lk(mu_);
+        rec.run_id = record_.run_id;
+        rec.config = record_.config;
+      }
+      rec.curve = test_->curve();
+      rec.snapshots = due_snapshots_;
+      rec.fabric_isotropic = fabric_isotropic_;
+      rec.fabric_final = std::make_shared<const Fabric>(test_->fabric());
+    } catch (const std::exception& e) {
+      saved->state.reset();
+      saved->error = std::string("cannot copy the state: ") + e.what();
+    }
+  }
+  std::lock_guard lk(mu_);
+  saved_ = std::move(saved);
 }
 
 void SimulationThread::apply(Command& c) {
@@ -195,6 +283,15 @@ void SimulationThread::apply(Command& c) {
     }
     case K::Snapshot:
       snapshot_requested_ = true;
+      return;
+    case K::SaveState:
+      if (c.value > 0 && test_ && (state_ == RunState::Running || state_ == RunState::Paused))
+        save_at_strain_ = c.value;  // step_chunk() saves it when the shear gets there
+      else
+        capture_state();
+      return;
+    case K::Continue:
+      if (c.continued) adopt(*c.continued);
       return;
     default:
       break;
@@ -257,6 +354,9 @@ void SimulationThread::step_chunk() {
     status_.chunk_ms = dt * 1e3;
     status_.chunk_steps = steps;
   }
+  if (more && save_at_strain_ > 0 && test_->stage() == Stage::Shear &&
+      test_->progress().axial_strain >= save_at_strain_)
+    capture_state();
   if (!more) {
     const bool failed = test_->stage() == Stage::Failed;
     finish(failed ? RunState::Failed : RunState::Finished, failed ? test_->progress().message : "");
@@ -319,6 +419,9 @@ void SimulationThread::publish(bool force) {
 }
 
 void SimulationThread::finish(RunState final_state, const std::string& error) {
+  if (save_at_strain_ > 0)
+    answer_save("the run ended before eps1 reached " + std::to_string(100 * save_at_strain_) +
+                " %");
   state_ = final_state;
   std::optional<TestSummary> summary;
   std::shared_ptr<const Fabric> final_fabric;
@@ -332,9 +435,11 @@ void SimulationThread::finish(RunState final_state, const std::string& error) {
     }
     publish(true);
   }
+  const uint64_t hash = test_ ? state_hash(test_->world()) : 0;
   std::lock_guard lk(mu_);
   status_.state = final_state;
   status_.run_id = run_id_;
+  status_.state_hash = hash;
   status_.steps_per_second = 0;
   status_.error = error;
   record_.summary = summary;

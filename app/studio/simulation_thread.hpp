@@ -19,6 +19,7 @@
 #include "engine/curve.hpp"
 #include "engine/fabric.hpp"
 #include "engine/snapshot.hpp"
+#include "engine/state_archive.hpp"
 #include "engine/triaxial_config.hpp"
 #include "engine/triaxial_test.hpp"
 
@@ -26,6 +27,8 @@ namespace triax::studio {
 
 enum class RunState { Idle, Preparing, Running, Paused, Finished, Failed };
 const char* run_state_name(RunState s);
+
+struct ContinuedRun;
 
 // What the GUI asks for; applied by the simulation thread at the next step boundary.
 struct Command {
@@ -40,6 +43,9 @@ struct Command {
     SetDamping,     // value = damping coefficient
     SetStrainRate,  // value = 1/s
     Snapshot,       // publish a snapshot and fabric at the next boundary, even if paused
+    SaveState,      // copy the test's whole state at the next boundary (saved_state()),
+                    // or with value > 0 at the first boundary of the shear past eps1 = value
+    Continue,       // adopt `continued` (a test restored from a checkpoint) and run it
   };
   Command() = default;
   Command(Kind k, double v = 0, double v2 = 0) : kind(k), value(v), value2(v2) {}
@@ -47,6 +53,16 @@ struct Command {
   Kind kind = Kind::Pause;
   double value = 0, value2 = 0;
   std::optional<TriaxConfig> config;
+  std::shared_ptr<ContinuedRun> continued;  // Continue
+};
+
+// A test restored from a checkpoint (saved_state_files.hpp) with what its run had kept
+// before it: the simulation thread continues it as if it had never stopped.
+struct ContinuedRun {
+  TriaxConfig config;
+  std::unique_ptr<TriaxialTest> test;
+  std::vector<std::shared_ptr<const Snapshot>> snapshots;  // due before the checkpoint
+  std::shared_ptr<const Fabric> fabric_isotropic;
 };
 
 // Everything a finished (or stopped) run leaves, immutable and cheap to share.
@@ -57,6 +73,17 @@ struct RunRecord {
   std::vector<std::shared_ptr<const Snapshot>> snapshots;  // at the config's strain marks
   std::shared_ptr<const Fabric> fabric_isotropic, fabric_final;
   std::optional<TestSummary> summary;
+};
+
+// A running test's state copied at a step boundary (Command::SaveState), with what
+// results.h5 holds at that moment; written to files by the GUI side, off this thread.
+struct SavedState {
+  uint64_t serial = 0;                         // bumps on every SaveState command answered
+  std::string error;                           // why there is no state (no test, failed run)
+  std::shared_ptr<const MemoryArchive> state;  // TriaxialTest::save_state
+  RunRecord record;                            // config, curve, due snapshots, fabrics
+  TestSummary summary;                         // of the run so far
+  Progress progress;
 };
 
 struct SimulationStatus {
@@ -70,6 +97,10 @@ struct SimulationStatus {
   std::string error;       // set when Failed
   Material live_material;  // material as currently applied (live setters included)
   double strain_rate = 0;  // 1/s, as applied
+  // engine/state_hash.hpp of the final state (once Finished/Failed), and whether the run
+  // was continued from a checkpoint.
+  uint64_t state_hash = 0;
+  bool continued = false;
 };
 
 // One poll's worth: status, new curve points from `first`, latest snapshot/fabric.
@@ -107,6 +138,10 @@ class SimulationThread {
   void stop() { send({Command::Kind::Stop}); }
   void reset() { send({Command::Kind::Reset}); }
   void request_snapshot() { send({Command::Kind::Snapshot}); }
+  void save_state(double at_strain = 0) { send({Command::Kind::SaveState, at_strain}); }
+  void continue_run(std::shared_ptr<ContinuedRun> run);
+  // The answer to the last SaveState (serial 0: none yet).
+  std::shared_ptr<const SavedState> saved_state() const;
 
   // Copies out what changed since the caller had `have_points` points of run `run_id`
   // (a different run id gives the whole curve from 0). Short lock, no engine access.
@@ -124,6 +159,11 @@ class SimulationThread {
   void publish(bool force_snapshot);
   void finish(RunState final_state, const std::string& error);
   void begin(const TriaxConfig& cfg);
+  void new_run(const TriaxConfig& cfg);
+  void adopt(ContinuedRun& run);
+  void set_test_events();
+  void capture_state();
+  void answer_save(const std::string& error);
 
   Options opt_;
   // Engine side: touched only by the simulation thread.
@@ -150,6 +190,9 @@ class SimulationThread {
   std::shared_ptr<const Snapshot> snapshot_;
   uint64_t snapshot_serial_ = 0;
   std::shared_ptr<const Fabric> fabric_;
+  std::shared_ptr<const SavedState> saved_;
+  uint64_t saved_serial_ = 0;
+  double save_at_strain_ = -1;  // > 0: a SaveState waits for the shear to reach it
 
   std::thread thread_;  // last member: starts after everything above is built
 };

@@ -196,6 +196,7 @@ void StudioApp::load_replay_snapshot(int k) {
 void StudioApp::frame(ImVec2 d) {
   poll_simulation();
   poll_sweep(*this);
+  poll_saved_state(*this);
   sim.set_live_snapshots(!replay);
   if (saving.valid() && saving.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
     const std::string m = saving.get();

@@ -14,6 +14,7 @@
 #include "app/studio/lesson_ui.hpp"
 #include "app/studio/movie_recorder.hpp"
 #include "app/studio/reference_data.hpp"
+#include "app/studio/saved_state.hpp"
 #include "app/studio/simulation_thread.hpp"
 #include "app/studio/view3d_panel.hpp"
 #include "engine/macro.hpp"
@@ -116,6 +117,8 @@ class StudioApp {
   // The Sweep panel's sweep (created on first use); bring its tab to the front (once).
   std::shared_ptr<SweepPanelState> sweep;
   bool select_sweep_tab = false;
+  // Save state / Continue from checkpoint (saved_state.hpp; buttons in the Run panel).
+  SavedStateUi saved_states;
 
   // What the plots and views show: the replay if one is open, else the live run.
   std::span<const CurvePoint> view_curve() const;

@@ -27,3 +27,8 @@ foreach(t calibrate_kn calibrate_resume calibrate_bad_input calibrate_mpi)
                    ${CMAKE_CURRENT_BINARY_DIR}/${t})
   set_tests_properties(cli_${t} PROPERTIES TIMEOUT 600 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endforeach()
+# Sweep rows resume from their checkpoints after a kill (issue 13).
+add_test(NAME cli_sweep_checkpoint
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_checkpoint.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/sweep_checkpoint)
+set_tests_properties(cli_sweep_checkpoint PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")

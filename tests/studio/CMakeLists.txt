@@ -85,3 +85,12 @@ if(XVFB_RUN AND TARGET triax-studio)
   set_tests_properties(studio_scripted_lesson PROPERTIES TIMEOUT 120
     PASS_REGULAR_EXPRESSION "triax-studio: lesson=rolling-ball state=(running|finished) fraction=0\\.[1-9]|fraction=1\\.000")
 endif()
+# (5) Save state / Continue from checkpoint (issue 13) in scripted mode: a studio run saved
+# mid-shear is finished by `triax resume` and by the studio itself, bitwise the
+# uninterrupted `triax run`; damaged and truncated checkpoints are refused in the window.
+if(XVFB_RUN AND TARGET triax-studio AND TARGET triax)
+  add_test(NAME studio_scripted_save_state
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/save_state_scripted.sh $<TARGET_FILE:triax-studio>
+            $<TARGET_FILE:triax> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/save_state)
+  set_tests_properties(studio_scripted_save_state PROPERTIES TIMEOUT 300)
+endif()

@@ -154,3 +154,71 @@ TEST(SimulationThread, BadConfigFailsWithAMessage) {
   EXPECT_EQ(s.state, RunState::Failed);
   EXPECT_FALSE(s.error.empty());
 }
+
+// Save state at a step boundary of the shear while the test runs (another thread asks),
+// restore a test from the copied state and continue it in a second SimulationThread: it
+// ends with the uninterrupted run's state hash and curve, bitwise (the studio's Save
+// state / Continue from checkpoint, without the files).
+TEST(SimulationThread, SavedStateContinuesToTheUninterruptedHash) {
+  TriaxConfig cfg = tiny_config();
+  cfg.sample.porosity = 0.45;  // generation reaches it quickly (0.40 may jam at 200 spheres)
+  cfg.test.axial_strain_max = 0.006;
+  SimulationThread::Options opt;
+  opt.snapshot_hz = 0;  // only the due snapshots: this test is about the state
+  uint64_t hash_whole = 0;
+  std::vector<CurvePoint> curve_whole;
+  std::shared_ptr<const SavedState> saved;
+  {
+    SimulationThread sim(opt);
+    sim.start(cfg);
+    sim.save_state(0.002);  // armed: taken at the first boundary past eps1 = 0.2 %
+    auto s = wait_for(
+        sim,
+        [](const SimulationStatus& s) {
+          return s.state == RunState::Finished || s.state == RunState::Failed;
+        },
+        240s);
+    ASSERT_EQ(s.state, RunState::Finished) << s.error;
+    hash_whole = s.state_hash;
+    curve_whole = sim.record().curve;
+    saved = sim.saved_state();
+  }
+  ASSERT_TRUE(saved && saved->state) << (saved ? saved->error : "no answer");
+  EXPECT_EQ(saved->progress.stage, Stage::Shear);
+  EXPECT_GE(saved->progress.axial_strain, 0.002);
+  EXPECT_LT(saved->progress.axial_strain, 0.006);
+  ASSERT_LT(saved->record.curve.size(), curve_whole.size());
+  EXPECT_NE(hash_whole, 0u);
+
+  auto run = std::make_shared<ContinuedRun>();
+  run->config = cfg;
+  run->test = TriaxialTest::restore(cfg, *saved->state);
+  run->snapshots = saved->record.snapshots;
+  SimulationThread sim(opt);
+  sim.continue_run(run);
+  auto s = wait_for(
+      sim,
+      [](const SimulationStatus& s) {
+        return s.state == RunState::Finished || s.state == RunState::Failed;
+      },
+      240s);
+  ASSERT_EQ(s.state, RunState::Finished) << s.error;
+  EXPECT_TRUE(s.continued);
+  EXPECT_EQ(s.state_hash, hash_whole);
+  const RunRecord rec = sim.record();
+  ASSERT_EQ(rec.curve.size(), curve_whole.size());  // the curve so far, then the rest
+  for (size_t k = 0; k < rec.curve.size(); ++k) {
+    EXPECT_EQ(rec.curve[k].step, curve_whole[k].step) << k;
+    EXPECT_EQ(rec.curve[k].eps1, curve_whole[k].eps1) << k;
+    EXPECT_EQ(rec.curve[k].q, curve_whole[k].q) << k;
+  }
+  // Saving when nothing runs answers with a reason, not a state.
+  sim.save_state();
+  const auto t_end = std::chrono::steady_clock::now() + 10s;
+  while (!(sim.saved_state() && sim.saved_state()->serial > 0) &&
+         std::chrono::steady_clock::now() < t_end)
+    std::this_thread::sleep_for(5ms);
+  ASSERT_TRUE(sim.saved_state());
+  EXPECT_FALSE(sim.saved_state()->state);
+  EXPECT_FALSE(sim.saved_state()->error.empty());
+}

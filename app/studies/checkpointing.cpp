@@ -1,4 +1,4 @@
-#include "app/cli/checkpointing.hpp"
+#include "app/studies/checkpointing.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -79,10 +79,7 @@ std::string config_text(TriaxConfig cfg) {
 
 Checkpointer::Checkpointer(const CheckpointPolicy& policy, const std::string& dir,
                            const TriaxConfig& cfg, bool fresh)
-    : policy_(policy),
-      path_(checkpoint_path(dir)),
-      config_toml_(config_text(cfg)),
-      last_(Clock::now()) {
+    : policy_(policy), path_(checkpoint_path(dir)), cfg_(cfg), last_(Clock::now()) {
   if (fresh) {
     std::error_code ec;
     fs::remove(path_, ec);
@@ -113,11 +110,8 @@ void Checkpointer::save(const TriaxialTest& test, const ResultsWriter& results) 
   if (policy_.off) return;
   const auto t0 = Clock::now();
   try {
-    const int64_t snapshots = static_cast<int64_t>(results.snapshot_count());
-    write_checkpoint(path_, config_toml_, [&](StateWriter& w) {
-      test.save_state(w);
-      put_value(w, "session/snapshots", snapshots);
-    });
+    write_session_checkpoint(
+        path_, cfg_, [&](StateWriter& w) { test.save_state(w); }, results.snapshot_count());
     ++written_;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "triax: warning: checkpoint not written (the run goes on): %s\n",
@@ -125,6 +119,15 @@ void Checkpointer::save(const TriaxialTest& test, const ResultsWriter& results) 
   }
   last_ = Clock::now();
   last_cost_ = std::chrono::duration<double>(last_ - t0).count();
+}
+
+void write_session_checkpoint(const std::string& path, const TriaxConfig& cfg,
+                              const std::function<void(StateWriter&)>& state, size_t snapshots) {
+  const int64_t n = static_cast<int64_t>(snapshots);
+  write_checkpoint(path, config_text(cfg), [&](StateWriter& w) {
+    state(w);
+    put_value(w, "session/snapshots", n);
+  });
 }
 
 TriaxConfig checkpoint_config(const std::string& path) {

@@ -5,9 +5,11 @@
 // those of the uninterrupted run.
 #pragma once
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 
+#include "engine/state_archive.hpp"
 #include "engine/triaxial_config.hpp"
 #include "engine/triaxial_test.hpp"
 
@@ -43,13 +45,22 @@ class Checkpointer {
  private:
   using Clock = std::chrono::steady_clock;
   CheckpointPolicy policy_;
-  std::string path_, config_toml_;
+  std::string path_;
+  TriaxConfig cfg_;
   Clock::time_point last_;
   double last_cost_ = 0;  // seconds the last write took
   double next_strain_ = 0;
   bool shear_seen_ = false;
   int written_ = 0;
 };
+
+// The one writer of a session's checkpoint (Checkpointer, the studio's Save state): `path`
+// (checkpoint_file.hpp's format, atomic, _prev kept) with cfg's TOML (without the thread
+// count: any count may resume), the engine state that `state` writes (TriaxialTest::
+// save_state, or a copy of it) and the number of results.h5 snapshots written before it.
+// Throws CheckpointError.
+void write_session_checkpoint(const std::string& path, const TriaxConfig& cfg,
+                              const std::function<void(StateWriter&)>& state, size_t snapshots);
 
 // DIR/checkpoint.h5 (or checkpoint_prev.h5 with `previous`).
 std::string checkpoint_path(const std::string& dir, bool previous = false);

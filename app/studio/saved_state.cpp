@@ -1,0 +1,184 @@
+#include "app/studio/saved_state.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <future>
+
+#include "app/formats/checkpoint_file.hpp"
+#include "app/formats/config_file.hpp"
+#include "app/formats/results_file.hpp"
+#include "app/studies/checkpointing.hpp"
+#include "app/studio/studio_app.hpp"
+
+namespace triax::studio {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string strain_text(double eps) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f %%", 100 * eps);
+  return b;
+}
+}  // namespace
+
+std::string default_state_dir() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  localtime_r(&t, &tm);
+  char b[32];
+  std::strftime(b, sizeof b, "%Y%m%d-%H%M%S", &tm);
+  return (fs::path("runs") / b).string();
+}
+
+std::string write_saved_state(const std::string& dir, const SavedState& s) {
+  try {
+    if (!s.state) throw std::runtime_error(s.error);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw std::runtime_error("cannot create '" + dir + "': " + ec.message());
+    const RunRecord& rec = s.record;
+    const fs::path out(dir);
+    // results.h5 first, as `triax run` has it when its checkpoint is written: the curve,
+    // the snapshots due so far and the isotropic fabric (and, for a reader of the stopped
+    // run, the fabric and summary now). The checkpoint records how many snapshots it holds.
+    TestSummary summary = s.summary;
+    summary.status =
+        "in progress (state saved from the studio at step " + std::to_string(s.progress.step) + ")";
+    {
+      ResultsWriter w((out / "results.h5").string(), rec.config);
+      for (const CurvePoint& p : rec.curve) w.append_curve(p);
+      for (const auto& snap : rec.snapshots) w.write_snapshot(*snap);
+      if (rec.fabric_isotropic) w.write_fabric("isotropic", *rec.fabric_isotropic);
+      if (rec.fabric_final) w.write_fabric("final", *rec.fabric_final);
+      w.write_summary(summary);
+      w.flush();
+    }
+    write_curve_csv((out / "curve.csv").string(), rec.curve);
+    write_text_file((out / "summary.json").string(), summary_json(summary));
+    const MemoryArchive& state = *s.state;
+    write_session_checkpoint(
+        checkpoint_path(dir), rec.config,
+        [&](StateWriter& w) {
+          for (const auto& [name, a] : state.arrays())
+            w.put(name, a.type, a.bytes.empty() ? nullptr : a.bytes.data(), a.count);
+        },
+        rec.snapshots.size());
+    return "saved state at step " + std::to_string(s.progress.step) + " (" +
+           stage_name(s.progress.stage) + ", eps1 " + strain_text(s.progress.axial_strain) +
+           ") in " + dir + ": checkpoint.h5, results.h5, curve.csv, summary.json; `triax resume " +
+           dir + "` or Continue from checkpoint goes on from there";
+  } catch (const std::exception& e) {
+    return std::string("save state failed: ") + e.what();
+  }
+}
+
+std::shared_ptr<ContinuedRun> load_checkpoint(const std::string& where, int threads,
+                                              std::string* note) {
+  if (where.empty())
+    throw std::runtime_error("no checkpoint given: type a run directory or its checkpoint.h5");
+  fs::path path(where);
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) path /= "checkpoint.h5";
+  if (!fs::exists(path, ec))
+    throw std::runtime_error(path.string() +
+                             ": no checkpoint here (Save state, or `triax run "
+                             "--checkpoint-every`, writes DIR/checkpoint.h5)");
+  auto run = std::make_shared<ContinuedRun>();
+  ResumePoint rp;
+  try {
+    run->config = checkpoint_config(path.string());
+    run->config.test.threads = threads;
+    rp = load_resume_point(path.string(), run->config);
+  } catch (const ConfigError& e) {
+    throw CheckpointError(path.string() + ": " + e.what());
+  }
+  run->test = std::move(rp.test);
+  // The snapshots and fabric the run had written before the checkpoint, from results.h5
+  // beside it (the original one if a `triax resume` had set it aside), if it is the same
+  // run's: saving the continued run again then gives a complete results.h5.
+  std::string missing;
+  const fs::path dir = path.parent_path();
+  fs::path results = dir / "results_before_resume.h5";
+  if (!fs::exists(results, ec)) results = dir / "results.h5";
+  if (rp.snapshots > 0 || !run->test->curve().empty()) {
+    try {
+      const ResultsReader r(results.string());
+      check_same_config(r.config(), run->config, results.string());
+      const size_t have = std::min(rp.snapshots, r.snapshot_count());
+      for (size_t k = 0; k < have; ++k)
+        run->snapshots.push_back(std::make_shared<const Snapshot>(r.snapshot(k)));
+      if (have < rp.snapshots)
+        missing = results.string() + " holds " + std::to_string(have) + " of the " +
+                  std::to_string(rp.snapshots) + " snapshots";
+      if (const std::optional<Fabric> f = r.fabric("isotropic"))
+        run->fabric_isotropic = std::make_shared<const Fabric>(*f);
+    } catch (const std::exception& e) {  // ResultsError, CheckpointError (another run)
+      missing = e.what();
+      run->snapshots.clear();
+    }
+  }
+  if (note) {
+    const Progress p = run->test->progress();
+    *note = "continuing " + path.string() + " from step " + std::to_string(p.step) + " (" +
+            stage_name(p.stage) + ", eps1 " + strain_text(p.axial_strain) + ", " +
+            std::to_string(run->test->curve().size()) + " curve points)";
+    if (!missing.empty()) *note += "; earlier snapshots not carried over: " + missing;
+  }
+  return run;
+}
+
+void request_save_state(StudioApp& app, double at_strain) {
+  SavedStateUi& ui = app.saved_states;
+  if (ui.dir.empty()) ui.dir = default_state_dir();
+  ui.waiting = true;
+  app.sim.save_state(at_strain);
+  app.say(at_strain > 0
+              ? "the state will be saved when the shear reaches eps1 = " + strain_text(at_strain)
+              : "saving the state at the next step boundary ...");
+}
+
+void poll_saved_state(StudioApp& app) {
+  SavedStateUi& ui = app.saved_states;
+  if (!ui.waiting) return;
+  const std::shared_ptr<const SavedState> s = app.sim.saved_state();
+  if (!s || s->serial <= ui.answered) return;
+  if (app.saving.valid()) return;  // another save is being written: this one next
+  ui.answered = s->serial;
+  ui.waiting = false;
+  if (!s->state) {
+    app.say("cannot save the state: " + s->error, true);
+    return;
+  }
+  ui.writing_dir = ui.dir;
+  ui.last_dir = ui.dir;
+  ++ui.saves;
+  app.say("writing the state at step " + std::to_string(s->progress.step) + " to " + ui.dir +
+          " ...");
+  app.saving = std::async(std::launch::async, write_saved_state, ui.dir, *s);
+}
+
+bool continue_from_checkpoint(StudioApp& app, const std::string& where) {
+  if (app.saving.valid()) {
+    app.say("a save is being written: continue when it is done", true);
+    return false;
+  }
+  try {
+    std::string note;
+    std::shared_ptr<ContinuedRun> run = load_checkpoint(where, app.edit.test.threads, &note);
+    app.close_replay();
+    app.edit = run->config;  // the parameters panel shows the continued run's config
+    app.live.config = run->config;
+    app.view3d.set_reference(nullptr);
+    app.sim.continue_run(std::move(run));
+    app.say(note);
+    return true;
+  } catch (const std::exception& e) {
+    app.say(std::string("cannot continue from the checkpoint: ") + e.what(), true);
+    return false;
+  }
+}
+
+}  // namespace triax::studio

@@ -1,0 +1,54 @@
+// The studio's Save state and Continue from checkpoint. Save state copies the running
+// test's whole state at the next step boundary (SimulationThread::save_state) and writes,
+// off the GUI and simulation threads, what `triax run --checkpoint-every` leaves in its
+// directory: DIR/checkpoint.h5 (the same writer, app/studies/checkpointing.hpp, so that
+// `triax resume DIR` continues it bitwise), DIR/results.h5, curve.csv and summary.json of
+// the run so far. Continue loads a checkpoint.h5 (every dataset checked, its config and
+// engine version too), puts its config into the parameters panel and hands the restored
+// test to the simulation thread, which runs it on from there.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "app/studio/simulation_thread.hpp"
+
+namespace triax::studio {
+
+class StudioApp;
+
+// The GUI's side of saving and continuing (StudioApp::saved_states).
+struct SavedStateUi {
+  std::string dir;            // Save state's DIR (empty: runs/<date>-<time> at the first save)
+  std::string continue_path;  // DIR, or a checkpoint.h5 file
+  bool waiting = false;       // a SaveState was sent; its answer is not handled yet
+  uint64_t answered = 0;      // serial of the last SavedState handled
+  std::string writing_dir;    // where the state being written goes
+  std::string last_dir;       // where the last state was written
+  int saves = 0;              // states handed to the writer
+};
+
+// Asks the simulation thread for its state (written to app.saved_states.dir when it comes):
+// at the next step boundary, or (at_strain > 0, scripted mode) at the first one of the
+// shear past eps1 = at_strain.
+void request_save_state(StudioApp& app, double at_strain = 0);
+// Every frame: hands an arrived state to the background writer (StudioApp::saving).
+void poll_saved_state(StudioApp& app);
+// Loads DIR/checkpoint.h5 (or the file) and continues it in the simulation thread. A
+// damaged, truncated or foreign checkpoint is refused with the reader's message (in the
+// status bar); the studio and its current run stay as they were. Returns success.
+bool continue_from_checkpoint(StudioApp& app, const std::string& where);
+
+// --- the files (no GUI) -------------------------------------------------------------------
+// Writes DIR/checkpoint.h5, results.h5, curve.csv and summary.json; returns the message
+// ("saved state ..." or "save state failed: ...").
+std::string write_saved_state(const std::string& dir, const SavedState& s);
+// The test of a checkpoint (DIR or its checkpoint.h5) restored with `threads` threads,
+// and what DIR/results.h5 kept before it (snapshots, isotropic fabric). Throws
+// std::runtime_error (CheckpointError: the reader's message) when it cannot be continued.
+std::shared_ptr<ContinuedRun> load_checkpoint(const std::string& where, int threads,
+                                              std::string* note);
+// "runs/20261216-181502": a fresh directory name under the working directory.
+std::string default_state_dir();
+
+}  // namespace triax::studio
