@@ -4,8 +4,8 @@
 #      end: its state hash is the uninterrupted `triax run`'s;
 #   2. `triax resume D` finishes the saved run: same state hash, same curve.csv (bitwise);
 #   3. the studio continued from (a copy of) D ends with the same hash and the whole curve;
-#   4. a damaged and a truncated checkpoint are refused in the window with the reader's
-#      message, and the studio keeps running.
+#   4. a damaged, a truncated and a foreign (format version) checkpoint are refused in the
+#      window with the reader's message, and the studio keeps running.
 set -euo pipefail
 studio="$1"; triax="$2"; src="$3"; work="$4"
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
@@ -61,14 +61,18 @@ studio_run continued --continue-from "$work/D2" --quit-when-done
 grep -q "continuing $work/D2/checkpoint.h5 from step" continued.json || fail "no message: $(cat continued.json)"
 [ "$(stat -c %s continued.png)" -gt 50000 ] || fail "continued screenshot missing or blank"
 
-# 4. Damaged and truncated checkpoints: refused in the window, the studio keeps running.
+# 4. Damaged, truncated, foreign checkpoints: refused in the window, the studio keeps running.
 c=D2/checkpoint.h5
 mkdir -p bad trunc
 cp "$c" bad/checkpoint.h5
 printf '\x55\xaa\x55\xaa\x55\xaa\x55\xaa' | dd of=bad/checkpoint.h5 bs=1 \
   seek=$(($(stat -c %s "$c") / 2)) conv=notrunc status=none
 head -c $(($(stat -c %s "$c") / 2)) "$c" >trunc/checkpoint.h5
-for d in bad trunc; do
+mkdir -p foreign  # of another format version
+cp "$c" foreign/checkpoint.h5
+/usr/bin/python3 -c 'import h5py,sys; f = h5py.File(sys.argv[1], "r+"); f["format_version"][0] = 99' \
+  foreign/checkpoint.h5
+for d in bad trunc foreign; do
   studio_run "refused_$d" --continue-from "$work/$d" --after-seconds 2 --quit
   msg=$(field "refused_$d.json" message)
   [[ "$msg" == "cannot continue from the checkpoint: "*"$work/$d/checkpoint.h5"* ]] \
