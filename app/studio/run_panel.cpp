@@ -86,7 +86,7 @@ void draw_run_panel(StudioApp& app, ImVec2 pos, ImVec2 size) {
   const bool busy = app.saving.valid() || ss.waiting;
   const float field_w = -1;
   if (button(busy ? "Saving..." : "Save state",
-             !busy && (s == RunState::Running || s == RunState::Paused) && !app.replay,
+             !busy && (s == RunState::Running || s == RunState::Paused),
              "Write DIR/checkpoint.h5 (the whole state, at the next step boundary) and the\n"
              "results so far (results.h5, curve.csv, summary.json) into the folder on the\n"
              "right (empty: runs/<date>-<time>). `triax resume DIR` or Continue\n"

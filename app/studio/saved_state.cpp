@@ -132,7 +132,11 @@ std::shared_ptr<ContinuedRun> load_checkpoint(const std::string& where, int thre
 
 void request_save_state(StudioApp& app, double at_strain) {
   SavedStateUi& ui = app.saved_states;
-  if (ui.dir.empty()) ui.dir = default_state_dir();
+  // A default directory per run: saving another run never overwrites this one's state.
+  if (ui.dir.empty() || (ui.dir == ui.auto_dir && ui.auto_dir_run != app.live.run_id)) {
+    ui.dir = ui.auto_dir = default_state_dir();
+    ui.auto_dir_run = app.live.run_id;
+  }
   ui.waiting = true;
   app.sim.save_state(at_strain);
   app.say(at_strain > 0

@@ -19,13 +19,16 @@ class StudioApp;
 
 // The GUI's side of saving and continuing (StudioApp::saved_states).
 struct SavedStateUi {
-  std::string dir;            // Save state's DIR (empty: runs/<date>-<time> at the first save)
+  std::string dir;            // Save state's DIR (empty: runs/<date>-<time>, one per run)
   std::string continue_path;  // DIR, or a checkpoint.h5 file
   bool waiting = false;       // a SaveState was sent; its answer is not handled yet
   uint64_t answered = 0;      // serial of the last SavedState handled
   std::string writing_dir;    // where the state being written goes
   std::string last_dir;       // where the last state was written
   int saves = 0;              // states handed to the writer
+  // The default DIR chosen for run `auto_dir_run`: another run gets a new one.
+  std::string auto_dir;
+  uint64_t auto_dir_run = 0;
 };
 
 // Asks the simulation thread for its state (written to app.saved_states.dir when it comes):
