@@ -422,7 +422,6 @@ void SimulationThread::finish(RunState final_state, const std::string& error) {
   if (save_at_strain_ > 0)
     answer_save("the run ended before eps1 reached " + std::to_string(100 * save_at_strain_) +
                 " %");
-  state_ = final_state;
   std::optional<TestSummary> summary;
   std::shared_ptr<const Fabric> final_fabric;
   if (test_) {
@@ -433,8 +432,11 @@ void SimulationThread::finish(RunState final_state, const std::string& error) {
     } catch (const std::exception&) {
       // A blown-up state may not summarise; the curve is what the user needs.
     }
-    publish(true);
+    publish(true);  // the last points, still in the old state
   }
+  // The final state is published below together with what goes with it (summary, hash,
+  // error): a poller that sees Finished sees them too.
+  state_ = final_state;
   const uint64_t hash = test_ ? state_hash(test_->world()) : 0;
   std::lock_guard lk(mu_);
   status_.state = final_state;
