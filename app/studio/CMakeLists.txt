@@ -78,3 +78,5 @@ target_include_directories(triax_studio_replay PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(triax_studio_replay PUBLIC triax_engine triax_formats Threads::Threads)
 target_sources(triax-studio PRIVATE script_runner.cpp)
 target_link_libraries(triax-studio PRIVATE triax_studio_replay)
+# Save state / Continue from checkpoint (checkpoint.h5 through app/studies/checkpointing).
+target_sources(triax-studio PRIVATE saved_state.cpp)

@@ -231,6 +231,7 @@ void StudioApp::frame(ImVec2 d) {
   poll_simulation();
   poll_sweep(*this);
   poll_replay();
+  poll_saved_state(*this);
   sim.set_live_snapshots(!replay);
   if (saving.valid() && saving.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
     const std::string m = saving.get();

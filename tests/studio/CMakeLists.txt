@@ -121,3 +121,12 @@ if(TARGET triax_studio_replay AND NOT TRIAX_TSAN AND NOT TRIAX_ASAN)
   set_tests_properties(studio_replay_source_tsan PROPERTIES TIMEOUT 300
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1")
 endif()
+# (6) Save state / Continue from checkpoint (issue 13) in scripted mode: a studio run saved
+# mid-shear is finished by `triax resume` and by the studio itself, bitwise the
+# uninterrupted `triax run`; damaged and truncated checkpoints are refused in the window.
+if(XVFB_RUN AND TARGET triax-studio AND TARGET triax)
+  add_test(NAME studio_scripted_save_state
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/save_state_scripted.sh $<TARGET_FILE:triax-studio>
+            $<TARGET_FILE:triax> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/save_state)
+  set_tests_properties(studio_scripted_save_state PROPERTIES TIMEOUT 300)
+endif()
