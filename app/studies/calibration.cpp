@@ -135,6 +135,12 @@ class Calibration {
  private:
   // --- infrastructure
   void log(const char* fmt, ...) const __attribute__((format(printf, 2, 3)));
+  // The observer (opt_.events), where there is one.
+  void notify_phase(const std::string& phase, const std::string& level) const;
+  void notify_test(int64_t evaluation, const TestRecord& rec, const std::string& key,
+                   const std::vector<CurvePoint>& curve) const;
+  void notify_candidate(const Candidate& c) const;
+  void fill_errors(TestRecord& rec, size_t row, const Level& L) const;  // rec.error
   double now_elapsed() const {
     return offset_ +
            std::chrono::duration<double>(std::chrono::steady_clock::now() - t_session_).count();
@@ -185,13 +191,71 @@ class Calibration {
 };
 
 void Calibration::log(const char* fmt, ...) const {
-  if (opt_.quiet) return;
+  const bool observed = opt_.events && opt_.events->on_message;
+  if (opt_.quiet && !observed) return;
+  char line[1024];
   va_list ap;
   va_start(ap, fmt);
-  std::fprintf(stderr, "calibrate: ");
-  std::vfprintf(stderr, fmt, ap);
-  std::fprintf(stderr, "\n");
+  std::vsnprintf(line, sizeof line, fmt, ap);
   va_end(ap);
+  if (observed) opt_.events->on_message(line);
+  if (!opt_.quiet) std::fprintf(stderr, "calibrate: %s\n", line);
+}
+
+void Calibration::notify_phase(const std::string& phase, const std::string& level) const {
+  if (opt_.events && opt_.events->on_phase) opt_.events->on_phase(phase, level);
+}
+
+void Calibration::fill_errors(TestRecord& rec, size_t row, const Level& L) const {
+  const TargetRow& tr = target_.rows[row];
+  for (int m = 0; m < kMeasures; ++m) {
+    if (!tr.has(Measure(m))) continue;
+    if (L.elastic && (Measure(m) == Measure::Phi || Measure(m) == Measure::Psi)) continue;
+    rec.error[m] =
+        raw_error(Measure(m), measure_of(rec.result.summary, Measure(m)), tr.get(Measure(m)));
+  }
+}
+
+void Calibration::notify_test(int64_t evaluation, const TestRecord& rec, const std::string& key,
+                              const std::vector<CurvePoint>& curve) const {
+  if (!opt_.events || !opt_.events->on_test) return;
+  CalibrationTestEvent e;
+  e.evaluation = evaluation;
+  e.candidate = rec.candidate;
+  e.phase = rec.phase;
+  e.level = rec.level;
+  e.source = rec.source;
+  e.key = key;
+  e.params = rec.params;
+  e.sigma3 = rec.sigma3;
+  e.ok = rec.result.ok;
+  e.error = rec.result.error;
+  e.summary = rec.result.summary;
+  e.error_terms = rec.error;
+  e.wall_seconds = rec.result.wall_seconds;
+  e.elapsed = rec.elapsed;
+  e.curve = curve;
+  opt_.events->on_test(e);
+}
+
+void Calibration::notify_candidate(const Candidate& c) const {
+  if (!opt_.events || !opt_.events->on_candidate) return;
+  CalibrationCandidateEvent e;
+  e.candidate = c.id;
+  e.phase = c.phase;
+  e.level = c.level;
+  e.x = c.x;
+  e.ok = c.ok;
+  e.decisive = c.elastic == !need_strength_;
+  e.objective = c.objective;
+  e.largest_term = c.max_term;
+  // What run() would return now: the best on the full sample, else the best at any level.
+  const Candidate& best = best_full_.id >= 0 ? best_full_ : best_any_;
+  e.best_candidate = best.id;
+  e.best_objective = best.id >= 0 ? best.objective : std::numeric_limits<double>::infinity();
+  e.best_x = best.x;
+  e.elapsed = c.elapsed;
+  opt_.events->on_candidate(e);
 }
 
 // Generates a level's sample once (the base config's generation: frictionless growth, so
@@ -353,6 +417,8 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
         rec.elapsed = e->elapsed;
         elapsed_ = std::max(elapsed_, e->elapsed);
         ++(e->previous ? replayed_ : reused_);
+        fill_errors(rec, r, L);
+        notify_test(static_cast<int64_t>(tests_.size()), rec, key, {});
       } else if (auto it = key_to_job.find(key); it != key_to_job.end()) {
         test_of[k][r] = -2 - static_cast<int64_t>(it->second);  // same test as another job
         keys.push_back(key);
@@ -363,6 +429,7 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
         j.id = static_cast<int64_t>(jobs.size());
         j.config = tc;
         j.label = phase + " #" + std::to_string(c.id) + " " + fmtg(tc.test.sigma3 / 1e3) + " kPa";
+        j.keep_curve = opt_.events && opt_.events->keep_curves;
         jobs.push_back(std::move(j));
         job_slot.push_back({k, r});
       }
@@ -393,6 +460,7 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
       TestRecord& rec = tests_[job_test[res.id]];
       rec.result = res;
       rec.result.curve.clear();
+      const size_t row_index = job_slot[static_cast<size_t>(res.id)].second;
       rec.elapsed = now_elapsed();
       elapsed_ = std::max(elapsed_, rec.elapsed);
       // A test cut short by the stop request is not a result: it runs again on resume.
@@ -417,6 +485,8 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
           jobs.size(), jobs[res.id].label.c_str(), m.young_modulus / 1e6, m.poisson_ratio,
           m.peak_friction_deg, m.dilatancy_deg, res.wall_seconds,
           res.ok ? "" : "  FAILED: ", res.ok ? "" : res.error.c_str());
+      fill_errors(rec, row_index, L);
+      notify_test(job_test[res.id], rec, job_key(L.name, jobs[res.id].config), res.curve);
     });
   }
   // Residuals, objective, table rows.
@@ -437,12 +507,7 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
       TestRecord& rec = tests_[t];
       if (!rec.result.ok) all_tests = false;
       const TargetRow& row = target_.rows[r];
-      for (int m = 0; m < kMeasures; ++m) {
-        if (!row.has(Measure(m))) continue;
-        if (L.elastic && (Measure(m) == Measure::Phi || Measure(m) == Measure::Psi)) continue;
-        rec.error[m] =
-            raw_error(Measure(m), measure_of(rec.result.summary, Measure(m)), row.get(Measure(m)));
-      }
+      fill_errors(rec, r, L);
       for (size_t s = 0; s < slots_.size(); ++s) {
         if (slots_[s].row != int(r)) continue;
         if (std::find(M.begin(), M.end(), slots_[s].m) == M.end()) continue;
@@ -478,6 +543,7 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
       if (std::isfinite(c.r[s]))
         c.max_term = std::max(c.max_term, std::abs(c.r[s]) / std::sqrt(slots_[s].weight));
     consider_best(c);
+    notify_candidate(c);
     std::string xs;
     for (size_t p = 0; p < c.x.size(); ++p)
       xs += (p ? " " : "") + space_.params()[p].name + "=" + fmtg(c.x[p], 4);
@@ -720,6 +786,7 @@ bool Calibration::verify(const std::vector<double>& x, json& out) {
   TriaxConfig cfg = space_.apply(x);
   const fs::path vdir = dir_ / "verification";
   fs::create_directories(vdir);
+  notify_phase("verify", "series");
   log("verification: a series of the calibrated set on the config's own sample (freshly generated, "
       "or its packing file)");
   const auto t0 = std::chrono::steady_clock::now();
@@ -819,6 +886,17 @@ bool Calibration::verify(const std::vector<double>& x, json& out) {
     }
     rows.push_back(jr);
   }
+  if (opt_.events && opt_.events->on_verified) {
+    std::vector<CalibrationVerificationRow> vr(n);
+    for (size_t k = 0; k < n; ++k) {
+      vr[k].sigma3 = target_.rows[k].sigma3;
+      vr[k].completed = done[k];
+      vr[k].error = errors[k];
+      vr[k].summary = sums[k];
+      vr[k].curve = curves[k];
+    }
+    opt_.events->on_verified(x, vr);
+  }
   const CoulombEnvelope env = fit_envelope(circles);
   write_text_file((vdir / "envelope.json").string(), envelope_json(env, wall, sums));
   out = {
@@ -839,6 +917,7 @@ bool Calibration::verify(const std::vector<double>& x, json& out) {
 // nu, phi, psi; moved = "" for the centre).
 void Calibration::sensitivity(const Candidate& best) {
   const Level& L = screen_;
+  notify_phase("sensitivity", L.name);
   log("sensitivity: each free parameter alone around the calibrated point (%s level)",
       L.name.c_str());
   std::vector<std::vector<double>> us{best.u};
@@ -1007,6 +1086,7 @@ CalibrationOutcome Calibration::run() {
   if (!elastic_p.empty() && !elastic_m.empty()) {
     log("phase elastic: %zu parameters against E/nu at the %s level", elastic_p.size(),
         screen_elastic_.name.c_str());
+    notify_phase("elastic", screen_elastic_.name);
     Candidate c = gauss_newton("elastic", screen_elastic_, elastic_p, elastic_m, cur, 6, nullptr);
     if (c.ok) cur = c;
   }
@@ -1014,6 +1094,7 @@ CalibrationOutcome Calibration::run() {
   if (need_strength_ && !strength_p.empty() && !strength_m.empty() && !out_of_time()) {
     log("phase strength: %zu parameters against phi/psi at the %s level", strength_p.size(),
         screen_.name.c_str());
+    notify_phase("strength", screen_.name);
     Candidate start = cur;
     start.id = -1;  // not yet evaluated at this level
     Candidate c = gauss_newton("strength", screen_, strength_p, strength_m, start, 4, nullptr);
@@ -1023,6 +1104,7 @@ CalibrationOutcome Calibration::run() {
   const bool joint = need_strength_ || elastic_p.size() < space_.size();
   if (joint && !out_of_time()) {
     log("phase joint: %zu parameters at the %s level", space_.size(), screen_.name.c_str());
+    notify_phase("joint", screen_.name);
     Candidate start = cur;
     if (start.level != screen_.name) start.id = -1;
     Candidate c = gauss_newton("joint", screen_, all_p, all_m, start, 3, &jac);
@@ -1031,6 +1113,7 @@ CalibrationOutcome Calibration::run() {
   // 4 full: the screen optimum on the full sample, Newton steps with the screen Jacobian
   if (screening_ && !out_of_time()) {
     log("phase full: the screen optimum on the full sample (%s level)", full_.name.c_str());
+    notify_phase("full", full_.name);
     Candidate start = cur;
     start.id = -1;
     Candidate c = gauss_newton("full", full_, all_p, all_m, start, 3, &jac);
@@ -1047,6 +1130,7 @@ CalibrationOutcome Calibration::run() {
       log("phase refine: NLopt %s from candidate %lld (error %.4g), at most %d candidates",
           space_.size() >= 2 ? "BOBYQA" : "Sbplx", (long long)start.id, start.objective,
           opt_.refine_evaluations);
+      notify_phase("refine", full_.name);
       refine(full_, start);
     }
   }

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "app/studies/calibration_evaluator.hpp"
+#include "app/studies/calibration_events.hpp"
 #include "app/studies/target_table.hpp"
 #include "engine/triaxial_config.hpp"
 
@@ -45,6 +46,8 @@ struct CalibrationOptions {
   bool sensitivity = true;          // after the verification: DIR/figures/sensitivity.csv
   bool quiet = false;
   const std::atomic<bool>* stop = nullptr;  // SIGINT: stop, keep the best, write outputs
+  // An observer of the progress (the studio), or null; see calibration_events.hpp.
+  const CalibrationEvents* events = nullptr;
 };
 
 // Acceptance tolerances the error terms are scaled by (the issue's: 10 % on E and nu,
