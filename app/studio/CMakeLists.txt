@@ -71,3 +71,5 @@ target_compile_definitions(triax-studio PRIVATE
 # The lessons: their thread (no GL) in the core library, their panel in the studio.
 target_sources(triax_studio_core PRIVATE lesson_thread.cpp)
 target_sources(triax-studio PRIVATE lessons_panel.cpp)
+# The Calibrate panel (issue 12): `triax calibrate` in a background session.
+target_sources(triax-studio PRIVATE calibrate_session.cpp calibrate_panel.cpp)

@@ -22,6 +22,7 @@
 
 #include "app/formats/config_file.hpp"
 #include "app/studio/asset_paths.hpp"
+#include "app/studio/calibrate_panel.hpp"
 #include "app/studio/screenshot.hpp"
 #include "app/studio/studio_app.hpp"
 
@@ -104,6 +105,8 @@ int main(int argc, char** argv) {
                  "Override a lesson parameter: key=value (repeatable; `triax lesson --list`)");
   cli.add_option("--max-fps", o.max_fps, "Frame-rate cap (leaves CPU to the engine)")
       ->check(CLI::Range(1.0, 1000.0));
+  CalibrateRequest calibrate;
+  add_calibrate_options(cli, calibrate);
   CLI11_PARSE(cli, argc, argv);
   if ((o.quit || !o.screenshot.empty()) && o.after_seconds < 0 && !o.quit_when_done)
     o.after_seconds = 5;
@@ -161,6 +164,11 @@ int main(int argc, char** argv) {
       rc = 2;
       glfwSetWindowShouldClose(window, GLFW_TRUE);
     }
+    if (calibrate.requested() && !start_calibration(*app, calibrate)) {
+      std::fprintf(stderr, "triax-studio: --calibrate: %s\n", app->message.c_str());
+      rc = 2;
+      glfwSetWindowShouldClose(window, GLFW_TRUE);
+    }
     if (!o.lesson.empty() && !open_lesson(*app, o.lesson, true, o.lesson_sets)) {
       std::fprintf(stderr, "triax-studio: %s\n", app->message.c_str());
       rc = 2;
@@ -196,7 +204,10 @@ int main(int argc, char** argv) {
       const bool ended = o.quit_when_done &&
                          (o.sweep.empty() ? (rs == RunState::Finished || rs == RunState::Failed)
                                           : sweep_finished(*app));
-      const bool due = (o.after_seconds >= 0 && elapsed >= o.after_seconds) || ended;
+      // With --calibrate, --quit-when-done waits for the calibration's end instead.
+      const bool over =
+          calibrate.requested() ? o.quit_when_done && calibration_finished(*app) : ended;
+      const bool due = (o.after_seconds >= 0 && elapsed >= o.after_seconds) || over;
       if (due && !shot_done) {
         std::string err;
         if (!save_framebuffer_png(o.screenshot, fb_w, fb_h, &err)) {
@@ -220,7 +231,7 @@ int main(int argc, char** argv) {
       const double spent = std::chrono::duration<double>(clock::now() - t_frame).count();
       if (spent < budget)
         std::this_thread::sleep_for(std::chrono::duration<double>(budget - spent));
-      if (due && (o.quit || ended)) break;
+      if (due && (o.quit || over)) break;
     }
 
     // How far the run got (the scripted-mode test reads this).
@@ -235,6 +246,7 @@ int main(int argc, char** argv) {
         p.axial_strain, st.curve_size, st.steps_per_second,
         static_cast<long long>(app->stats.frames), mean_fps, app->stats.frame_ms, elapsed);
     if (!o.sweep.empty()) std::printf("triax-studio: %s\n", sweep_summary(*app).c_str());
+    if (calibrate.requested()) std::printf("triax-studio: %s\n", calibration_summary(*app).c_str());
     if (app->lesson_ui.active) {
       const auto lv = app->lessons.view();
       std::printf(
@@ -252,7 +264,8 @@ int main(int argc, char** argv) {
         << ", \"steps_per_second\": " << st.steps_per_second
         << ", \"frames\": " << app->stats.frames << ", \"mean_fps\": " << mean_fps
         << ", \"gui_frame_ms\": " << app->stats.frame_ms << ", \"seconds\": " << elapsed
-        << ", \"error\": \"" << json_escape(st.error) << "\"}\n";
+        << ", \"error\": \"" << json_escape(st.error) << "\"" << calibration_report_json(*app)
+        << "}\n";
     }
     // app (and its simulation thread, joined) goes before the GL context.
   }

@@ -7,6 +7,7 @@
 
 #include "app/formats/config_file.hpp"
 #include "app/formats/results_file.hpp"
+#include "app/studio/calibrate_panel.hpp"
 #include "app/studio/screenshot.hpp"
 
 namespace triax::studio {
@@ -196,6 +197,7 @@ void StudioApp::load_replay_snapshot(int k) {
 void StudioApp::frame(ImVec2 d) {
   poll_simulation();
   poll_sweep(*this);
+  poll_calibration(*this);
   sim.set_live_snapshots(!replay);
   if (saving.valid() && saving.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
     const std::string m = saving.get();
@@ -242,6 +244,12 @@ void StudioApp::frame(ImVec2 d) {
         ImGui::EndTabItem();
       }
       select_sweep_tab = false;
+      if (ImGui::BeginTabItem("Calibrate", nullptr,
+                              select_calibrate_tab ? ImGuiTabItemFlags_SetSelected : 0)) {
+        draw_calibrate_tab(*this);
+        ImGui::EndTabItem();
+      }
+      select_calibrate_tab = false;
       if (ImGui::BeginTabItem("Lessons")) {
         draw_lessons_tab(*this);
         ImGui::EndTabItem();
@@ -250,6 +258,7 @@ void StudioApp::frame(ImVec2 d) {
     }
   }
   ImGui::End();
+  draw_calibrate_window(*this, {left_w, 0}, {rest, h});  // over the middle and right columns
   draw_status_bar(*this, {0, h}, {d.x, status_h});
 }
 

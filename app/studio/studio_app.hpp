@@ -25,6 +25,8 @@ class ResultsReader;
 namespace triax::studio {
 
 struct SweepPanelState;  // sweep_panel.cpp
+// calibrate_panel.cpp
+struct CalibratePanelState;
 
 // The GUI's copy of the running test, refreshed every frame from SimulationThread::poll.
 struct LiveRun {
@@ -116,6 +118,9 @@ class StudioApp {
   // The Sweep panel's sweep (created on first use); bring its tab to the front (once).
   std::shared_ptr<SweepPanelState> sweep;
   bool select_sweep_tab = false;
+  // The Calibrate panel's state (calibrate_panel.hpp); bring its tab to the front (once).
+  std::shared_ptr<CalibratePanelState> calibrate;
+  bool select_calibrate_tab = false;
 
   // What the plots and views show: the replay if one is open, else the live run.
   std::span<const CurvePoint> view_curve() const;

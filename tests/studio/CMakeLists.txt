@@ -85,3 +85,11 @@ if(XVFB_RUN AND TARGET triax-studio)
   set_tests_properties(studio_scripted_lesson PROPERTIES TIMEOUT 120
     PASS_REGULAR_EXPRESSION "triax-studio: lesson=rolling-ball state=(running|finished) fraction=0\\.[1-9]|fraction=1\\.000")
 endif()
+# (5) The Calibrate panel in scripted mode (issue 12): the panel's result equals `triax
+# calibrate`'s for the same arguments, Apply changes the parameters, Stop is Ctrl-C.
+if(XVFB_RUN AND TARGET triax-studio AND TARGET triax)
+  add_test(NAME studio_scripted_calibrate
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_scripted.sh $<TARGET_FILE:triax-studio>
+            $<TARGET_FILE:triax> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scripted_calibrate)
+  set_tests_properties(studio_scripted_calibrate PROPERTIES TIMEOUT 300)
+endif()

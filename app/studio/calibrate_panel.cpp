@@ -1,0 +1,903 @@
+// The Calibrate panel and workspace (calibrate_panel.hpp). All ImGui calls here are on the
+// GUI thread; the calibration itself runs in a CalibrateSession, whose immutable progress
+// snapshots are taken once a frame in poll_calibration.
+#include "app/studio/calibrate_panel.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <deque>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "app/formats/config_file.hpp"
+#include "app/studies/calibration_space.hpp"
+#include "app/studio/calibrate_session.hpp"
+#include "app/studio/plot.hpp"
+#include "app/studio/reference_data.hpp"
+#include "app/studio/studio_app.hpp"
+
+namespace triax::studio {
+
+namespace {
+
+using studies::Measure;
+using Clock = std::chrono::steady_clock;
+
+// One of the paper's five parameters with its bound fields.
+struct FreeField {
+  const char* name;   // short name (--free)
+  const char* label;  // shown
+  const char* tip;
+  bool on = true;
+  double lo = 0, hi = 0;          // shown (config units: Pa, -, deg)
+  double def_lo = 0, def_hi = 0;  // the CLI's defaults for the current base
+};
+
+}  // namespace
+
+struct CalibratePanelState {
+  std::string target_path;
+  std::string loaded_path;  // the target shown
+  studies::TargetTable target;
+  std::string target_error;
+  std::vector<FreeField> fields{
+      {"kn", "kn (Pa)", "Normal contact stiffness modulus: sets E nearly linearly"},
+      {"alpha", "alpha", "Shear / normal stiffness ratio: sets nu"},
+      {"mu", "mu (deg)", "Inter-particle friction angle: the peak and the dilatancy"},
+      {"beta", "beta", "Rolling stiffness coefficient: the peak (and E)"},
+      {"eta", "eta", "Plastic moment coefficient: the post-peak"}};
+  std::array<double, 5> bounds_base{NAN, NAN, NAN, NAN, NAN};  // base values of the defaults
+  int jobs = 2;
+  double budget_minutes = 60;
+  int64_t screen_count = -1;
+  int refine_evaluations = 60;
+  double elastic_strain = 0.01;
+  bool sensitivity = true;
+  std::string out_dir;
+
+  std::unique_ptr<CalibrateSession> session;
+  std::shared_ptr<const CalibrationProgress> view;
+  bool window_open = false;
+  bool finished_seen = false;
+  bool apply_when_done = false;
+  double stop_after = -1;
+  Clock::time_point started;
+  int serial = 0;
+  // Apply: what it changed (the report and the tab say it).
+  bool applied = false;
+  std::vector<std::pair<std::string, double>> applied_values;  // key, value
+  std::vector<std::pair<std::string, double>> before_values;   // key, value before
+  size_t shown_rows = 0;  // the table's row count last frame (follow the end)
+};
+
+namespace {
+
+const ImVec4 kRed{1, 0.42f, 0.42f, 1}, kYellow{1, 0.82f, 0.3f, 1}, kGreen{0.45f, 0.9f, 0.5f, 1},
+    kBlue{0.5f, 0.8f, 1, 1};
+constexpr plots::Color kLabColor = plots::rgba(240, 150, 40);
+
+std::string fmtg(double v, int digits = 4) {
+  if (!std::isfinite(v)) return "-";
+  char b[48];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
+// The CLI's default bounds for the edited config (ParameterSpace), refreshed when the base
+// values change; fields the user did not touch follow them.
+void refresh_default_bounds(CalibratePanelState& s, const TriaxConfig& base) {
+  const std::array<double, 5> now{base.material.kn, base.material.alpha, base.material.mu_deg,
+                                  base.material.beta, base.material.eta};
+  if (now == s.bounds_base) return;
+  try {
+    const studies::ParameterSpace space(base, {"kn", "alpha", "mu", "beta", "eta"}, {});
+    for (size_t k = 0; k < s.fields.size(); ++k) {
+      FreeField& f = s.fields[k];
+      const bool untouched = f.lo == f.def_lo && f.hi == f.def_hi;
+      f.def_lo = space.params()[k].lo;
+      f.def_hi = space.params()[k].hi;
+      if (untouched) f.lo = f.def_lo, f.hi = f.def_hi;
+    }
+    s.bounds_base = now;
+  } catch (const std::exception&) {
+    // An invalid edit in progress: keep the previous defaults.
+  }
+}
+
+CalibratePanelState& state(StudioApp& app) {
+  if (!app.calibrate) {
+    app.calibrate = std::make_shared<CalibratePanelState>();
+    app.calibrate->target_path = app.assets_dir + "/reference/labenne_sand_experiment.csv";
+  }
+  refresh_default_bounds(*app.calibrate, app.edit);
+  return *app.calibrate;
+}
+
+void load_target(CalibratePanelState& s) {
+  s.loaded_path = s.target_path;
+  try {
+    s.target = studies::load_target_table(s.target_path);
+    s.target_error.clear();
+  } catch (const std::exception& e) {
+    s.target = {};
+    s.target_error = e.what();
+  }
+}
+
+std::string new_out_dir(const StudioApp& app, int serial) {
+  char stamp[32];
+  const std::time_t t = std::time(nullptr);
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
+  return (std::filesystem::path(app.results_dir) /
+          ("calibration-" + std::string(stamp) + "-" + std::to_string(serial)))
+      .string();
+}
+
+bool busy(const CalibratePanelState& s) {
+  return s.session && !s.finished_seen;
+}
+
+bool launch(StudioApp& app, CalibrationSetup setup) {
+  CalibratePanelState& s = state(app);
+  if (busy(s)) {
+    app.say("a calibration is already running: stop it first", true);
+    return false;
+  }
+  s.session.reset();
+  ++s.serial;
+  if (setup.out_dir.empty()) setup.out_dir = new_out_dir(app, s.serial);
+  s.out_dir = setup.out_dir;
+  try {
+    s.session = std::make_unique<CalibrateSession>(setup);
+  } catch (const std::exception& e) {
+    app.say(std::string("cannot start the calibration: ") + e.what(), true);
+    return false;
+  }
+  s.view = s.session->progress();
+  s.finished_seen = false;
+  s.applied = false;
+  s.applied_values.clear();
+  s.before_values.clear();
+  s.shown_rows = 0;
+  s.started = Clock::now();
+  s.window_open = true;
+  std::string what;
+  for (const std::string& f : setup.free) what += (what.empty() ? "" : ", ") + f;
+  app.say("calibration of " + what + " started (" + std::to_string(setup.jobs) +
+          " tests at once) in " + setup.out_dir);
+  return true;
+}
+
+// The panel's fields as `triax calibrate` arguments: bounds only where they differ from the
+// defaults (so that the same fields give exactly the CLI's run without --bounds).
+CalibrationSetup setup_from_fields(StudioApp& app, CalibratePanelState& s) {
+  CalibrationSetup c;
+  c.base = app.edit;
+  c.config_origin = app.config_path;
+  c.target_path = s.target_path;
+  c.free.clear();
+  for (const FreeField& f : s.fields) {
+    if (!f.on) continue;
+    c.free.push_back(f.name);
+    if (f.lo != f.def_lo || f.hi != f.def_hi) {
+      char b[128];
+      std::snprintf(b, sizeof b, "%s=%.17g:%.17g", f.name, f.lo, f.hi);
+      c.bounds.push_back(b);
+    }
+  }
+  c.jobs = s.jobs;
+  c.budget_minutes = s.budget_minutes;
+  c.screen_count = s.screen_count;
+  c.refine_evaluations = s.refine_evaluations;
+  c.elastic_strain = s.elastic_strain;
+  c.sensitivity = s.sensitivity;
+  c.out_dir = s.out_dir;
+  return c;
+}
+
+const char* state_text(const CalibrationProgress& v, ImVec4* colour) {
+  switch (v.state) {
+    case CalibrationState::Running:
+      *colour = kBlue;
+      return "running";
+    case CalibrationState::Done:
+      *colour = kGreen;
+      return v.within_tolerance ? "done, verified within tolerance"
+                                : "done, verified (NOT within tolerance)";
+    case CalibrationState::Stopped:
+      *colour = kYellow;
+      return "stopped (exit 3): best so far written, not verified";
+    case CalibrationState::Failed:
+      *colour = kRed;
+      return "failed";
+  }
+  return "";
+}
+
+// The values Apply would use: the result when there is one, else the best so far.
+const std::vector<double>* apply_values(const CalibrationProgress& v) {
+  if (!v.calibrated.empty()) return &v.calibrated;
+  if (!v.best_x.empty()) return &v.best_x;
+  return nullptr;
+}
+
+void draw_status(StudioApp& app, CalibratePanelState& s) {
+  if (!s.view) {
+    ImGui::TextDisabled("No calibration yet.");
+    return;
+  }
+  const CalibrationProgress& v = *s.view;
+  ImVec4 c;
+  const char* st = state_text(v, &c);
+  ImGui::TextColored(c, "%s", st);
+  ImGui::SameLine();
+  ImGui::Text("phase %s%s%s  %zu candidates, %zu tests, %.0f s", v.phase.c_str(),
+              v.level.empty() ? "" : " @ ", v.level.c_str(), v.candidates.size(), v.tests.size(),
+              v.wall_seconds);
+  if (v.best_candidate >= 0) {
+    std::string xs;
+    for (size_t p = 0; p < v.best_x.size() && p < v.params.size(); ++p)
+      xs += (p ? "  " : "") + v.params[p].name + " " + fmtg(v.best_x[p], 5);
+    ImGui::Text("best: candidate %lld, error %s  %s", static_cast<long long>(v.best_candidate),
+                fmtg(v.best_objective, 4).c_str(), xs.c_str());
+  }
+  if (!v.error.empty()) ImGui::TextColored(kRed, "%s", v.error.c_str());
+  if (s.applied) {
+    std::string a;
+    for (const auto& [k, val] : s.applied_values)
+      a += (a.empty() ? "" : ", ") + k + " = " + fmtg(val, 6);
+    ImGui::TextColored(kGreen, "applied to the parameters: %s", a.c_str());
+  }
+  (void)app;
+}
+
+void draw_buttons(StudioApp& app, CalibratePanelState& s) {
+  if (busy(s)) {
+    ImGui::BeginDisabled(s.session->stop_requested());
+    if (ImGui::Button(s.session->stop_requested() ? "Stopping..." : "Stop")) s.session->stop();
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "As Ctrl-C in `triax calibrate`: running tests stop at a step boundary,\n"
+          "the best so far is written (calibrated.toml, not verified)");
+  } else {
+    if (ImGui::Button("Start calibration")) launch(app, setup_from_fields(app, s));
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "Calibrates the edited parameters (Parameters panel) against the target\n"
+          "table, as `triax calibrate` does; an output folder that holds a\n"
+          "journal of the same calibration continues it");
+  }
+  ImGui::SameLine();
+  const std::vector<double>* vals = s.view ? apply_values(*s.view) : nullptr;
+  ImGui::BeginDisabled(!vals);
+  const bool final_set = s.view && s.view->state == CalibrationState::Done;
+  if (ImGui::Button(final_set ? "Apply" : "Apply best so far")) apply_calibration(app);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip(
+        "Puts the calibrated values into the Parameters panel: the next Run uses them");
+}
+
+// -- the setup column -------------------------------------------------------------------
+
+void draw_target(CalibratePanelState& s, bool locked) {
+  if (s.loaded_path != s.target_path && !ImGui::IsAnyItemActive()) load_target(s);
+  ImGui::BeginDisabled(locked);
+  ImGui::SetNextItemWidth(std::max(120.0f, ImGui::GetContentRegionAvail().x - 52));
+  if (ImGui::InputTextWithHint("##target", "target table (CSV)", &s.target_path,
+                               ImGuiInputTextFlags_EnterReturnsTrue))
+    load_target(s);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "Laboratory table: sigma3_kPa and any of young_modulus_MPa, poisson_ratio,\n"
+        "peak_friction_angle_deg, dilatancy_angle_deg (weight_* columns optional)");
+  ImGui::SameLine();
+  if (ImGui::Button("load")) load_target(s);
+  if (!s.target_error.empty()) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextColored(kRed, "%s", s.target_error.c_str());
+    ImGui::PopTextWrapPos();
+    return;
+  }
+  const ImGuiTableFlags tf =
+      ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchSame;
+  if (ImGui::BeginTable("target", 5, tf)) {
+    for (const char* h : {"sigma3 kPa", "E MPa", "nu", "phi deg", "psi deg"})
+      ImGui::TableSetupColumn(h);
+    ImGui::TableHeadersRow();
+    for (const studies::TargetRow& r : s.target.rows) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Text("%.0f", r.sigma3 / 1e3);
+      const double shown[4] = {r.get(Measure::E) / 1e6, r.get(Measure::Nu), r.get(Measure::Phi),
+                               r.get(Measure::Psi)};
+      for (double v : shown) {
+        ImGui::TableNextColumn();
+        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kLabColor), "%s", fmtg(v, 4).c_str());
+      }
+    }
+    ImGui::EndTable();
+  }
+}
+
+void draw_free_fields(CalibratePanelState& s, const TriaxConfig& base, bool locked) {
+  ImGui::BeginDisabled(locked);
+  const ImGuiTableFlags tf = ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp;
+  if (ImGui::BeginTable("free", 4, tf)) {
+    ImGui::TableSetupColumn("free", ImGuiTableColumnFlags_WidthFixed, 86);
+    ImGui::TableSetupColumn("start");
+    ImGui::TableSetupColumn("lower bound");
+    ImGui::TableSetupColumn("upper bound");
+    ImGui::TableHeadersRow();
+    const double starts[5] = {base.material.kn, base.material.alpha, base.material.mu_deg,
+                              base.material.beta, base.material.eta};
+    for (size_t k = 0; k < s.fields.size(); ++k) {
+      FreeField& f = s.fields[k];
+      ImGui::PushID(static_cast<int>(k));
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Checkbox(f.label, &f.on);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", f.tip);
+      ImGui::TableNextColumn();
+      ImGui::TextDisabled("%s", fmtg(starts[k], 3).c_str());
+      ImGui::BeginDisabled(!f.on);
+      const char* fmt = k == 0 ? "%.4g" : "%.4g";
+      ImGui::TableNextColumn();
+      ImGui::SetNextItemWidth(-1);
+      ImGui::InputDouble("##lo", &f.lo, 0, 0, fmt);
+      ImGui::TableNextColumn();
+      ImGui::SetNextItemWidth(-1);
+      ImGui::InputDouble("##hi", &f.hi, 0, 0, fmt);
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("default %s .. %s (as `triax calibrate`)%s", fmtg(f.def_lo, 6).c_str(),
+                          fmtg(f.def_hi, 6).c_str(), k <= 1 ? "; searched in log scale" : "");
+      ImGui::EndDisabled();
+      ImGui::PopID();
+    }
+    ImGui::EndTable();
+  }
+  if (ImGui::SmallButton("default bounds"))
+    for (FreeField& f : s.fields) f.lo = f.def_lo, f.hi = f.def_hi;
+  ImGui::EndDisabled();
+}
+
+void draw_options(CalibratePanelState& s, bool locked) {
+  ImGui::BeginDisabled(locked);
+  ImGui::SetNextItemWidth(80);
+  ImGui::InputInt("jobs", &s.jobs);
+  s.jobs = std::clamp(s.jobs, 1, 64);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("DEM tests run at once (each with cores/jobs threads)");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(80);
+  ImGui::InputDouble("budget min", &s.budget_minutes, 0, 0, "%.0f");
+  s.budget_minutes = std::max(s.budget_minutes, 0.1);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Wall time of the search; the verification follows");
+  ImGui::SetNextItemWidth(80);
+  ImGui::InputScalar("screen count", ImGuiDataType_S64, &s.screen_count);
+  s.screen_count = std::max<int64_t>(s.screen_count, -1);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "Spheres of the screening sample: -1 automatic (count/5 when >= 1000),\n"
+        "0 none");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(80);
+  ImGui::InputInt("refine evals", &s.refine_evaluations);
+  s.refine_evaluations = std::clamp(s.refine_evaluations, 0, 100000);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("NLopt candidates of the refinement at most");
+  ImGui::SetNextItemWidth(80);
+  double pct = s.elastic_strain * 100;
+  if (ImGui::InputDouble("elastic strain %", &pct, 0, 0, "%.2f"))
+    s.elastic_strain = std::clamp(pct / 100, 0.001, 0.1);
+  ImGui::SameLine();
+  ImGui::Checkbox("sensitivity", &s.sensitivity);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("After the verification: each free key alone around the result (Fig. 11)");
+  ImGui::SetNextItemWidth(std::max(120.0f, ImGui::GetContentRegionAvail().x - 70));
+  ImGui::InputTextWithHint("output", "studio-out/calibration-<time>", &s.out_dir);
+  ImGui::EndDisabled();
+}
+
+// -- results ----------------------------------------------------------------------------
+
+struct Columns {  // per-frame storage the series' spans point into
+  std::deque<std::vector<double>> store;
+  std::span<const double> add(std::vector<double> v) {
+    store.push_back(std::move(v));
+    return store.back();
+  }
+};
+
+void draw_objective_plot(const CalibrationProgress& v, ImVec2 size) {
+  Columns cols;
+  std::vector<double> xd, yd, xo, yo, xb, yb;
+  for (const CalibrationCandidatePoint& c : v.candidates) {
+    if (c.ok && std::isfinite(c.objective) && c.objective > 0) {
+      (c.decisive ? xd : xo).push_back(static_cast<double>(c.id));
+      (c.decisive ? yd : yo).push_back(std::log10(c.objective));
+    }
+    if (std::isfinite(c.best_objective) && c.best_objective > 0) {
+      xb.push_back(static_cast<double>(c.id));
+      yb.push_back(std::log10(c.best_objective));
+    }
+  }
+  std::vector<PlotSeries> s;
+  s.push_back({"candidate", cols.add(xd), cols.add(yd), palette_color(2), SeriesStyle::Markers});
+  if (!xo.empty())
+    s.push_back({"other level", cols.add(xo), cols.add(yo), plots::rgba(150, 150, 150),
+                 SeriesStyle::Markers});
+  s.push_back(
+      {"best so far", cols.add(xb), cols.add(yb), IM_COL32(255, 255, 255, 255), SeriesStyle::Line});
+  PlotOptions o;
+  o.x_label = "candidate";
+  o.y_label = "log10 error (0: at tolerance)";
+  o.x_include_zero = true;
+  o.y_include_zero = true;
+  draw_plot("cal-objective", o, s, size);
+}
+
+void cell(const char* fmt, double v) {
+  ImGui::TableNextColumn();
+  if (std::isfinite(v))
+    ImGui::Text(fmt, v);
+  else
+    ImGui::TextDisabled("-");
+}
+
+void draw_tests_table(CalibratePanelState& s, const CalibrationProgress& v, ImVec2 size) {
+  const int np = static_cast<int>(v.params.size());
+  const int ncol = 4 + np + 11;
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                                ImGuiTableFlags_ScrollY | ImGuiTableFlags_ScrollX |
+                                ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_Resizable;
+  if (!ImGui::BeginTable("cal-tests", ncol, flags, size)) return;
+  ImGui::TableSetupScrollFreeze(1, 1);
+  for (const char* h : {"#", "phase", "level", "cand"}) ImGui::TableSetupColumn(h);
+  for (const auto& p : v.params) ImGui::TableSetupColumn(p.name.c_str());
+  for (const char* h :
+       {"s3 kPa", "E MPa", "nu", "phi", "psi", "dE %", "dnu %", "dphi", "dpsi", "wall s", "source"})
+    ImGui::TableSetupColumn(h);
+  ImGui::TableHeadersRow();
+  const bool follow = ImGui::GetScrollY() >= ImGui::GetScrollMaxY() - 2;
+  for (const CalibrationTestRow& r : v.tests) {
+    ImGui::TableNextRow();
+    const bool best = r.candidate == v.best_candidate;
+    if (best) ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 230, 120, 255));
+    ImGui::TableNextColumn();
+    ImGui::Text("%lld", static_cast<long long>(r.evaluation));
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(r.phase.c_str());
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(r.level.c_str());
+    ImGui::TableNextColumn();
+    ImGui::Text("%lld%s", static_cast<long long>(r.candidate), best ? " *" : "");
+    for (int p = 0; p < np; ++p)
+      cell("%.4g", p < static_cast<int>(r.params.size()) ? r.params[p] : NAN);
+    cell("%.0f", r.sigma3 / 1e3);
+    const MacroParameters& m = r.macro;
+    cell("%.2f", m.young_modulus / 1e6);
+    cell("%.3f", m.poisson_ratio);
+    cell("%.2f", m.peak_friction_deg);
+    cell("%.2f", m.dilatancy_deg);
+    cell("%+.1f", r.error_terms[0] * 100);
+    cell("%+.1f", r.error_terms[1] * 100);
+    cell("%+.2f", r.error_terms[2]);
+    cell("%+.2f", r.error_terms[3]);
+    cell("%.1f", r.wall_seconds);
+    ImGui::TableNextColumn();
+    if (r.ok)
+      ImGui::TextUnformatted(r.source.c_str());
+    else {
+      ImGui::TextColored(kRed, "%s", r.error.empty() ? "failed" : r.error.c_str());
+    }
+    if (best) ImGui::PopStyleColor();
+  }
+  if (v.tests.size() != s.shown_rows && follow) ImGui::SetScrollHereY(1.0f);
+  s.shown_rows = v.tests.size();
+  ImGui::EndTable();
+}
+
+// The curves to show: the verification's when there is one, else the best candidate's.
+struct ShownCurve {
+  double sigma3 = 0;
+  SharedCurve curve;
+  MacroParameters macro;
+};
+
+std::vector<ShownCurve> best_curves(const CalibrationProgress& v, std::string* what) {
+  std::vector<ShownCurve> out;
+  if (!v.verification.empty()) {
+    *what = "verification series of the calibrated set";
+    for (const CalibrationVerifyRow& r : v.verification)
+      out.push_back({r.sigma3, r.curve, r.macro});
+  } else if (v.best_candidate >= 0) {
+    *what = "best candidate " + std::to_string(v.best_candidate);
+    for (const CalibrationTestRow& r : v.tests)
+      if (r.candidate == v.best_candidate) {
+        bool dup = false;
+        for (const ShownCurve& c : out) dup = dup || c.sigma3 == r.sigma3;
+        if (!dup) out.push_back({r.sigma3, r.curve, r.macro});
+      }
+  }
+  std::sort(out.begin(), out.end(),
+            [](const auto& a, const auto& b) { return a.sigma3 < b.sigma3; });
+  return out;
+}
+
+void draw_curves(const CalibrationProgress& v, const studies::TargetTable& target, ImVec2 size) {
+  std::string what = "no candidate yet";
+  const std::vector<ShownCurve> shown = best_curves(v, &what);
+  Columns cols;
+  std::vector<PlotSeries> q, ev;
+  double x_end = 0.005;
+  for (const ShownCurve& c : shown)
+    if (c.curve)
+      for (const CurvePoint& p : *c.curve) x_end = std::max(x_end, p.eps1);
+  auto pressure_colour = [&](double sigma3) {
+    for (size_t k = 0; k < target.rows.size(); ++k)
+      if (target.rows[k].sigma3 == sigma3) return palette_color(static_cast<int>(k) + 1);
+    return palette_color(0);
+  };
+  for (const ShownCurve& c : shown) {
+    if (!c.curve) continue;
+    std::vector<double> x, yq, yv;
+    for (const CurvePoint& p : *c.curve)
+      x.push_back(p.eps1), yq.push_back(p.q), yv.push_back(p.epsv);
+    char label[48];
+    std::snprintf(label, sizeof label, "%.0f kPa", c.sigma3 / 1e3);
+    const auto xs = cols.add(std::move(x));
+    q.push_back({label, xs, cols.add(std::move(yq)), pressure_colour(c.sigma3), SeriesStyle::Line});
+    ev.push_back(
+        {label, xs, cols.add(std::move(yv)), pressure_colour(c.sigma3), SeriesStyle::Line});
+  }
+  // The lab values of the target table: initial modulus and peak deviator on q, 1 - 2 nu
+  // and the dilatancy slope (through the curve's minimum volume) on epsv.
+  bool first = true;
+  for (const studies::TargetRow& r : target.rows) {
+    const plots::Color c = pressure_colour(r.sigma3);
+    const char* lab = first ? "lab values" : "";
+    const double qpk =
+        r.has(Measure::Phi) ? peak_deviator_from_phi(r.get(Measure::Phi), r.sigma3) : NAN;
+    if (r.has(Measure::E)) {
+      const double E = r.get(Measure::E);
+      const double e_lin =
+          std::isfinite(qpk) ? std::min(0.6 * qpk / E, x_end) : std::min(0.005, x_end);
+      q.push_back({lab, cols.add({0.0, e_lin}), cols.add({0.0, E * e_lin}), kLabColor,
+                   SeriesStyle::LineMarkers, MarkerShape::Diamond, 1.5f, 4.5f});
+      q.back().color = c;
+    }
+    if (std::isfinite(qpk)) {
+      q.push_back({"", cols.add({0.0, x_end}), cols.add({qpk, qpk}), c, SeriesStyle::DashedLine,
+                   MarkerShape::Diamond, 1.2f});
+      q.push_back({"", cols.add({x_end * 0.5}), cols.add({qpk}), c, SeriesStyle::Markers,
+                   MarkerShape::Diamond, 1.5f, 5.0f});
+    }
+    if (r.has(Measure::Nu)) {
+      const double e1 = std::min(0.01, x_end);
+      ev.push_back({lab, cols.add({0.0, e1}), cols.add({0.0, (1 - 2 * r.get(Measure::Nu)) * e1}), c,
+                    SeriesStyle::LineMarkers, MarkerShape::Diamond, 1.5f, 4.5f});
+    }
+    if (r.has(Measure::Psi))
+      for (const ShownCurve& s : shown)
+        if (s.sigma3 == r.sigma3 && std::isfinite(s.macro.characteristic_strain) &&
+            x_end > s.macro.characteristic_strain) {
+          const double d = dilatant_slope_from_psi(r.get(Measure::Psi));
+          const double x0 = s.macro.characteristic_strain, y0 = s.macro.characteristic_epsv;
+          ev.push_back({"", cols.add({x0, x_end}), cols.add({y0, y0 + d * (x_end - x0)}), c,
+                        SeriesStyle::DashedLine, MarkerShape::Diamond, 1.2f});
+        }
+    first = false;
+  }
+  ImGui::Text("%s; lab values of the target (diamonds, dashed)", what.c_str());
+  const float w = (size.x - ImGui::GetStyle().ItemSpacing.x) / 2;
+  const float h = size.y - ImGui::GetTextLineHeightWithSpacing();
+  PlotOptions oq;
+  oq.x_label = "eps1 [%]";
+  oq.y_label = "q [kPa]";
+  oq.x_scale = 100;
+  oq.y_scale = 1e-3;
+  oq.x_range = AxisRange{0, nice_ticks({0, x_end * 100}, oq.x_ticks).hi};
+  oq.legend_bottom_right = true;
+  draw_plot("cal-q", oq, q, ImVec2(w, h));
+  ImGui::SameLine();
+  PlotOptions ov = oq;
+  ov.y_label = "eps_v [%] (compr. +)";
+  ov.y_scale = 100;
+  ov.legend = false;
+  draw_plot("cal-ev", ov, ev, ImVec2(w, h));
+}
+
+void draw_macro_plots(const CalibrationProgress& v, const studies::TargetTable& target,
+                      ImVec2 size) {
+  std::string what;
+  const std::vector<ShownCurve> shown = best_curves(v, &what);
+  struct Q {
+    const char* label;
+    Measure m;
+    double scale;
+  };
+  const Q qs[4] = {{"E [MPa]", Measure::E, 1e-6},
+                   {"nu", Measure::Nu, 1},
+                   {"phi peak [deg]", Measure::Phi, 1},
+                   {"psi [deg]", Measure::Psi, 1}};
+  const float w = (size.x - ImGui::GetStyle().ItemSpacing.x) / 2;
+  const float h = (size.y - ImGui::GetStyle().ItemSpacing.y) / 2;
+  for (int k = 0; k < 4; ++k) {
+    Columns cols;
+    std::vector<double> xl, yl, xc, yc;
+    for (const studies::TargetRow& r : target.rows)
+      if (r.has(qs[k].m)) xl.push_back(r.sigma3 / 1e3), yl.push_back(r.get(qs[k].m) * qs[k].scale);
+    for (const ShownCurve& c : shown) {
+      const MacroParameters& m = c.macro;
+      const double val[4] = {m.young_modulus, m.poisson_ratio, m.peak_friction_deg,
+                             m.dilatancy_deg};
+      if (std::isfinite(val[k])) xc.push_back(c.sigma3 / 1e3), yc.push_back(val[k] * qs[k].scale);
+    }
+    std::vector<PlotSeries> s;
+    s.push_back({"lab", cols.add(xl), cols.add(yl), kLabColor, SeriesStyle::Markers,
+                 MarkerShape::Diamond, 1.5f, 5.5f});
+    s.push_back({v.verification.empty() ? "best" : "verified", cols.add(xc), cols.add(yc),
+                 IM_COL32(255, 255, 255, 255), SeriesStyle::LineMarkers, MarkerShape::Circle, 1.5f,
+                 4.0f});
+    PlotOptions o;
+    o.x_label = "sigma3 [kPa]";
+    o.y_label = qs[k].label;
+    o.x_include_zero = false;
+    o.y_include_zero = false;
+    o.legend = k == 0;
+    o.x_ticks = 4;
+    o.y_ticks = 4;
+    char id[16];
+    std::snprintf(id, sizeof id, "cal-m%d", k);
+    draw_plot(id, o, s, ImVec2(w, h));
+    if (k % 2 == 0) ImGui::SameLine();
+  }
+}
+
+}  // namespace
+
+void add_calibrate_options(CLI::App& cli, CalibrateRequest& r) {
+  cli.add_option("--calibrate", r.target,
+                 "Start a calibration of the config against this lab table (Calibrate panel; "
+                 "with --quit-when-done: until it has ended)")
+      ->check(CLI::ExistingFile);
+  cli.add_option("--calibrate-free", r.free, "Free parameters (kn,alpha,mu,beta,eta or keys)")
+      ->delimiter(',');
+  cli.add_option("--calibrate-bounds", r.bounds, "KEY=LO:HI bounds (as triax calibrate --bounds)")
+      ->delimiter(',');
+  cli.add_option("--calibrate-out", r.out, "Output directory of the calibration");
+  cli.add_option("--calibrate-jobs", r.jobs, "DEM tests at once")->check(CLI::Range(1, 256));
+  cli.add_option("--calibrate-budget-minutes", r.budget_minutes, "Search wall time")
+      ->check(CLI::PositiveNumber);
+  cli.add_option("--calibrate-screen-count", r.screen_count, "Screening sample (0: none)")
+      ->check(CLI::Range(int64_t(0), int64_t(100000000)));
+  cli.add_option("--calibrate-refine-evaluations", r.refine_evaluations, "NLopt candidates at most")
+      ->check(CLI::Range(0, 100000));
+  cli.add_option("--calibrate-elastic-strain", r.elastic_strain, "Strain of the elastic tests")
+      ->check(CLI::Range(0.001, 0.1));
+  cli.add_flag("--calibrate-no-sensitivity", r.no_sensitivity, "Skip the sensitivity runs");
+  cli.add_flag("--calibrate-apply", r.apply,
+               "Apply the calibrated set to the parameters when the calibration has ended");
+  cli.add_option("--calibrate-stop-after", r.stop_after,
+                 "Press Stop this many seconds after the start (as Ctrl-C in the CLI)")
+      ->check(CLI::NonNegativeNumber);
+}
+
+bool start_calibration(StudioApp& app, const CalibrateRequest& r) {
+  CalibratePanelState& s = state(app);
+  // The panel's fields show what was asked.
+  s.target_path = r.target;
+  load_target(s);
+  for (FreeField& f : s.fields)
+    f.on = std::find(r.free.begin(), r.free.end(), f.name) != r.free.end();
+  s.jobs = r.jobs;
+  s.budget_minutes = r.budget_minutes;
+  s.screen_count = r.screen_count;
+  s.refine_evaluations = r.refine_evaluations;
+  s.elastic_strain = r.elastic_strain;
+  s.sensitivity = !r.no_sensitivity;
+  s.out_dir = r.out;
+  CalibrationSetup c;
+  c.base = app.edit;
+  c.config_origin = app.config_path;
+  c.target_path = r.target;
+  c.free = r.free;
+  c.bounds = r.bounds;
+  c.jobs = r.jobs;
+  c.budget_minutes = r.budget_minutes;
+  c.screen_count = r.screen_count;
+  c.refine_evaluations = r.refine_evaluations;
+  c.elastic_strain = r.elastic_strain;
+  c.sensitivity = !r.no_sensitivity;
+  c.out_dir = r.out;
+  app.select_calibrate_tab = true;
+  if (!launch(app, c)) return false;
+  s.apply_when_done = r.apply;
+  s.stop_after = r.stop_after;
+  return true;
+}
+
+void poll_calibration(StudioApp& app) {
+  if (!app.calibrate || !app.calibrate->session) return;
+  CalibratePanelState& s = *app.calibrate;
+  const bool finished = s.session->finished();  // first: the progress then holds the end
+  s.view = s.session->progress();
+  if (!finished && s.stop_after >= 0 && !s.session->stop_requested() &&
+      std::chrono::duration<double>(Clock::now() - s.started).count() >= s.stop_after) {
+    s.session->stop();
+    app.say("calibration: stop requested");
+  }
+  if (finished && !s.finished_seen) {
+    s.finished_seen = true;
+    const CalibrationProgress& v = *s.view;
+    ImVec4 c;
+    const std::string st = state_text(v, &c);
+    std::string m = "calibration " + st + ": " + std::to_string(v.tests.size()) + " DEM tests, " +
+                    std::to_string(v.candidates.size()) + " candidates; " + s.out_dir;
+    if (!v.calibrated.empty()) m += "/calibrated.toml";
+    if (!v.error.empty()) m += ": " + v.error;
+    app.say(m, v.state == CalibrationState::Failed);
+    if (s.apply_when_done && apply_values(v)) apply_calibration(app);
+  }
+}
+
+bool apply_calibration(StudioApp& app) {
+  if (!app.calibrate || !app.calibrate->view) return false;
+  CalibratePanelState& s = *app.calibrate;
+  const CalibrationProgress& v = *s.view;
+  const std::vector<double>* vals = apply_values(v);
+  if (!vals || vals->size() != v.params.size()) {
+    app.say("nothing to apply: no candidate has completed yet", true);
+    return false;
+  }
+  std::vector<std::string> sets;
+  std::vector<std::pair<std::string, double>> before, after;
+  for (size_t p = 0; p < v.params.size(); ++p) {
+    char b[160];
+    std::snprintf(b, sizeof b, "%s=%.17g", v.params[p].key.c_str(), (*vals)[p]);
+    sets.push_back(b);
+    after.push_back({v.params[p].key, (*vals)[p]});
+    before.push_back({v.params[p].key, studies::config_number(app.edit, v.params[p].key)});
+  }
+  try {
+    TriaxConfig c = parse_config(to_toml(app.edit), "calibrated set", sets);
+    c.test.threads = app.edit.test.threads;
+    app.edit = c;
+  } catch (const std::exception& e) {
+    app.say(std::string("cannot apply: ") + e.what(), true);
+    return false;
+  }
+  s.applied = true;
+  s.applied_values = after;
+  s.before_values = before;
+  std::string a;
+  for (const auto& [k, val] : after) a += (a.empty() ? "" : ", ") + k + " = " + fmtg(val, 6);
+  const char* which = v.state == CalibrationState::Done ? "the calibrated set"
+                      : v.calibrated.empty()            ? "the best so far"
+                                                        : "the best so far (not verified)";
+  app.say("applied " + std::string(which) + " to the parameters: " + a + " (Run uses it)");
+  return true;
+}
+
+bool calibration_finished(const StudioApp& app) {
+  return app.calibrate && app.calibrate->session && app.calibrate->finished_seen;
+}
+
+std::string calibration_summary(const StudioApp& app) {
+  if (!app.calibrate || !app.calibrate->view) return "calibration none";
+  const CalibratePanelState& s = *app.calibrate;
+  const CalibrationProgress& v = *s.view;
+  char b[96];
+  std::snprintf(b, sizeof b, "%.6g", v.best_objective);
+  return std::string("calibration state=") + calibration_state_name(v.state) +
+         " exit=" + std::to_string(v.exit_code) +
+         " candidates=" + std::to_string(v.candidates.size()) +
+         " tests=" + std::to_string(v.tests.size()) + " best=" + b +
+         " applied=" + (s.applied ? "1" : "0") + " dir=" + s.out_dir;
+}
+
+std::string calibration_report_json(const StudioApp& app) {
+  if (!app.calibrate || !app.calibrate->view) return "";
+  const CalibratePanelState& s = *app.calibrate;
+  const CalibrationProgress& v = *s.view;
+  using json = nlohmann::json;
+  auto num = [](double x) { return std::isfinite(x) ? json(x) : json(nullptr); };
+  json j;
+  j["state"] = calibration_state_name(v.state);
+  j["exit_code"] = v.exit_code;
+  j["out_dir"] = s.out_dir;
+  j["candidates"] = v.candidates.size();
+  j["tests"] = v.tests.size();
+  j["best_candidate"] = v.best_candidate;
+  j["best_objective"] = num(v.best_objective);
+  j["verified"] = v.verified;
+  j["within_tolerance"] = v.within_tolerance;
+  json cal = json::object(), before = json::object(), edit = json::object();
+  for (size_t p = 0; p < v.params.size(); ++p) {
+    if (p < v.calibrated.size()) cal[v.params[p].key] = v.calibrated[p];
+    try {
+      edit[v.params[p].key] = studies::config_number(app.edit, v.params[p].key);
+    } catch (const std::exception&) {
+    }
+  }
+  for (const auto& [k, val] : s.before_values) before[k] = val;
+  j["calibrated"] = cal;
+  j["applied"] = s.applied;
+  j["before_apply"] = before;
+  j["edit"] = edit;  // the Parameters panel's values now
+  j["error"] = v.error;
+  return ", \"calibration\": " + j.dump();
+}
+
+void draw_calibrate_tab(StudioApp& app) {
+  CalibratePanelState& s = state(app);
+  ImGui::TextWrapped(
+      "Find the micro parameters that make the numerical sand match a laboratory table "
+      "(triax calibrate, the paper's section 6) from the edited parameters.");
+  if (ImGui::Button(s.window_open ? "Hide the calibration workspace"
+                                  : "Open the calibration workspace"))
+    s.window_open = !s.window_open;
+  ImGui::SameLine();
+  draw_buttons(app, s);
+  draw_status(app, s);
+}
+
+void draw_calibrate_window(StudioApp& app, ImVec2 pos, ImVec2 size) {
+  CalibratePanelState& s = state(app);
+  if (!s.window_open) return;
+  place_window(pos, size);
+  if (!ImGui::Begin("Calibrate: fit the micro parameters to a lab table", &s.window_open,
+                    kTiledWindow)) {
+    ImGui::End();
+    return;
+  }
+  const bool locked = busy(s);
+  const ImGuiStyle& st = ImGui::GetStyle();
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float top_h = std::floor(std::max(220.0f, avail.y * 0.40f));
+  const float table_h = std::floor(std::max(120.0f, avail.y * 0.24f));
+  const float setup_w = std::floor(std::clamp(avail.x * 0.40f, 360.0f, 520.0f));
+  // -- setup (left) and progress (right)
+  ImGui::BeginChild("cal-setup", ImVec2(setup_w, top_h), false);
+  draw_target(s, locked);
+  draw_free_fields(s, app.edit, locked);
+  draw_options(s, locked);
+  draw_buttons(app, s);
+  ImGui::EndChild();
+  ImGui::SameLine();
+  ImGui::BeginGroup();
+  draw_status(app, s);
+  if (s.view && !s.view->last_message.empty())
+    ImGui::TextDisabled("%s", s.view->last_message.c_str());
+  const CalibrationProgress empty;
+  const CalibrationProgress& v = s.view ? *s.view : empty;
+  const float used = ImGui::GetCursorPosY() - ImGui::GetCursorStartPos().y;
+  draw_objective_plot(v, ImVec2(avail.x - setup_w - st.ItemSpacing.x, top_h - used));
+  ImGui::EndGroup();
+  // -- every DEM test
+  draw_tests_table(s, v, ImVec2(avail.x, table_h));
+  // -- the best candidate's curves over the lab values, and E, nu, phi, psi against sigma3
+  const float rest_h = ImGui::GetContentRegionAvail().y;
+  const float curves_w = std::floor(avail.x * 0.58f);
+  ImGui::BeginGroup();
+  draw_curves(v, s.session ? s.session->target() : s.target, ImVec2(curves_w, rest_h));
+  ImGui::EndGroup();
+  ImGui::SameLine();
+  ImGui::BeginGroup();
+  draw_macro_plots(v, s.session ? s.session->target() : s.target,
+                   ImVec2(avail.x - curves_w - st.ItemSpacing.x, rest_h));
+  ImGui::EndGroup();
+  ImGui::End();
+}
+
+}  // namespace triax::studio
