@@ -60,7 +60,7 @@ struct CalibratePanelState {
   int refine_evaluations = 60;
   double elastic_strain = 0.01;
   bool sensitivity = true;
-  std::string out_dir;
+  std::string out_dir;  // the field: empty = a new folder per calibration
 
   std::unique_ptr<CalibrateSession> session;
   std::shared_ptr<const CalibrationProgress> view;
@@ -153,7 +153,6 @@ bool launch(StudioApp& app, CalibrationSetup setup) {
   s.session.reset();
   ++s.serial;
   if (setup.out_dir.empty()) setup.out_dir = new_out_dir(app, s.serial);
-  s.out_dir = setup.out_dir;
   try {
     s.session = std::make_unique<CalibrateSession>(setup);
   } catch (const std::exception& e) {
@@ -249,6 +248,7 @@ void draw_status(StudioApp& app, CalibratePanelState& s) {
                 fmtg(v.best_objective, 4).c_str(), xs.c_str());
   }
   if (!v.error.empty()) ImGui::TextColored(kRed, "%s", v.error.c_str());
+  if (s.session) ImGui::TextDisabled("folder %s", s.session->setup().out_dir.c_str());
   if (s.applied) {
     std::string a;
     for (const auto& [k, val] : s.applied_values)
@@ -268,6 +268,15 @@ void draw_buttons(StudioApp& app, CalibratePanelState& s) {
           "As Ctrl-C in `triax calibrate`: running tests stop at a step boundary,\n"
           "the best so far is written (calibrated.toml, not verified)");
   } else {
+    if (s.session && s.view && s.view->state == CalibrationState::Stopped) {
+      // The CLI's rerun with the same arguments: the journal replays what was done.
+      if (ImGui::Button("Continue")) launch(app, s.session->setup());
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "Runs the stopped calibration again with the same arguments and folder:\n"
+            "the DEM tests in its journal are replayed, the rest run");
+      ImGui::SameLine();
+    }
     if (ImGui::Button("Start calibration")) launch(app, setup_from_fields(app, s));
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip(
@@ -495,10 +504,11 @@ void draw_tests_table(CalibratePanelState& s, const CalibrationProgress& v, ImVe
     cell("%+.2f", r.error_terms[3]);
     cell("%.1f", r.wall_seconds);
     ImGui::TableNextColumn();
-    if (r.ok)
+    if (r.ok) {
       ImGui::TextUnformatted(r.source.c_str());
-    else {
-      ImGui::TextColored(kRed, "%s", r.error.empty() ? "failed" : r.error.c_str());
+    } else {
+      ImGui::TextColored(kRed, "%s", r.error == "stopped" ? "stopped" : "failed");
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", r.error.c_str());
     }
     if (best) ImGui::PopStyleColor();
   }
@@ -520,10 +530,22 @@ std::vector<ShownCurve> best_curves(const CalibrationProgress& v, std::string* w
     *what = "verification series of the calibrated set";
     for (const CalibrationVerifyRow& r : v.verification)
       out.push_back({r.sigma3, r.curve, r.macro});
-  } else if (v.best_candidate >= 0) {
-    *what = "best candidate " + std::to_string(v.best_candidate);
+  } else {
+    // The calibration's choice; before there is one (only the elastic phase has run while
+    // phi/psi are targeted), the lowest error at any level.
+    int64_t id = v.best_candidate;
+    *what = "best candidate " + std::to_string(id);
+    if (id < 0) {
+      double best = CalibrationProgress::inf;
+      for (const CalibrationCandidatePoint& c : v.candidates)
+        if (c.ok && c.objective < best) best = c.objective, id = c.id;
+      *what = "no candidate yet";
+      for (const CalibrationCandidatePoint& c : v.candidates)
+        if (c.id == id)
+          *what = "lowest error so far: candidate " + std::to_string(id) + " (" + c.level + ")";
+    }
     for (const CalibrationTestRow& r : v.tests)
-      if (r.candidate == v.best_candidate) {
+      if (id >= 0 && r.candidate == id) {
         bool dup = false;
         for (const ShownCurve& c : out) dup = dup || c.sigma3 == r.sigma3;
         if (!dup) out.push_back({r.sigma3, r.curve, r.macro});
@@ -598,9 +620,13 @@ void draw_curves(const CalibrationProgress& v, const studies::TargetTable& targe
         }
     first = false;
   }
-  ImGui::Text("%s; lab values of the target (diamonds, dashed)", what.c_str());
+  // Wrapped to the group's width: a wider line would push the plots beside it.
+  const float y0 = ImGui::GetCursorPosY();
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + size.x);
+  ImGui::TextWrapped("%s; lab values of the target (diamonds, dashed)", what.c_str());
+  ImGui::PopTextWrapPos();
   const float w = (size.x - ImGui::GetStyle().ItemSpacing.x) / 2;
-  const float h = size.y - ImGui::GetTextLineHeightWithSpacing();
+  const float h = size.y - (ImGui::GetCursorPosY() - y0);
   PlotOptions oq;
   oq.x_label = "eps1 [%]";
   oq.y_label = "q [kPa]";
@@ -743,7 +769,8 @@ void poll_calibration(StudioApp& app) {
     ImVec4 c;
     const std::string st = state_text(v, &c);
     std::string m = "calibration " + st + ": " + std::to_string(v.tests.size()) + " DEM tests, " +
-                    std::to_string(v.candidates.size()) + " candidates; " + s.out_dir;
+                    std::to_string(v.candidates.size()) + " candidates; " +
+                    s.session->setup().out_dir;
     if (!v.calibrated.empty()) m += "/calibrated.toml";
     if (!v.error.empty()) m += ": " + v.error;
     app.say(m, v.state == CalibrationState::Failed);
@@ -803,7 +830,7 @@ std::string calibration_summary(const StudioApp& app) {
          " exit=" + std::to_string(v.exit_code) +
          " candidates=" + std::to_string(v.candidates.size()) +
          " tests=" + std::to_string(v.tests.size()) + " best=" + b +
-         " applied=" + (s.applied ? "1" : "0") + " dir=" + s.out_dir;
+         " applied=" + (s.applied ? "1" : "0") + " dir=" + s.session->setup().out_dir;
 }
 
 std::string calibration_report_json(const StudioApp& app) {
@@ -815,7 +842,7 @@ std::string calibration_report_json(const StudioApp& app) {
   json j;
   j["state"] = calibration_state_name(v.state);
   j["exit_code"] = v.exit_code;
-  j["out_dir"] = s.out_dir;
+  j["out_dir"] = s.session->setup().out_dir;
   j["candidates"] = v.candidates.size();
   j["tests"] = v.tests.size();
   j["best_candidate"] = v.best_candidate;
@@ -872,10 +899,10 @@ void draw_calibrate_window(StudioApp& app, ImVec2 pos, ImVec2 size) {
   draw_target(s, locked);
   draw_free_fields(s, app.edit, locked);
   draw_options(s, locked);
-  draw_buttons(app, s);
   ImGui::EndChild();
   ImGui::SameLine();
   ImGui::BeginGroup();
+  draw_buttons(app, s);
   draw_status(app, s);
   if (s.view && !s.view->last_message.empty())
     ImGui::TextDisabled("%s", s.view->last_message.c_str());
