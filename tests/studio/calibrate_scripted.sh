@@ -7,6 +7,8 @@
 # (2) Stop pressed during a longer calibration (five parameters, E and nu at three pressures) is the
 #     CLI's Ctrl-C: state stopped, exit code 3, the best so far written and not verified,
 #     and "Apply best so far" puts that set into the config.
+# (3) The same arguments and folder once more (what the panel's Continue does) replay the
+#     stopped calibration's journal.
 set -euo pipefail
 studio="$1"; triax="$2"; src="$3"; work="$4"
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
@@ -88,6 +90,22 @@ for k, v in c["calibrated"].items():
     assert c["edit"][k] == v, (k, c["edit"])  # Apply: the best so far
 assert c["applied"], c
 print(f"stopped after {c['candidates']} candidates, {c['tests']} DEM tests: {c['calibrated']}")
+PY
+# -- (3) the same arguments and folder again (the panel's Continue): the journal replays
+LP_NUM_THREADS=1 timeout 120 "${gui[@]}" --calibrate elastic.csv \
+  --calibrate-jobs 2 --calibrate-out stopped --calibrate-stop-after 4 \
+  --quit-when-done --report again.json >again.out 2>&1 || fail "studio (again) exit $?: $(tail -5 again.out)"
+grep "triax-studio: calibration " again.out
+$py - stopped stopped.json again.json <<'PY' || fail "continued calibration"
+import json, sys
+d, first, again = sys.argv[1:4]
+a, b = json.load(open(first))["calibration"], json.load(open(again))["calibration"]
+r = json.load(open(f"{d}/report.json"))
+if a["best_candidate"] >= 0:
+    assert r["runs"]["replayed_from_journal"] > 0, r["runs"]
+    assert b["tests"] >= a["tests"], (a["tests"], b["tests"])
+print(f"continued: {r['runs']['replayed_from_journal']} tests replayed from the journal, "
+      f"{r['runs']['run_this_session']} run; {b['candidates']} candidates")
 PY
 s=$(( $(date +%s) - t0 ))
 echo "studio calibrate panel: ok in ${s} s"
