@@ -93,3 +93,19 @@ if(XVFB_RUN AND TARGET triax-studio AND TARGET triax)
             $<TARGET_FILE:triax> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scripted_calibrate)
   set_tests_properties(studio_scripted_calibrate PROPERTIES TIMEOUT 300)
 endif()
+# (6) The Calibrate panel's session (issue 12) polled from another thread, under
+# ThreadSanitizer: the session and the test instrumented, the studies library as built.
+if(NOT TRIAX_TSAN AND NOT TRIAX_ASAN AND TARGET triax_studies)
+  add_executable(studio_test_calibrate_session_tsan test_calibrate_session.cpp
+    ${PROJECT_SOURCE_DIR}/app/studio/calibrate_session.cpp)
+  target_include_directories(studio_test_calibrate_session_tsan PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(studio_test_calibrate_session_tsan PRIVATE triax_studies triax_formats
+    triax_engine GTest::gtest_main)
+  target_compile_options(studio_test_calibrate_session_tsan PRIVATE -fsanitize=thread -g -O1)
+  target_link_options(studio_test_calibrate_session_tsan PRIVATE -fsanitize=thread)
+  target_compile_definitions(studio_test_calibrate_session_tsan PRIVATE
+    TRIAX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME studio_calibrate_session_tsan COMMAND studio_test_calibrate_session_tsan)
+  set_tests_properties(studio_calibrate_session_tsan PROPERTIES TIMEOUT 300
+    ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1;OMP_NUM_THREADS=1")
+endif()
