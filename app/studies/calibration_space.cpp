@@ -89,6 +89,8 @@ ParameterSpace::ParameterSpace(const TriaxConfig& base, const std::vector<std::s
       p.lo = 0, p.hi = 1;
     } else if (p.key == "material.eta") {
       p.lo = 0, p.hi = 3;
+    } else if (p.key == "material.poisson") {  // base/10..base*10 would leave [0, 0.5]
+      p.lo = 0.05, p.hi = 0.45;
     } else if (v > 0) {
       p.lo = v / 10, p.hi = v * 10;
       p.log_scale = p.key.size() > 3 && p.key.compare(p.key.size() - 3, 3, "_pa") == 0;

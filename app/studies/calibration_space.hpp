@@ -21,7 +21,7 @@ struct FreeParameter {
 // Hertz-Mindlin law's keys when the config has them); any numeric config key is accepted
 // as is ("material.young_pa"). Default bounds:
 //   kn_pa  [base/20, base*20] (log)   alpha [0.005, 1] (log)   mu_deg [5, 60]
-//   beta   [0, 1]                     eta   [0, 3]
+//   beta   [0, 1]                     eta   [0, 3]          poisson [0.05, 0.45]
 //   other  [base/10, base*10] (log when the key ends in _pa)
 class ParameterSpace {
  public:

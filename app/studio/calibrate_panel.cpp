@@ -52,8 +52,10 @@ struct CalibratePanelState {
       {"alpha", "alpha", "Shear / normal stiffness ratio: sets nu"},
       {"mu", "mu (deg)", "Inter-particle friction angle: the peak and the dilatancy"},
       {"beta", "beta", "Rolling stiffness coefficient: the peak (and E)"},
-      {"eta", "eta", "Plastic moment coefficient: the post-peak"}};
-  std::array<double, 5> bounds_base{NAN, NAN, NAN, NAN, NAN};  // base values of the defaults
+      {"eta", "eta", "Plastic moment coefficient: the post-peak"},
+      {"young", "E grain", "Hertz-Mindlin: Young's modulus of the grains (Pa): sets E"},
+      {"poisson", "nu grain", "Hertz-Mindlin: Poisson ratio of the grains: Ks/Kn, so nu"}};
+  std::array<double, 7> bounds_base{NAN, NAN, NAN, NAN, NAN, NAN, NAN};  // of the defaults
   int jobs = 2;
   double budget_minutes = 60;
   int64_t screen_count = -1;
@@ -93,11 +95,13 @@ std::string fmtg(double v, int digits = 4) {
 // The CLI's default bounds for the edited config (ParameterSpace), refreshed when the base
 // values change; fields the user did not touch follow them.
 void refresh_default_bounds(CalibratePanelState& s, const TriaxConfig& base) {
-  const std::array<double, 5> now{base.material.kn, base.material.alpha, base.material.mu_deg,
-                                  base.material.beta, base.material.eta};
+  const std::array<double, 7> now{base.material.kn,     base.material.alpha, base.material.mu_deg,
+                                  base.material.beta,   base.material.eta,   base.material.young,
+                                  base.material.poisson};
   if (now == s.bounds_base) return;
   try {
-    const studies::ParameterSpace space(base, {"kn", "alpha", "mu", "beta", "eta"}, {});
+    const studies::ParameterSpace space(
+        base, {"kn", "alpha", "mu", "beta", "eta", "young", "poisson"}, {});
     for (size_t k = 0; k < s.fields.size(); ++k) {
       FreeField& f = s.fields[k];
       const bool untouched = f.lo == f.def_lo && f.hi == f.def_hi;
@@ -144,6 +148,16 @@ bool busy(const CalibratePanelState& s) {
   return s.session && !s.finished_seen;
 }
 
+// The law's own elastic keys: kn and alpha for the linear law, the grains' E and nu for
+// Hertz-Mindlin (where kn and alpha are unused); mu, beta, eta for both.
+bool shown_for(const FreeField& f, const TriaxConfig& base) {
+  const bool hertz = base.material.contact_law == ContactLaw::HertzMindlin;
+  const std::string n = f.name;
+  if (n == "kn" || n == "alpha") return !hertz;
+  if (n == "young" || n == "poisson") return hertz;
+  return true;
+}
+
 bool launch(StudioApp& app, CalibrationSetup setup) {
   CalibratePanelState& s = state(app);
   if (busy(s)) {
@@ -183,7 +197,7 @@ CalibrationSetup setup_from_fields(StudioApp& app, CalibratePanelState& s) {
   c.target_path = s.target_path;
   c.free.clear();
   for (const FreeField& f : s.fields) {
-    if (!f.on) continue;
+    if (!f.on || !shown_for(f, app.edit)) continue;
     c.free.push_back(f.name);
     if (f.lo != f.def_lo || f.hi != f.def_hi) {
       char b[128];
@@ -347,10 +361,12 @@ void draw_free_fields(CalibratePanelState& s, const TriaxConfig& base, bool lock
     ImGui::TableSetupColumn("lower bound");
     ImGui::TableSetupColumn("upper bound");
     ImGui::TableHeadersRow();
-    const double starts[5] = {base.material.kn, base.material.alpha, base.material.mu_deg,
-                              base.material.beta, base.material.eta};
+    const double starts[7] = {base.material.kn,     base.material.alpha, base.material.mu_deg,
+                              base.material.beta,   base.material.eta,   base.material.young,
+                              base.material.poisson};
     for (size_t k = 0; k < s.fields.size(); ++k) {
       FreeField& f = s.fields[k];
+      if (!shown_for(f, base)) continue;
       ImGui::PushID(static_cast<int>(k));
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
@@ -368,7 +384,8 @@ void draw_free_fields(CalibratePanelState& s, const TriaxConfig& base, bool lock
       ImGui::InputDouble("##hi", &f.hi, 0, 0, fmt);
       if (ImGui::IsItemHovered())
         ImGui::SetTooltip("default %s .. %s (as `triax calibrate`)%s", fmtg(f.def_lo, 6).c_str(),
-                          fmtg(f.def_hi, 6).c_str(), k <= 1 ? "; searched in log scale" : "");
+                          fmtg(f.def_hi, 6).c_str(),
+                          (k <= 1 || k == 5) ? "; searched in log scale" : "");
       ImGui::EndDisabled();
       ImGui::PopID();
     }
