@@ -241,7 +241,7 @@ const std::vector<double>* apply_values(const CalibrationProgress& v) {
   return nullptr;
 }
 
-void draw_status(StudioApp& app, CalibratePanelState& s) {
+void draw_status(const CalibratePanelState& s) {
   if (!s.view) {
     ImGui::TextDisabled("No calibration yet.");
     return;
@@ -269,7 +269,6 @@ void draw_status(StudioApp& app, CalibratePanelState& s) {
       a += (a.empty() ? "" : ", ") + k + " = " + fmtg(val, 6);
     ImGui::TextColored(kGreen, "applied to the parameters: %s", a.c_str());
   }
-  (void)app;
 }
 
 void draw_buttons(StudioApp& app, CalibratePanelState& s) {
@@ -375,13 +374,12 @@ void draw_free_fields(CalibratePanelState& s, const TriaxConfig& base, bool lock
       ImGui::TableNextColumn();
       ImGui::TextDisabled("%s", fmtg(starts[k], 3).c_str());
       ImGui::BeginDisabled(!f.on);
-      const char* fmt = k == 0 ? "%.4g" : "%.4g";
       ImGui::TableNextColumn();
       ImGui::SetNextItemWidth(-1);
-      ImGui::InputDouble("##lo", &f.lo, 0, 0, fmt);
+      ImGui::InputDouble("##lo", &f.lo, 0, 0, "%.4g");
       ImGui::TableNextColumn();
       ImGui::SetNextItemWidth(-1);
-      ImGui::InputDouble("##hi", &f.hi, 0, 0, fmt);
+      ImGui::InputDouble("##hi", &f.hi, 0, 0, "%.4g");
       if (ImGui::IsItemHovered())
         ImGui::SetTooltip("default %s .. %s (as `triax calibrate`)%s", fmtg(f.def_lo, 6).c_str(),
                           fmtg(f.def_hi, 6).c_str(),
@@ -893,7 +891,7 @@ void draw_calibrate_tab(StudioApp& app) {
     s.window_open = !s.window_open;
   ImGui::SameLine();
   draw_buttons(app, s);
-  draw_status(app, s);
+  draw_status(s);
 }
 
 void draw_calibrate_window(StudioApp& app, ImVec2 pos, ImVec2 size) {
@@ -920,7 +918,7 @@ void draw_calibrate_window(StudioApp& app, ImVec2 pos, ImVec2 size) {
   ImGui::SameLine();
   ImGui::BeginGroup();
   draw_buttons(app, s);
-  draw_status(app, s);
+  draw_status(s);
   if (s.view && !s.view->last_message.empty())
     ImGui::TextDisabled("%s", s.view->last_message.c_str());
   const CalibrationProgress empty;

@@ -107,3 +107,17 @@ TEST(ParameterSpace, RefusesBadNamesAndBounds) {
   EXPECT_NE(msg({"kn"}, {"kn=0:1e9"}).find("material.kn_pa"), std::string::npos);  // kn > 0
   EXPECT_EQ(msg({"test.sigma3_kpa"}, {}), "");  // any numeric key is accepted
 }
+
+TEST(ParameterSpace, HertzMindlinKeysHaveValidDefaultBounds) {
+  const TriaxConfig base = parse_config("", "<defaults>", {"material.contact_law=hertz_mindlin"});
+  const ParameterSpace s(base, {"young", "poisson"}, {});  // threw for poisson (2.5 > 0.5)
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s.params()[0].key, "material.young_pa");
+  EXPECT_TRUE(s.params()[0].log_scale);
+  EXPECT_DOUBLE_EQ(s.params()[0].lo, base.material.young / 10);
+  EXPECT_EQ(s.params()[1].key, "material.poisson");
+  EXPECT_DOUBLE_EQ(s.params()[1].lo, 0.05);
+  EXPECT_DOUBLE_EQ(s.params()[1].hi, 0.45);
+  const TriaxConfig c = s.apply(s.from_unit({0.5, 1.0}));
+  EXPECT_DOUBLE_EQ(c.material.poisson, 0.45);
+}
