@@ -26,6 +26,7 @@
 #include "app/formats/config_file.hpp"
 #include "app/studio/asset_paths.hpp"
 #include "app/studio/replay_source.hpp"
+#include "app/studio/calibrate_panel.hpp"
 #include "app/studio/screenshot.hpp"
 #include "app/studio/script_runner.hpp"
 #include "app/studio/studio_app.hpp"
@@ -151,6 +152,8 @@ int main(int argc, char** argv) {
   cli.add_option("--continue-from", o.continue_from,
                  "Continue the run saved in DIR (its checkpoint.h5, or a checkpoint file) at "
                  "start; a damaged or foreign one is refused in the window");
+  CalibrateRequest calibrate;
+  add_calibrate_options(cli, calibrate);
   CLI11_PARSE(cli, argc, argv);
   std::unique_ptr<ScriptRunner> runner;
   if (!o.script.empty()) {
@@ -220,6 +223,11 @@ int main(int argc, char** argv) {
       rc = 2;
       glfwSetWindowShouldClose(window, GLFW_TRUE);
     }
+    if (calibrate.requested() && !start_calibration(*app, calibrate)) {
+      std::fprintf(stderr, "triax-studio: --calibrate: %s\n", app->message.c_str());
+      rc = 2;
+      glfwSetWindowShouldClose(window, GLFW_TRUE);
+    }
     if (!o.lesson.empty() && !open_lesson(*app, o.lesson, true, o.lesson_sets)) {
       std::fprintf(stderr, "triax-studio: %s\n", app->message.c_str());
       rc = 2;
@@ -263,7 +271,10 @@ int main(int argc, char** argv) {
       const bool ended = o.quit_when_done &&
                          (o.sweep.empty() ? (rs == RunState::Finished || rs == RunState::Failed)
                                           : sweep_finished(*app));
-      const bool due = (o.after_seconds >= 0 && elapsed >= o.after_seconds) || ended;
+      // With --calibrate, --quit-when-done waits for the calibration's end instead.
+      const bool over =
+          calibrate.requested() ? o.quit_when_done && calibration_finished(*app) : ended;
+      const bool due = (o.after_seconds >= 0 && elapsed >= o.after_seconds) || over;
       if (due && !shot_done) {
         std::string err;
         if (!save_framebuffer_png(o.screenshot, fb_w, fb_h, &err)) {
@@ -287,7 +298,7 @@ int main(int argc, char** argv) {
       const double spent = std::chrono::duration<double>(clock::now() - t_frame).count();
       if (spent < budget)
         std::this_thread::sleep_for(std::chrono::duration<double>(budget - spent));
-      if (due && (o.quit || ended)) break;
+      if (due && (o.quit || over)) break;
       if (script_over) {
         if (runner->failed()) rc = 1;
         break;
@@ -309,6 +320,7 @@ int main(int argc, char** argv) {
     std::printf("triax-studio: state_hash=%016llx continued=%d saves=%d\n",
                 static_cast<unsigned long long>(st.state_hash), st.continued ? 1 : 0,
                 app->saved_states.saves);
+    if (calibrate.requested()) std::printf("triax-studio: %s\n", calibration_summary(*app).c_str());
     if (app->lesson_ui.active) {
       const auto lv = app->lessons.view();
       std::printf(
@@ -330,7 +342,7 @@ int main(int argc, char** argv) {
         << ", \"continued\": " << (st.continued ? "true" : "false") << ", \"saved_state_dir\": \""
         << json_escape(app->saved_states.last_dir) << "\""
         << ", \"message\": \"" << json_escape(app->message) << "\""
-        << ", \"error\": \"" << json_escape(st.error) << "\"" << replay_report_json(*app)
+        << ", \"error\": \"" << json_escape(st.error) << "\"" << replay_report_json(*app) << calibration_report_json(*app)
         << (runner ? ", \"script\": \"" +
                          json_escape(runner->failed() ? runner->failure() : "done") + "\""
                    : "")
