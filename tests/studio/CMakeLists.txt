@@ -129,7 +129,8 @@ if(XVFB_RUN AND TARGET triax-studio AND TARGET triax)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/save_state_scripted.sh $<TARGET_FILE:triax-studio>
             $<TARGET_FILE:triax> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/save_state)
   set_tests_properties(studio_scripted_save_state PROPERTIES TIMEOUT 300)
-# (5) The Calibrate panel in scripted mode (issue 12): the panel's result equals `triax
+endif()
+# (7) The Calibrate panel in scripted mode (issue 12): the panel's result equals `triax
 # calibrate`'s for the same arguments, Apply changes the parameters, Stop is Ctrl-C.
 if(XVFB_RUN AND TARGET triax-studio AND TARGET triax)
   add_test(NAME studio_scripted_calibrate
@@ -137,7 +138,7 @@ if(XVFB_RUN AND TARGET triax-studio AND TARGET triax)
             $<TARGET_FILE:triax> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scripted_calibrate)
   set_tests_properties(studio_scripted_calibrate PROPERTIES TIMEOUT 300)
 endif()
-# (6) The Calibrate panel's session (issue 12) polled from another thread, under
+# (8) The Calibrate panel's session (issue 12) polled from another thread, under
 # ThreadSanitizer: the session and the test instrumented, the studies library as built.
 if(NOT TRIAX_TSAN AND NOT TRIAX_ASAN AND TARGET triax_studies)
   add_executable(studio_test_calibrate_session_tsan test_calibrate_session.cpp
