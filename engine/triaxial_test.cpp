@@ -252,8 +252,9 @@ void TriaxialTest::step_isotropic() {
       << isotropic_steps_ << " steps (worst wall off by " << 100 * worst << " %, tolerance "
       << 100 * cfg_.test.stress_tolerance << " %; unbalanced force ratio " << unbalanced
       << ", tolerance " << cfg_.test.unbalanced_tolerance << "); raise "
-      << (worst >= cfg_.test.stress_tolerance ? "test.max_isotropic_steps"
-                                              : "test.unbalanced_tolerance or test.max_isotropic_steps")
+      << (worst >= cfg_.test.stress_tolerance
+              ? "test.max_isotropic_steps"
+              : "test.unbalanced_tolerance or test.max_isotropic_steps")
       << " or check the sample";
     message_ = m.str();
     set_stage(Stage::Failed);

@@ -185,6 +185,7 @@ class Calibration {
   int64_t next_candidate_ = 0;
   int64_t runs_ = 0, replayed_ = 0, reused_ = 0;  // reused: asked twice this session
   double offset_ = 0, elapsed_ = 0;
+  double search_elapsed_ = -1;  // the calibration clock when the search ended (report)
   std::chrono::steady_clock::time_point t_session_ = std::chrono::steady_clock::now();
   Tolerances tol_;
   fs::path dir_;
@@ -1028,10 +1029,10 @@ void Calibration::write_outputs(const Candidate& best, const json& verification,
   cs["per_target"] = per;
   rep["calibration_sample"] = cs;
   rep["verification"] = verification;
-  rep["search_wall_seconds"] = elapsed_;
-  rep["wall_seconds"] =
-      elapsed_ +
-      (verification.contains("wall_seconds") ? verification["wall_seconds"].get<double>() : 0.0);
+  // On the calibration's own clock (earlier sessions included): the search alone, then
+  // everything (search, verification and the sensitivity runs).
+  rep["search_wall_seconds"] = search_elapsed_ >= 0 ? search_elapsed_ : elapsed_;
+  rep["wall_seconds"] = std::max(elapsed_, now_elapsed());
   rep["evaluator"] = ev_.describe();
   write_text_file((dir_ / "report.json").string(), rep.dump(2) + "\n");
 }
@@ -1150,6 +1151,7 @@ CalibrationOutcome Calibration::run() {
     out.replayed = replayed_;
     return out;
   }
+  search_elapsed_ = elapsed_;
   log("best: candidate %lld (%s level), error %.4g; search %.0f s, %lld tests run, %lld replayed",
       (long long)best.id, best.level.c_str(), best.objective, elapsed_, (long long)runs_,
       (long long)replayed_);

@@ -134,14 +134,12 @@ CalibrationOutcome run_law_comparison(const TriaxConfig& base, const TargetTable
     o.bounds.clear();
     for (const std::string& b : opt.bounds) {
       const size_t eq = b.find('=');
-      o.bounds.push_back(eq == std::string::npos
-                             ? b
-                             : free_name_for_law(b.substr(0, eq), law) + b.substr(eq));
+      o.bounds.push_back(
+          eq == std::string::npos ? b : free_name_for_law(b.substr(0, eq), law) + b.substr(eq));
     }
     if (!opt.quiet)
       std::fprintf(stderr, "calibrate: contact law %s (%zu of %zu), %.1f minutes, in %s\n",
-                   contact_law_name(law), i + 1, laws.size(), o.budget_minutes,
-                   o.out_dir.c_str());
+                   contact_law_name(law), i + 1, laws.size(), o.budget_minutes, o.out_dir.c_str());
     const CalibrationOutcome out = run_calibration(cfg, target, o, evaluator);
     total.runs += out.runs;
     total.replayed += out.replayed;
@@ -215,13 +213,12 @@ CalibrationOutcome run_law_comparison(const TriaxConfig& base, const TargetTable
                 fs::copy_options::overwrite_existing);
   if (!opt.quiet) {
     std::fprintf(stderr, "calibrate: law comparison (verification series of each law):\n");
-    std::fprintf(stderr, "calibrate:   %-14s %10s %8s %8s %8s %8s\n", "law", "objective",
-                 "E %", "nu %", "phi deg", "psi deg");
+    std::fprintf(stderr, "calibrate:   %-14s %10s %8s %8s %8s %8s\n", "law", "objective", "E %",
+                 "nu %", "phi deg", "psi deg");
     for (const LawResult& r : results)
       std::fprintf(stderr, "calibrate:   %-14s %10.3g %8.1f %8.1f %8.2f %8.2f%s\n",
-                   contact_law_name(r.law), r.objective, 100 * r.worst_e_rel,
-                   100 * r.worst_nu_rel, r.worst_phi_deg, r.worst_psi_deg,
-                   &r == &b ? "  <- better" : "");
+                   contact_law_name(r.law), r.objective, 100 * r.worst_e_rel, 100 * r.worst_nu_rel,
+                   r.worst_phi_deg, r.worst_psi_deg, &r == &b ? "  <- better" : "");
   }
   total.calibrated = b.outcome.calibrated;
   total.verified = b.outcome.verified;

@@ -143,6 +143,9 @@ TargetTable parse_target_table(const std::string& text, const std::string& origi
       if (r == 0) {
         if (!(v > 0)) throw TargetError(where + "sigma3 must be > 0 kPa, got " + cell);
         row.sigma3 = v * 1e3;
+        // Finite in SI units too (kPa -> Pa must not overflow to infinity).
+        if (!std::isfinite(row.sigma3))
+          throw TargetError(where + "sigma3 = " + cell + " kPa is too large");
         if (seen.count(row.sigma3))
           throw TargetError(where + "sigma3 = " + cell + " kPa appears twice (first on line " +
                             std::to_string(seen[row.sigma3]) + ")");
@@ -158,6 +161,8 @@ TargetTable parse_target_table(const std::string& text, const std::string& origi
         if (m == Measure::Psi && !(v > -90 && v < 90))
           throw TargetError(where + "the dilatancy angle must be in (-90, 90) deg, got " + cell);
         row.value[r - 1] = m == Measure::E ? v * 1e6 : v;
+        if (!std::isfinite(row.value[r - 1]))
+          throw TargetError(where + "the Young modulus " + cell + " MPa is too large");
       } else if (r >= 11 && r <= 14) {
         if (!(v >= 0)) throw TargetError(where + "a weight must be >= 0, got " + cell);
         row.weight[r - 11] = v;
@@ -166,7 +171,12 @@ TargetTable parse_target_table(const std::string& text, const std::string& origi
         row_weight = v;
       }
     }
-    for (double& w : row.weight) w *= row_weight;
+    for (double& w : row.weight) {
+      w *= row_weight;
+      if (!std::isfinite(w))
+        throw TargetError(origin + ":" + std::to_string(line_no) +
+                          ": the row's weight times a measure's weight is too large");
+    }
     t.rows.push_back(row);
   }
   if (header.empty()) throw TargetError(origin + ": no header line (the file is empty)");

@@ -79,6 +79,6 @@ target_link_libraries(triax_studio_replay PUBLIC triax_engine triax_formats Thre
 target_sources(triax-studio PRIVATE script_runner.cpp)
 target_link_libraries(triax-studio PRIVATE triax_studio_replay)
 # Save state / Continue from checkpoint (checkpoint.h5 through app/studies/checkpointing).
-target_sources(triax-studio PRIVATE saved_state.cpp)
+target_sources(triax-studio PRIVATE saved_state.cpp probe_process.cpp)
 # The Calibrate panel (issue 12): `triax calibrate` in a background session.
 target_sources(triax-studio PRIVATE calibrate_session.cpp calibrate_panel.cpp)

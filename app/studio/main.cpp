@@ -25,8 +25,9 @@
 
 #include "app/formats/config_file.hpp"
 #include "app/studio/asset_paths.hpp"
-#include "app/studio/replay_source.hpp"
 #include "app/studio/calibrate_panel.hpp"
+#include "app/studio/probe_process.hpp"
+#include "app/studio/replay_source.hpp"
 #include "app/studio/screenshot.hpp"
 #include "app/studio/script_runner.hpp"
 #include "app/studio/studio_app.hpp"
@@ -96,6 +97,8 @@ std::string replay_report_json(const triax::studio::StudioApp& app) {
   j += ", \"error\": \"" + json_escape(app.replay_error) + "\"}";
   j += ", \"kept_runs\": " + std::to_string(app.kept.size());
   return j;
+}
+
 std::string hash_text(uint64_t h) {
   char b[24];
   std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
@@ -108,6 +111,9 @@ int main(int argc, char** argv) {
   using namespace triax::studio;
   // Hidden: the studio started by itself to read a replayed file (replay_source.hpp).
   if (argc >= 2 && std::string(argv[1]) == kReplayHelperFlag) return replay_helper_main(argc, argv);
+  // Hidden: the studio started by itself to read a checkpoint first (probe_process.hpp).
+  if (argc >= 2 && std::string(argv[1]) == kProbeCheckpointFlag)
+    return probe_checkpoint_main(argc, argv);
   Options o;
   CLI::App cli{"Triax Studio: DEM drained triaxial tests with live plots and 3D views"};
   cli.add_option("--config", o.config, "TOML config to start from")->check(CLI::ExistingFile);
@@ -342,7 +348,8 @@ int main(int argc, char** argv) {
         << ", \"continued\": " << (st.continued ? "true" : "false") << ", \"saved_state_dir\": \""
         << json_escape(app->saved_states.last_dir) << "\""
         << ", \"message\": \"" << json_escape(app->message) << "\""
-        << ", \"error\": \"" << json_escape(st.error) << "\"" << replay_report_json(*app) << calibration_report_json(*app)
+        << ", \"error\": \"" << json_escape(st.error) << "\"" << replay_report_json(*app)
+        << calibration_report_json(*app)
         << (runner ? ", \"script\": \"" +
                          json_escape(runner->failed() ? runner->failure() : "done") + "\""
                    : "")

@@ -10,6 +10,7 @@
 #include "app/formats/config_file.hpp"
 #include "app/formats/results_file.hpp"
 #include "app/studies/checkpointing.hpp"
+#include "app/studio/probe_process.hpp"
 #include "app/studio/studio_app.hpp"
 
 namespace triax::studio {
@@ -167,6 +168,13 @@ void poll_saved_state(StudioApp& app) {
 bool continue_from_checkpoint(StudioApp& app, const std::string& where) {
   if (app.saving.valid()) {
     app.say("a save is being written: continue when it is done", true);
+    return false;
+  }
+  // The checkpoint is read first by a helper process (probe_process.hpp): a file that
+  // crashes the HDF5 library ends the helper, and the session goes on.
+  const ProbeResult probe = run_probe_process({kProbeCheckpointFlag, where}, 120);
+  if (!probe.ok) {
+    app.say("cannot continue from the checkpoint: " + probe.message, true);
     return false;
   }
   try {

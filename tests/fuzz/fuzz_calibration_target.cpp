@@ -22,7 +22,8 @@ TRIAX_FUZZ_TEXT(text) {
       if (!t.has(mm) || !std::isfinite(row.get(mm))) __builtin_trap();
       const double v = row.get(mm);
       if ((mm == Measure::E && !(v > 0)) || (mm == Measure::Nu && !(v > -1 && v < 0.5)) ||
-          (mm == Measure::Phi && !(v > 0 && v < 90)) || (mm == Measure::Psi && !(v > -90 && v < 90)))
+          (mm == Measure::Phi && !(v > 0 && v < 90)) ||
+          (mm == Measure::Psi && !(v > -90 && v < 90)))
         __builtin_trap();
     }
   }

@@ -9,8 +9,9 @@ TRIAX_FUZZ_TEXT(input) {
   if (input.empty()) return;
   const bool grid = (static_cast<unsigned char>(input[0]) & 1) != 0;
   const std::string text = input.substr(1);
-  const triax::studies::SweepTable table = grid ? triax::studies::parse_sweep_grid(text, "fuzz.toml")
-                                                : triax::studies::parse_sweep_csv(text, "fuzz.csv");
+  const triax::studies::SweepTable table = grid
+                                               ? triax::studies::parse_sweep_grid(text, "fuzz.toml")
+                                               : triax::studies::parse_sweep_csv(text, "fuzz.csv");
   // A grid's product can be large by design (its size is the user's choice); building
   // rows costs a config validation each, so keep the check to tables a fuzz input can
   // reach quickly.

@@ -64,6 +64,14 @@ TEST(TargetTable, ErrorsNameLineAndColumn) {
   EXPECT_NE(error_of("sigma3_kPa,peak_friction_angle_deg\n100,95\n").find("(0, 90)"),
             std::string::npos);
   EXPECT_NE(error_of("sigma3_kPa,young_modulus_MPa\n").find("no data rows"), std::string::npos);
+  // Found by fuzz_calibration_target: values finite in the file's units but not in SI.
+  EXPECT_EQ(error_of("sigma3_kPa,young_modulus_MPa\n1e306,60\n"),
+            "t.csv:2: column 1 (sigma3_kPa): sigma3 = 1e306 kPa is too large");
+  EXPECT_EQ(error_of("sigma3_kPa,young_modulus_MPa\n100,1e305\n"),
+            "t.csv:2: column 2 (young_modulus_MPa): the Young modulus 1e305 MPa is too large");
+  EXPECT_NE(error_of("sigma3_kPa,young_modulus_MPa,weight_E,weight\n100,60,1e200,1e200\n")
+                .find("t.csv:2: the row's weight times a measure's weight is too large"),
+            std::string::npos);
 }
 
 TEST(ParameterSpace, NamesBoundsAndUnitCoordinates) {

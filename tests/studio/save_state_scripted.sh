@@ -5,7 +5,9 @@
 #   2. `triax resume D` finishes the saved run: same state hash, same curve.csv (bitwise);
 #   3. the studio continued from (a copy of) D ends with the same hash and the whole curve;
 #   4. a damaged, a truncated and a foreign (format version) checkpoint are refused in the
-#      window with the reader's message, and the studio keeps running.
+#      window with the reader's message, and the studio keeps running;
+#   5. a checkpoint whose reading crashes (a test hook aborts the probe helper) is refused,
+#      and the studio keeps running.
 set -euo pipefail
 studio="$1"; triax="$2"; src="$3"; work="$4"
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
@@ -80,4 +82,12 @@ for d in bad trunc foreign; do
   [ "$(field "refused_$d.json" state)" = idle ] || fail "$d checkpoint was run: $(cat "refused_$d.json")"
   echo "$d: $msg"
 done
+# 5. A checkpoint that crashes the reader (the probe helper aborts, as libhdf5 would on a
+# crafted file): the studio says so and keeps running; nothing is loaded.
+TRIAX_PROBE_HELPER_CRASH=1 studio_run refused_crash --continue-from "$work/D2" --after-seconds 2 --quit
+msg=$(field refused_crash.json message)
+[[ "$msg" == "cannot continue from the checkpoint: the checkpoint reader crashed on it (signal 6"* ]] \
+  || fail "crashing reader: message '$msg'"
+[ "$(field refused_crash.json state)" = idle ] || fail "crashed probe, run started: $(cat refused_crash.json)"
+echo "crash: $msg"
 echo "studio save state / continue: ok (hash $ref_hash, $saved_rows of $ref_rows rows saved)"
