@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <regex>
 
 #include "app/cli/commands.hpp"
@@ -67,18 +68,22 @@ int run_plot(const PlotCommandOptions& o) {
 
   SeriesData series;
   Table tab;
+  std::optional<CalibrationData> cal;  // a calibration directory (not a bare .csv)
   try {
     if (*kind == PathKind::Run) series = as_series(read_run(o.path));
     if (*kind == PathKind::Series) series = read_series(o.path);
     if (table) {
       const fs::path p(o.path);
-      tab = read_table(fs::is_directory(p) ? (p / (what + ".csv")).string() : p.string());
+      if (what == "calibration" && fs::is_directory(p))
+        cal = read_calibration(p.string());
+      else
+        tab = read_table(fs::is_directory(p) ? (p / (what + ".csv")).string() : p.string());
     }
   } catch (const std::exception& e) {
     return fail(2, e.what());
   }
   const References refs = load_references(o.assets);
-  if (!table && refs.lab.rows.empty())
+  if ((!table || cal) && refs.lab.rows.empty())
     std::fprintf(stderr,
                  "triax plot: note: assets/reference/*.csv not found; no references drawn\n");
 
@@ -95,7 +100,12 @@ int run_plot(const PlotCommandOptions& o) {
       if (what == "macro") draw_macro(cv, r, series, refs, sym);
       if (what == "fabric") draw_fabric(cv, r, series, sym);
       if (what == "sweep") draw_sweep(cv, r, tab, sym);
-      if (what == "calibration") draw_calibration(cv, r, tab, sym);
+      if (what == "calibration") {
+        if (cal)
+          draw_calibration(cv, r, *cal, refs, sym);
+        else
+          draw_calibration(cv, r, tab, sym);
+      }
     } catch (const std::exception& e) {
       error = e.what();
     }

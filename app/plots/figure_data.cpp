@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -208,6 +209,68 @@ Table read_table(const std::string& csv_path) {
   }
   if (t.header.empty()) throw FigureDataError(csv_path + ": no header line");
   return t;
+}
+
+namespace {
+
+// A curve.csv (write_curve_csv's columns, stresses in kPa) back into SI curve points.
+std::vector<CurvePoint> read_curve_csv(const std::string& path) {
+  const Table t = read_table(path);
+  auto col = [&](const char* name) {
+    const int c = t.column(name);
+    if (c < 0) throw FigureDataError(path + ": no column '" + name + "'");
+    return t.numbers(c);
+  };
+  const auto e1 = col("eps1"), ev = col("epsv"), s1 = col("sigma1_kpa"), s3 = col("sigma3_kpa"),
+             q = col("q_kpa");
+  std::vector<CurvePoint> out;
+  for (size_t i = 0; i < e1.size(); ++i) {
+    if (!(std::isfinite(e1[i]) && std::isfinite(ev[i]) && std::isfinite(q[i]))) continue;
+    CurvePoint p;
+    p.eps1 = e1[i];
+    p.epsv = ev[i];
+    p.sigma1 = s1[i] * 1e3;
+    p.sigma3 = s3[i] * 1e3;
+    p.q = q[i] * 1e3;
+    p.p = (p.sigma1 + 2 * p.sigma3) / 3;
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace
+
+CalibrationData read_calibration(const std::string& dir) {
+  CalibrationData d;
+  d.dir = dir;
+  const fs::path root(dir);
+  d.evaluations = read_table((root / "calibration.csv").string());
+  if (fs::exists(root / "candidates.csv"))
+    d.candidates = read_table((root / "candidates.csv").string());
+  if (fs::exists(root / "figures" / "sensitivity.csv"))
+    d.sensitivity = read_table((root / "figures" / "sensitivity.csv").string());
+  const fs::path v = root / "verification";
+  std::error_code ec;
+  if (fs::is_directory(v, ec)) {
+    for (const auto& e : fs::directory_iterator(v, ec)) {
+      const std::string name = e.path().filename().string();
+      if (!e.is_directory() || name.rfind("sigma3_", 0) != 0 || !fs::exists(e.path() / "curve.csv"))
+        continue;
+      RunData r;
+      r.path = (e.path() / "curve.csv").string();
+      r.curve = read_curve_csv(r.path);
+      if (r.curve.empty()) continue;
+      r.sigma3 = std::atof(name.substr(7).c_str()) * 1e3;  // sigma3_<P>kPa
+      char label[64];
+      std::snprintf(label, sizeof label, "verified %.0f kPa", r.sigma3 / 1e3);
+      r.label = label;
+      r.macro = extract_macro(r.curve);
+      d.verification.runs.push_back(std::move(r));
+    }
+    std::sort(d.verification.runs.begin(), d.verification.runs.end(),
+              [](const RunData& a, const RunData& b) { return a.sigma3 < b.sigma3; });
+  }
+  return d;
 }
 
 References load_references(const std::string& assets_dir) {

@@ -45,6 +45,17 @@ struct Table {
   std::vector<double> numbers(int col) const;  // NaN where a cell is not a number
 };
 
+// A calibration directory (`triax calibrate --out DIR`): every DEM test, the candidates'
+// objectives, the sensitivity runs around the result (paper Fig. 11) and the verification
+// series' curves. Only calibration.csv is required; the others are empty when absent.
+struct CalibrationData {
+  std::string dir;
+  Table evaluations;                 // calibration.csv
+  std::optional<Table> candidates;   // candidates.csv
+  std::optional<Table> sensitivity;  // figures/sensitivity.csv
+  SeriesData verification;           // verification/sigma3_<P>kPa/curve.csv, by rising sigma3
+};
+
 enum class PathKind { Run, Series, Sweep, Calibration };
 // What PATH holds (a results.h5 file counts as a run); nullopt: none of these.
 std::optional<PathKind> detect_path_kind(const std::string& path);
@@ -53,6 +64,7 @@ const char* path_kind_name(PathKind k);
 RunData read_run(const std::string& path);  // DIR or DIR/results.h5
 SeriesData read_series(const std::string& dir);
 Table read_table(const std::string& csv_path);
+CalibrationData read_calibration(const std::string& dir);
 SeriesData as_series(RunData run);  // one run drawn as a series of one
 
 // The Labenne lab and paper Table 3 rows from assets/reference/ (searched from the

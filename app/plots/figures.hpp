@@ -7,7 +7,11 @@
 //   macro        E, nu, phi, psi against sigma3 with the lab's and the paper's points (Fig. 13)
 //   fabric       contact-normal rose and elevation, radius and normal-force histograms
 //   sweep        a sweep's macro results against its swept key
-//   calibration  error and macro results against the evaluation
+//   calibration  a calibration directory: the objective against the candidate (best so far),
+//                the paper's Fig. 11 at the result (E against kn, nu against alpha, phi
+//                against beta and mu, from the sensitivity runs) and the verification's
+//                q-eps1 / epsv-eps1 curves over the lab values; a bare calibration.csv:
+//                its macro results and parameters against the evaluation
 #pragma once
 #include <optional>
 #include <span>
@@ -44,6 +48,8 @@ void draw_fabric(Canvas& cv, const Rect& r, const SeriesData& s, const Symbols& 
 // when the table has no macro column or no varying key.
 void draw_sweep(Canvas& cv, const Rect& r, const Table& t, const Symbols& sym);
 void draw_calibration(Canvas& cv, const Rect& r, const Table& t, const Symbols& sym);
+void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const References& refs,
+                      const Symbols& sym);
 
 // The azimuth rose of contact normals (directions: bins over 0-180 deg are mirrored).
 // The first histogram is filled, the others outlined in their colours.

@@ -44,4 +44,15 @@ PY
 head -1 "$work/cal/calibration.csv" | grep -q "phase,level,evaluation,candidate,source,material.kn_pa,sigma3_kPa" \
   || fail "calibration.csv header: $(head -1 "$work/cal/calibration.csv")"
 h5dump -H "$work/cal/calibration.h5" | grep -q '"young_modulus_MPa"' || fail "calibration.h5 lacks columns"
+# The calibration's figure: the search, Fig. 11's E against kn from the sensitivity runs (all
+# three completed here), the verification curve; PNG and SVG.
+"$triax" plot "$work/cal" --what calibration --out "$work/fig/cal.svg" 2>"$work/plot.err" \
+  || fail "triax plot calibration exit $?: $(cat "$work/plot.err")"
+"$triax" plot "$work/cal" --what calibration --out "$work/fig/cal.png" --size 1200x800 2>>"$work/plot.err" \
+  || fail "triax plot calibration png exit $?: $(cat "$work/plot.err")"
+$py "$src/tests/plots/check_png.py" "$work/fig/cal.png" 1200 800 || fail "calibration png"
+for text in "error against candidate" "best so far" "E against kn" "verified 150 kPa" " DEM tests"; do
+  grep -q "$text" "$work/fig/cal.svg" || fail "calibration figure lacks '$text'"
+done
+grep -q "E against kn (no completed test)" "$work/fig/cal.svg" && fail "E against kn drawn empty"
 echo "cli calibrate kn: ok"
