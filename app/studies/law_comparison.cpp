@@ -1,5 +1,6 @@
 #include "app/studies/law_comparison.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -70,6 +71,9 @@ LawResult read_law_result(const std::string& dir, const Tolerances& tol) {
   r.dir = dir;
   r.law = parse_contact_law(rep.value("contact_law", std::string("linear")));
   r.objective = kNan;
+  if (rep.contains("runs") && rep["runs"].is_object() && rep["runs"].contains("total") &&
+      rep["runs"]["total"].is_number_integer())
+    r.runs = rep["runs"]["total"].get<int64_t>();
   if (!rep.contains("verification") || !rep["verification"].is_object()) return r;
   const json& v = rep["verification"];
   double sum = 0;
@@ -178,12 +182,12 @@ CalibrationOutcome run_law_comparison(const TriaxConfig& base, const TargetTable
                            {"phi_deg", r.worst_phi_deg},
                            {"psi_deg", r.worst_psi_deg}}},
                          {"within_tolerance", r.outcome.within_tolerance},
-                         {"runs", r.outcome.runs}});
+                         {"runs", std::max(r.runs, r.outcome.runs)}});
     char line[512];
     std::snprintf(line, sizeof line, "%s,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%lld,%s\n",
                   contact_law_name(r.law), r.objective, r.worst_e_rel, r.worst_nu_rel,
                   r.worst_phi_deg, r.worst_psi_deg, r.outcome.within_tolerance ? 1 : 0,
-                  static_cast<long long>(r.outcome.runs),
+                  static_cast<long long>(std::max(r.runs, r.outcome.runs)),
                   fs::path(r.dir).filename().string().c_str());
     csv << line;
   }

@@ -6,6 +6,7 @@
 // shared. DIR/calibrated.toml is the better law's, DIR/laws.json and DIR/laws.csv hold the
 // comparison.
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,7 @@ struct LawResult {
   CalibrationOutcome outcome;
   double objective = 0;  // NaN when the law's calibration was not verified
   double worst_e_rel = 0, worst_nu_rel = 0, worst_phi_deg = 0, worst_psi_deg = 0;
+  int64_t runs = 0;  // the law's DEM tests, earlier sessions (the journal) included
 };
 
 // The verification score of a finished calibration directory (its report.json); throws

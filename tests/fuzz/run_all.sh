@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Runs every fuzz target of BUILD ($1) (or only the NAMEs after SECONDS) for SECONDS ($2)
-# each, one at a time, from its seed
-# corpus tests/fuzz/corpus/NAME/ (read only) plus BUILD/corpus/NAME/ (what it finds);
+# each, one at a time, from its seed corpus tests/fuzz/corpus/NAME/ (read only) plus
+# BUILD/corpus/NAME/ (what it finds);
 # crashes land in BUILD/artifacts/. Prints executions, corpus size and findings per
 # target; exits 1 if any target found something.
+# FUZZ_TIMEOUT (s, default 20) is the hang limit of one input: raise it on a loaded machine,
+# where a starved process can pass 20 s on an input it runs in milliseconds.
 set -uo pipefail
 build="$1"; seconds="${2:-60}"; shift 2 || shift $#
 only=" $* "
@@ -20,7 +22,8 @@ for seeds in "$src"/corpus/*/; do
   mkdir -p "$build/corpus/$name"
   log="$build/fuzz_$name.log"
   before=$(ls "$build/artifacts" | grep -c "^$name-" || true)
-  "$bin" -max_total_time="$seconds" -print_final_stats=1 -timeout=20 -rss_limit_mb=2048 \
+  "$bin" -max_total_time="$seconds" -print_final_stats=1 -timeout="${FUZZ_TIMEOUT:-20}" \
+    -report_slow_units="${FUZZ_TIMEOUT:-20}" -rss_limit_mb=2048 \
     -artifact_prefix="$build/artifacts/$name-" "$build/corpus/$name" "$seeds" >"$log" 2>&1
   rc=$?
   after=$(ls "$build/artifacts" | grep -c "^$name-" || true)
