@@ -200,6 +200,24 @@ TEST_F(Integrity, RandomBytesInTheMiddleAreRefusedOrHarmless) {
   EXPECT_GT(refused, 0);
 }
 
+// Found by fuzz_results: a results.h5 whose /curve claims 4 GB of storage made libhdf5
+// allocate that much inside H5Dread before any checksum was tested (out of memory under
+// the fuzzer's 2 GB limit). verify() compares the claimed storage with the dataset's shape
+// first and names the dataset.
+TEST(IntegrityFound, ImplausibleStorageIsRefusedBeforeReading) {
+  const std::string path =
+      std::string(TRIAX_SOURCE_DIR) + "/tests/formats/data/claims_4gb_storage.h5";
+  std::string message;
+  try {
+    ResultsReader(path).verify();
+  } catch (const ResultsError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("/curve: damaged (the file claims 4294902038 bytes of storage"),
+            std::string::npos)
+      << message;
+}
+
 TEST_F(Integrity, CheckpointsRefuseDamageTruncationAndOtherVersions) {
   const std::string path = file("checkpoint.h5");
   std::vector<double> x(5000);
