@@ -196,6 +196,9 @@ struct CheckpointReader::Impl {
     if (H5Tequal(ft, t.file) <= 0)
       fail(dpath + ": holds another type than " + std::string(elem_type_name(type)));
     if (n > (hsize_t(1) << 40) / elem_size(type)) fail(dpath + ": implausibly large");
+    if (const std::string why = implausible_storage(d, double(n) * double(elem_size(type)));
+        !why.empty())
+      fail(dpath + ": damaged (" + why + ")");
     std::vector<unsigned char> bytes(n * elem_size(type));
     if (n > 0 && H5Dread(d, t.mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()) < 0) {
       const std::string stack = hdf5_detail();

@@ -1,6 +1,8 @@
 #include "app/formats/hdf5_integrity.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 namespace triax {
 
@@ -74,6 +76,30 @@ ByteRange first_chunk(const std::string& file, const std::string& dataset) {
   r.offset = addr;
   r.size = size;
   return r;
+}
+
+std::string implausible_storage(hid_t d, double data_bytes) {
+  double chunk_bytes = 0;
+  const hid_t dcpl = H5Dget_create_plist(d);
+  if (dcpl >= 0) {
+    if (H5Pget_layout(dcpl) == H5D_CHUNKED) {
+      const int rank = H5Pget_chunk(dcpl, 0, nullptr);
+      std::vector<hsize_t> dims(rank > 0 ? static_cast<size_t>(rank) : 0);
+      const hid_t type = H5Dget_type(d);
+      if (rank > 0 && type >= 0 && H5Pget_chunk(dcpl, rank, dims.data()) >= 0) {
+        chunk_bytes = static_cast<double>(H5Tget_size(type));
+        for (hsize_t x : dims) chunk_bytes *= static_cast<double>(x);
+      }
+      if (type >= 0) H5Tclose(type);
+    }
+    H5Pclose(dcpl);
+  }
+  const double chunks = chunk_bytes > 0 ? std::ceil(data_bytes / chunk_bytes) + 1 : 1;
+  const double stored = static_cast<double>(H5Dget_storage_size(d));
+  if (stored <= data_bytes + chunk_bytes + 16 * chunks + 65536) return "";
+  return "the file claims " + std::to_string(static_cast<long long>(stored)) +
+         " bytes of storage for " + std::to_string(static_cast<long long>(data_bytes)) +
+         " bytes of data";
 }
 
 }  // namespace triax

@@ -25,5 +25,11 @@ hid_t checksummed_dcpl(int rank, const unsigned long long* dims, size_t row_byte
 std::string hdf5_error_stack();
 // True if the error stack says a checksum failed (a damaged file).
 bool hdf5_checksum_failed(const std::string& stack);
+// Empty if the storage the file claims for dataset `d` fits `data_bytes` of data (its
+// chunks hold at most the data plus one chunk of padding and a few checksum bytes each);
+// else why not. Call it before H5Dread on an untrusted file: libhdf5 1.10 allocates what a
+// damaged chunk index or layout claims (4 GB, found by fuzz_results) before it tests any
+// checksum.
+std::string implausible_storage(hid_t d, double data_bytes);
 
 }  // namespace triax

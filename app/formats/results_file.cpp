@@ -819,32 +819,8 @@ void verify_group(hid_t file, const std::string& group) {
       bool ok = count >= 0 && size > 0 && static_cast<double>(count) * size < 64e9;
       std::string why = ok ? "" : "implausible shape or type";
       if (ok && count > 0) {
-        // The storage the file claims for the dataset, against what its shape needs: a
-        // damaged chunk index or layout makes libhdf5 1.10 allocate what it says (a 4 GB
-        // buffer, found by fuzz_results) before any checksum is tested. A dataset's chunks
-        // hold at most its data plus one chunk of padding and 4 checksum bytes each.
-        const double raw = static_cast<double>(count) * static_cast<double>(size);
-        double chunk_bytes = 0;
-        const hid_t dcpl = H5Dget_create_plist(d);
-        if (dcpl >= 0) {
-          if (H5Pget_layout(dcpl) == H5D_CHUNKED) {
-            const int rank = H5Pget_chunk(dcpl, 0, nullptr);
-            std::vector<hsize_t> dims(rank > 0 ? static_cast<size_t>(rank) : 0);
-            if (rank > 0 && H5Pget_chunk(dcpl, rank, dims.data()) >= 0) {
-              chunk_bytes = static_cast<double>(size);
-              for (hsize_t x : dims) chunk_bytes *= static_cast<double>(x);
-            }
-          }
-          H5Pclose(dcpl);
-        }
-        const double chunks = chunk_bytes > 0 ? std::ceil(raw / chunk_bytes) + 1 : 1;
-        const double stored = static_cast<double>(H5Dget_storage_size(d));
-        if (stored > raw + chunk_bytes + 16 * chunks + 65536) {
-          ok = false;
-          why = "the file claims " + std::to_string(static_cast<long long>(stored)) +
-                " bytes of storage for " + std::to_string(static_cast<long long>(raw)) +
-                " bytes of data";
-        }
+        why = implausible_storage(d, static_cast<double>(count) * static_cast<double>(size));
+        ok = why.empty();
       }
       if (ok && count > 0) {
         std::vector<unsigned char> buf(static_cast<size_t>(count) * size);

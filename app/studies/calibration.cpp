@@ -516,22 +516,7 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
         // A completed test without a dilatant regime has psi <= 0: 0 is its error's proxy.
         if (slots_[s].m == Measure::Psi && rec.result.ok && !std::isfinite(sim)) sim = 0;
         const double tgt = row.get(slots_[s].m);
-        double term = kNan;
-        if (std::isfinite(sim)) switch (slots_[s].m) {
-            case Measure::E:  // log form: linear in log kn (E ~ kn), = relative error near 0
-              term = sim > 0 ? std::log(sim / tgt) / tol_.e_rel : kNan;
-              break;
-            case Measure::Nu:
-              term = (sim / tgt - 1) / tol_.nu_rel;
-              break;
-            case Measure::Phi:
-              term = (sim - tgt) / tol_.phi_deg;
-              break;
-            case Measure::Psi:
-              term = (sim - tgt) / tol_.psi_deg;
-              break;
-          }
-        c.r[s] = term * std::sqrt(slots_[s].weight);
+        c.r[s] = normalised_term(slots_[s].m, sim, tgt, tol_) * std::sqrt(slots_[s].weight);
       }
       c.elapsed = std::max(c.elapsed, rec.elapsed);
     }
@@ -1189,6 +1174,22 @@ CalibrationOutcome Calibration::run() {
 }
 
 }  // namespace
+
+double normalised_term(Measure m, double sim, double target, const Tolerances& tol) {
+  if (!std::isfinite(sim)) return std::numeric_limits<double>::quiet_NaN();
+  switch (m) {
+    case Measure::E:  // log form: linear in log kn (E ~ kn), = relative error near 0
+      return sim > 0 ? std::log(sim / target) / tol.e_rel
+                     : std::numeric_limits<double>::quiet_NaN();
+    case Measure::Nu:
+      return (sim / target - 1) / tol.nu_rel;
+    case Measure::Phi:
+      return (sim - target) / tol.phi_deg;
+    case Measure::Psi:
+      return (sim - target) / tol.psi_deg;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
 
 CalibrationOutcome run_calibration(const TriaxConfig& base, const TargetTable& target,
                                    const CalibrationOptions& opt, Evaluator& evaluator) {

@@ -56,6 +56,11 @@ struct Tolerances {
   double e_rel = 0.10, nu_rel = 0.10, phi_deg = 1.0, psi_deg = 1.0;
 };
 
+// One normalised error term of the objective (1 = exactly at the tolerance): E as
+// ln(sim/lab) / tol (the relative error near 0, linear in ln kn), nu relative, phi and psi
+// in degrees. NaN when `sim` is not finite (or E <= 0).
+double normalised_term(Measure m, double sim, double target, const Tolerances& tol = {});
+
 struct CalibrationOutcome {
   int exit_code = 0;               // 0 done, 3 stopped early (outputs written), 1 failure
   std::vector<double> calibrated;  // values of the free keys

@@ -85,32 +85,24 @@ LawResult read_law_result(const std::string& dir, const Tolerances& tol) {
     else
       all = false;
   };
-  for (const json& row : v.value("per_target", json::array())) {
-    const double e = number_or_nan(row, "young_modulus_MPa");
-    const double et = number_or_nan(row, "target_young_modulus_MPa");
-    if (std::isfinite(et)) {
-      term(e > 0 ? std::log(e / et) / tol.e_rel : kNan);
-      r.worst_e_rel = std::max(r.worst_e_rel, std::abs(e / et - 1));
-    }
-    const double nu = number_or_nan(row, "poisson_ratio");
-    const double nut = number_or_nan(row, "target_poisson_ratio");
-    if (std::isfinite(nut)) {
-      term((nu / nut - 1) / tol.nu_rel);
-      r.worst_nu_rel = std::max(r.worst_nu_rel, std::abs(nu / nut - 1));
-    }
-    const double phi = number_or_nan(row, "peak_friction_angle_deg");
-    const double phit = number_or_nan(row, "target_peak_friction_angle_deg");
-    if (std::isfinite(phit)) {
-      term((phi - phit) / tol.phi_deg);
-      r.worst_phi_deg = std::max(r.worst_phi_deg, std::abs(phi - phit));
-    }
-    const double psi = number_or_nan(row, "dilatancy_angle_deg");
-    const double psit = number_or_nan(row, "target_dilatancy_angle_deg");
-    if (std::isfinite(psit)) {
-      term((psi - psit) / tol.psi_deg);
-      r.worst_psi_deg = std::max(r.worst_psi_deg, std::abs(psi - psit));
-    }
-  }
+  // The objective over the verification's rows (its worst errors are in the report).
+  struct Col {
+    Measure m;
+    const char *sim, *target;
+  };
+  const Col cols[] = {{Measure::E, "young_modulus_MPa", "target_young_modulus_MPa"},
+                      {Measure::Nu, "poisson_ratio", "target_poisson_ratio"},
+                      {Measure::Phi, "peak_friction_angle_deg", "target_peak_friction_angle_deg"},
+                      {Measure::Psi, "dilatancy_angle_deg", "target_dilatancy_angle_deg"}};
+  for (const json& row : v.value("per_target", json::array()))
+    for (const Col& c : cols)
+      if (const double tgt = number_or_nan(row, c.target); std::isfinite(tgt))
+        term(normalised_term(c.m, number_or_nan(row, c.sim), tgt, tol));
+  const json worst = v.value("worst_abs_error", json::object());
+  r.worst_e_rel = number_or_nan(worst, "E_rel");
+  r.worst_nu_rel = number_or_nan(worst, "nu_rel");
+  r.worst_phi_deg = number_or_nan(worst, "phi_deg");
+  r.worst_psi_deg = number_or_nan(worst, "psi_deg");
   if (all && terms > 0) r.objective = sum / terms;
   return r;
 }
@@ -177,10 +169,10 @@ CalibrationOutcome run_law_comparison(const TriaxConfig& base, const TargetTable
                          {"dir", fs::path(r.dir).filename().string()},
                          {"verification_objective", jn(r.objective)},
                          {"worst_abs_error",
-                          {{"E_rel", r.worst_e_rel},
-                           {"nu_rel", r.worst_nu_rel},
-                           {"phi_deg", r.worst_phi_deg},
-                           {"psi_deg", r.worst_psi_deg}}},
+                          {{"E_rel", jn(r.worst_e_rel)},
+                           {"nu_rel", jn(r.worst_nu_rel)},
+                           {"phi_deg", jn(r.worst_phi_deg)},
+                           {"psi_deg", jn(r.worst_psi_deg)}}},
                          {"within_tolerance", r.outcome.within_tolerance},
                          {"runs", std::max(r.runs, r.outcome.runs)}});
     char line[512];

@@ -25,8 +25,8 @@ const char* contact_law_name(ContactLaw law);
 std::string free_name_for_law(const std::string& name, ContactLaw law);
 
 // One law's line of the comparison: the verification's score (the calibration's own
-// objective over the verification series: the mean square of the normalised terms; 1 = every
-// term at its tolerance) and the worst absolute errors.
+// objective, normalised_term, over the verification series: the mean square of the terms;
+// 1 = every term at its tolerance) and the report's worst absolute errors (NaN if none).
 struct LawResult {
   ContactLaw law = ContactLaw::Linear;
   std::string dir;

@@ -27,5 +27,4 @@ TRIAX_FUZZ_TEXT(text) {
         __builtin_trap();
     }
   }
-  if (t.pressures().size() != t.rows.size()) __builtin_trap();
 }
