@@ -73,7 +73,7 @@ target_sources(triax_studio_core PRIVATE lesson_thread.cpp)
 target_sources(triax-studio PRIVATE lessons_panel.cpp)
 # Replays and kept files read in a helper process (the studio itself, --replay-helper), and
 # the scripted mode (--script): the source library is also linked by tests/studio.
-add_library(triax_studio_replay STATIC replay_source.cpp)
+add_library(triax_studio_replay STATIC replay_source.cpp helper_process.cpp)
 target_include_directories(triax_studio_replay PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(triax_studio_replay PUBLIC triax_engine triax_formats Threads::Threads)
 target_sources(triax-studio PRIVATE script_runner.cpp)

@@ -4,7 +4,6 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,6 +14,7 @@
 #include <cstring>
 #include <exception>
 
+#include "app/studio/helper_process.hpp"
 #include "app/studio/saved_state.hpp"
 
 extern char** environ;
@@ -27,11 +27,7 @@ int probe_checkpoint_main(int argc, char** argv) {
                  kProbeCheckpointFlag);
     return 2;
   }
-  prctl(PR_SET_PDEATHSIG, SIGKILL);  // the studio gone: so is the probe
-  if (std::FILE* f = std::fopen("/proc/self/oom_score_adj", "w")) {  // the kernel picks it first
-    std::fputs("1000", f);
-    std::fclose(f);
-  }
+  become_helper_process();
   if (const char* c = std::getenv("TRIAX_PROBE_HELPER_CRASH"); c && std::string(c) == "1")
     std::abort();
   try {
@@ -50,10 +46,7 @@ ProbeResult run_probe_process(const std::vector<std::string>& args, double timeo
     r.message = std::string("cannot start the checkpoint probe: ") + std::strerror(errno);
     return r;
   }
-  char exe[4096];
-  const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-  std::vector<std::string> a;
-  a.push_back(n > 0 ? std::string(exe, static_cast<size_t>(n)) : std::string("/proc/self/exe"));
+  std::vector<std::string> a{self_executable()};
   a.insert(a.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& s : a) argv.push_back(s.data());

@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <spawn.h>
-#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,6 +19,7 @@
 
 #include "app/formats/results_file.hpp"
 #include "app/studies/wire.hpp"
+#include "app/studio/helper_process.hpp"
 
 extern char** environ;
 
@@ -348,15 +348,9 @@ int replay_helper_main(int argc, char** argv) {
   const int out = dup(STDOUT_FILENO);
   if (out < 0 || dup2(STDERR_FILENO, STDOUT_FILENO) < 0) return 1;
   std::signal(SIGPIPE, SIG_DFL);  // the studio gone: end quietly
-  // The studio killed: the helper goes too, even in the middle of a long verify() (the
-  // signal follows the thread that started it: ReplaySource is made on the GUI thread).
-  prctl(PR_SET_PDEATHSIG, SIGKILL);
-  // Memory: should a crafted file make libhdf5 allocate without end, the kernel picks the
-  // helper, not the studio.
-  if (std::FILE* f = std::fopen("/proc/self/oom_score_adj", "w")) {
-    std::fputs("1000", f);
-    std::fclose(f);
-  }
+  // The death signal follows the thread that started the helper: ReplaySource is made on
+  // the GUI thread.
+  become_helper_process();
   const int rc = run_replay_helper(argv[2], STDIN_FILENO, out);
   close(out);
   return rc;
@@ -402,11 +396,7 @@ ReplaySource::ReplaySource(std::string path, ReplaySourceOptions options)
   args.push_back(path_);
   std::vector<char*> argv;
   const std::string exec_path = args[0];
-  if (exec_path == "/proc/self/exe") {  // its real name in ps and in messages
-    char exe[4096];
-    const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (n > 0) args[0].assign(exe, static_cast<size_t>(n));
-  }
+  if (exec_path == "/proc/self/exe") args[0] = self_executable();  // its name in ps, messages
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   // The helper's stdin and stdout are its end of the socket (dup2 clears close-on-exec),

@@ -111,7 +111,8 @@ endif()
 # the test instrumented; the formats and engine libraries as they are).
 if(TARGET triax_studio_replay AND NOT TRIAX_TSAN AND NOT TRIAX_ASAN)
   add_executable(studio_test_replay_source_tsan test_replay_source.cpp
-    ${PROJECT_SOURCE_DIR}/app/studio/replay_source.cpp)
+    ${PROJECT_SOURCE_DIR}/app/studio/replay_source.cpp
+    ${PROJECT_SOURCE_DIR}/app/studio/helper_process.cpp)
   target_include_directories(studio_test_replay_source_tsan PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(studio_test_replay_source_tsan PRIVATE triax_formats triax_engine
     Threads::Threads GTest::gtest)
