@@ -19,7 +19,13 @@ constexpr int kConvergenceCheck = 50;    // steps between isotropic convergence 
 constexpr int kMaxStalledCycles = 400;   // growth cycles without growth before giving up
 constexpr double kServoIntegral = 0.01;  // integral gain of the wall servo, per step
 // Hertz-Mindlin stiffnesses grow with the overlaps: the time step follows them (its bound
-// leaves room for the forces to grow 2.8 times, World::critical_time_step) this often.
+// leaves room for the forces to grow 2.8 times, World::critical_time_step) this often. The
+// isotropic stage refreshes it this often under either law: it starts from a sample with
+// almost no contacts (generation ends by removing the overlaps), and a particle's critical
+// step falls with the square root of its contact count as the walls close in. A step kept
+// from the loose start ran ~2x past the stability limit once the sample was dense: the
+// sample never came to rest (kinetic energy held by the instability against the damping)
+// and the stage failed on its unbalanced-force criterion.
 constexpr int kHertzDtInterval = 50;  // steps
 
 bool hertz(const Material& m) {
@@ -233,7 +239,7 @@ void TriaxialTest::step_isotropic() {
     servo_wall(k, cfg_.test.sigma3, 2 * strain_rate_ * w.walls().length(k / 2));
   w.step();
   ++isotropic_steps_;
-  if (hertz(cfg_.material) && isotropic_steps_ % kHertzDtInterval == 0) update_dt();
+  if (isotropic_steps_ % kHertzDtInterval == 0) update_dt();
   if (isotropic_steps_ % kConvergenceCheck != 0) return;
   double worst = 0;
   for (int k = 0; k < 6; ++k)

@@ -35,8 +35,11 @@ void ProgressLine::update(const TriaxialTest& test, bool force) {
     std::snprintf(detail, sizeof detail, "porosity %.3f -> %.3f", w.porosity(),
                   test.config().sample.porosity);
   else if (p.stage == Stage::Isotropic)
-    std::snprintf(detail, sizeof detail, "wall stresses within %.1f %% of sigma3",
-                  100 * (1 - p.stage_fraction));
+    // Both criteria of the stage's end, so that a stage that will not end says which.
+    std::snprintf(detail, sizeof detail,
+                  "wall stresses within %.1f %% of sigma3, unbalanced force ratio %.4f (< %g)",
+                  100 * (1 - p.stage_fraction), w.observables().unbalanced_ratio,
+                  test.config().test.unbalanced_tolerance);
   else if (p.stage == Stage::Shear && !test.curve().empty())
     std::snprintf(detail, sizeof detail, "eps1 %.2f %% (%.0f %%), q %.1f kPa, epsv %.2f %%",
                   100 * p.axial_strain, 100 * p.stage_fraction, test.curve().back().q / 1e3,

@@ -22,7 +22,9 @@ print(f"calibrated kn = {kn:.4g} (true 2e9), {r['runs']['total']} DEM tests")
 assert r["free"][0]["key"] == "material.kn_pa"
 assert abs(kn / 2e9 - 1) < 0.03, kn
 v = r["verification"]["per_target"][0]
-assert abs(v["young_modulus_MPa"] / E - 1) < 0.01, v
+# E(kn) on 300 spheres is rough at the 1 % level (measured: 32.48..32.99 MPa for kn =
+# 1.98..2.01e9, not monotonic), so a kn within 0.5 % may miss the target E by ~1 %.
+assert abs(v["young_modulus_MPa"] / E - 1) < 0.02, v
 assert r["runs"]["by_level"]["full_elastic"] >= 2 and r["runs"]["total"] <= 18, r["runs"]
 PY
 # Fig. 11 data around the result: E rises with kn (E ~ kn for the linear law)

@@ -120,3 +120,30 @@ TEST_F(TriaxialTrends, PoissonRatioFallsAsAlphaRises) {
   const double nu_high = run([](TriaxConfig& c) { c.material.alpha = 0.3; }).macro.poisson_ratio;
   EXPECT_LT(nu_high, nu_low - 0.03) << "alpha 0.04: " << nu_low << ", alpha 0.3: " << nu_high;
 }
+
+// The isotropic stage starts from a sample with next to no contacts (generation removes the
+// overlaps) and ends dense: the time step must follow the contacts as they form. A step kept
+// from the loose start ran ~2x past the stability bound (2,129 spheres, beta 0.46: the
+// sample never came to rest and the stage failed after 400,000 steps).
+TEST_F(TriaxialTrends, IsotropicTimeStepFollowsTheFormingContacts) {
+  TriaxConfig c = small_sample();
+  c.material.beta = 0.46;
+  c.material.eta = 0.45;
+  c.material.mu_deg = 15.7;
+  c.material.alpha = 0.23;
+  TriaxialTest t(c, prep_->world());
+  const double loose_dt = t.world().dt();
+  double worst = 0;
+  int64_t checks = 0;
+  while (t.stage() == Stage::Isotropic && t.advance(50)) {
+    // Contacts formed since the last refresh (at most 50 steps ago) may lower the bound a
+    // little below dt / dt_safety; well past 1 means the step was not refreshed.
+    worst = std::max(worst, t.world().dt() / t.world().critical_time_step());
+    ++checks;
+  }
+  EXPECT_GT(checks, 2);
+  EXPECT_EQ(t.stage(), Stage::Shear) << t.progress().message;
+  EXPECT_LT(worst, 0.95) << "dt / critical step reached " << worst << " (dt_safety "
+                         << c.test.dt_safety << ")";
+  EXPECT_LT(t.world().dt(), 0.8 * loose_dt) << "the dense sample's step is that of the loose one";
+}
