@@ -157,9 +157,12 @@ class Calibration {
   std::vector<Measure> measures_at(const Level& L) const;
   void consider_best(const Candidate& c);
   // --- the phases
+  // `shift` (or null) is added to every residual: the screen level corrected to the full one.
   Candidate gauss_newton(const std::string& phase, const Level& L, const std::vector<int>& P,
                          const std::vector<Measure>& M, Candidate start, int max_iter,
-                         Eigen::MatrixXd* jac);
+                         Eigen::MatrixXd* jac, const Eigen::VectorXd* shift = nullptr);
+  Candidate space_mapping(Candidate at_screen, const std::vector<int>& P,
+                          const std::vector<Measure>& M, Eigen::MatrixXd* jac);
   Candidate refine(const Level& L, Candidate start);
   // --- outputs
   void write_tables() const;
@@ -553,14 +556,17 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
 // by Broyden's rank-one formula, so a step costs one candidate.
 Candidate Calibration::gauss_newton(const std::string& phase, const Level& L,
                                     const std::vector<int>& P, const std::vector<Measure>& M,
-                                    Candidate cur, int max_iter, Eigen::MatrixXd* jac) {
+                                    Candidate cur, int max_iter, Eigen::MatrixXd* jac,
+                                    const Eigen::VectorXd* shift) {
   const int n = static_cast<int>(space_.size());
   const double h = 0.06;
   auto active = [&](size_t s, const Eigen::VectorXd& r) {
     return std::find(M.begin(), M.end(), slots_[s].m) != M.end() && std::isfinite(r[s]);
   };
+  // The residuals the step minimises: the level's own, or corrected by `shift`.
+  auto R = [&](const Candidate& c) -> Eigen::VectorXd { return shift ? c.r + *shift : c.r; };
   auto F = [&](const Candidate& c) {
-    return c.ok ? objective_of(c.r, M, nullptr) : std::numeric_limits<double>::infinity();
+    return c.ok ? objective_of(R(c), M, nullptr) : std::numeric_limits<double>::infinity();
   };
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(slots_.size(), n);
   const bool have_jac = jac && jac->rows() == Eigen::Index(slots_.size()) && jac->cols() == n &&
@@ -613,8 +619,9 @@ Candidate Calibration::gauss_newton(const std::string& phase, const Level& L,
       if (active(s, cur.r)) rows.push_back(int(s));
     Eigen::MatrixXd Jp(rows.size(), P.size());
     Eigen::VectorXd r(rows.size());
+    const Eigen::VectorXd rc = R(cur);
     for (size_t a = 0; a < rows.size(); ++a) {
-      r[a] = cur.r[rows[a]];
+      r[a] = rc[rows[a]];
       for (size_t b = 0; b < P.size(); ++b) Jp(a, b) = J(rows[a], P[b]);
     }
     Eigen::MatrixXd A = Jp.transpose() * Jp;
@@ -650,6 +657,59 @@ Candidate Calibration::gauss_newton(const std::string& phase, const Level& L,
   }
   if (jac) *jac = J;
   return cur;
+}
+
+// Output space mapping between the two levels. The screen sample misses the full one by an
+// offset that changes slowly over the parameters (Labenne, 2,129 against 10,648 spheres at
+// one point: E +40..50 %, phi +2 deg, psi +4.5 deg on the screen), too large for the screen
+// optimum to be the full one. Each round runs the screen point on the full sample, takes the
+// offset of every residual there (full - screen), and moves by Gauss-Newton on the screen
+// level with that offset added: the search runs on cheap screen tests, the full sample only
+// measures where it went. Ends when the full point is within every tolerance, when the
+// corrected screen problem has no better point, after two rounds without gain on the full
+// sample, or after kMaxRounds.
+Candidate Calibration::space_mapping(Candidate scr, const std::vector<int>& P,
+                                     const std::vector<Measure>& M, Eigen::MatrixXd* jac) {
+  constexpr int kMaxRounds = 8;
+  Candidate full_best;
+  int stalled = 0;  // rounds in a row that gained < 2 % on the full sample
+  for (int round = 1; round <= kMaxRounds && !out_of_time(); ++round) {
+    notify_phase("full", full_.name);
+    const Candidate f = evaluate("full", full_, {scr.u}).front();
+    if (!f.ok) {
+      log("full: candidate %lld failed on the full sample; mapping ends", (long long)f.id);
+      break;
+    }
+    stalled = full_best.id >= 0 && f.objective > 0.98 * full_best.objective ? stalled + 1 : 0;
+    if (full_best.id < 0 || f.objective < full_best.objective) full_best = f;
+    if (f.max_term <= 1) break;  // every term within its tolerance on the full sample
+    if (stalled >= 2) {
+      log("mapping round %d: two rounds without gain on the full sample; mapping ends", round);
+      break;
+    }
+    Eigen::VectorXd shift = f.r - scr.r;
+    for (Eigen::Index k = 0; k < shift.size(); ++k)
+      if (!std::isfinite(shift[k])) shift[k] = 0;
+    std::string offsets;
+    for (size_t s = 0; s < slots_.size(); ++s)
+      if (std::find(M.begin(), M.end(), slots_[s].m) != M.end() && shift[s] != 0) {
+        char buf[48];
+        std::snprintf(buf, sizeof buf, " %s@%g:%+.2f", measure_name(slots_[s].m),
+                      target_.rows[slots_[s].row].sigma3 / 1e3, shift[s]);
+        offsets += buf;
+      }
+    log("mapping round %d: full - screen residual offsets (in tolerances)%s", round,
+        offsets.c_str());
+    notify_phase("mapped", screen_.name);
+    const Candidate next = gauss_newton("mapped", screen_, P, M, scr, 5, jac, &shift);
+    if (next.id == scr.id || !next.ok) {
+      log("mapping round %d: no better point on the corrected screen level; mapping ends",
+          round);
+      break;
+    }
+    scr = next;
+  }
+  return full_best;
 }
 
 // Derivative-free joint refinement (NLopt BOBYQA; Sbplx for one parameter) on all free
@@ -1097,14 +1157,19 @@ CalibrationOutcome Calibration::run() {
     Candidate c = gauss_newton("joint", screen_, all_p, all_m, start, 3, &jac);
     if (c.ok) cur = c;
   }
-  // 4 full: the screen optimum on the full sample, Newton steps with the screen Jacobian
+  // 4 full: the screen optimum on the full sample, then output space mapping (above)
   if (screening_ && !out_of_time()) {
-    log("phase full: the screen optimum on the full sample (%s level)", full_.name.c_str());
-    notify_phase("full", full_.name);
+    log("phase full: the screen optimum on the full sample (%s level), corrected screen "
+        "steps between", full_.name.c_str());
     Candidate start = cur;
-    start.id = -1;
-    Candidate c = gauss_newton("full", full_, all_p, all_m, start, 3, &jac);
-    if (c.ok) cur = c;
+    if (start.level != screen_.name || start.id < 0) {
+      start.id = -1;
+      start = evaluate("joint", screen_, {start.u}).front();
+    }
+    if (start.ok) {
+      Candidate c = space_mapping(start, all_p, all_m, &jac);
+      if (c.ok) cur = c;
+    }
   }
   // 5 refine: derivative-free joint refinement on the full level
   if (!out_of_time()) {

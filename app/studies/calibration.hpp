@@ -10,9 +10,10 @@
 //   1 elastic    Gauss-Newton on the elastic keys (kn, alpha) against E, nu (screen_elastic)
 //   2 strength   Gauss-Newton on mu, beta, eta against phi, psi (screen)
 //   3 joint      Gauss-Newton on every free key against every measure (screen)
-//   4 full       the screen optimum on the full sample, then Gauss-Newton steps there with
-//                the screen Jacobian (Broyden-updated): the low level's sensitivities, the
-//                high level's residuals
+//   4 full       output space mapping: the screen optimum on the full sample; the offset of
+//                every residual (full - screen) there; Gauss-Newton on the screen level with
+//                that offset added ("mapped", cheap tests); the new point on the full sample;
+//                and so on, until within tolerance or no gain
 //   5 refine     NLopt BOBYQA on the full level in normalised coordinates, until
 //                --budget-minutes or the evaluation limit
 //   verify       `triax series` of the calibrated set on a freshly prepared full sample
