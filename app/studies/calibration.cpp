@@ -703,8 +703,7 @@ Candidate Calibration::space_mapping(Candidate scr, const std::vector<int>& P,
     notify_phase("mapped", screen_.name);
     const Candidate next = gauss_newton("mapped", screen_, P, M, scr, 5, jac, &shift);
     if (next.id == scr.id || !next.ok) {
-      log("mapping round %d: no better point on the corrected screen level; mapping ends",
-          round);
+      log("mapping round %d: no better point on the corrected screen level; mapping ends", round);
       break;
     }
     scr = next;
@@ -1160,7 +1159,8 @@ CalibrationOutcome Calibration::run() {
   // 4 full: the screen optimum on the full sample, then output space mapping (above)
   if (screening_ && !out_of_time()) {
     log("phase full: the screen optimum on the full sample (%s level), corrected screen "
-        "steps between", full_.name.c_str());
+        "steps between",
+        full_.name.c_str());
     Candidate start = cur;
     if (start.level != screen_.name || start.id < 0) {
       start.id = -1;
