@@ -249,6 +249,25 @@ CalibrationData read_calibration(const std::string& dir) {
     d.candidates = read_table((root / "candidates.csv").string());
   if (fs::exists(root / "figures" / "sensitivity.csv"))
     d.sensitivity = read_table((root / "figures" / "sensitivity.csv").string());
+  if (fs::exists(root / "report.json")) {
+    try {
+      std::ifstream in(root / "report.json");
+      const nlohmann::json rep = nlohmann::json::parse(in);
+      d.target = rep.value("target", std::string());
+    } catch (const std::exception&) {
+      // an unreadable report: the default references are drawn
+    }
+    if (!d.target.empty()) {
+      d.target_is_labenne = fs::path(d.target).filename() == "labenne_sand_experiment.csv";
+      if (!d.target_is_labenne && fs::exists(d.target)) {
+        try {
+          d.target_rows = load_reference_csv(d.target, "target");
+        } catch (const std::exception&) {
+          // a subset of the columns: not drawable as a reference table
+        }
+      }
+    }
+  }
   const fs::path v = root / "verification";
   std::error_code ec;
   if (fs::is_directory(v, ec)) {

@@ -54,6 +54,11 @@ struct CalibrationData {
   std::optional<Table> candidates;   // candidates.csv
   std::optional<Table> sensitivity;  // figures/sensitivity.csv
   SeriesData verification;           // verification/sigma3_<P>kPa/curve.csv, by rising sigma3
+  // The calibration's target file (report.json) and its rows where it has every column of a
+  // reference table; a target other than the Labenne table replaces the lab references.
+  std::string target;
+  bool target_is_labenne = true;
+  std::optional<ReferenceSet> target_rows;
 };
 
 enum class PathKind { Run, Series, Sweep, Calibration };

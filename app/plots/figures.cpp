@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <filesystem>
 #include <map>
 #include <numbers>
 #include <set>
@@ -756,7 +757,14 @@ void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const
   }
   // 7. The verification series over the lab values (the studio's reference lines).
   if (!d.verification.runs.empty()) {
-    draw_curves(cv, bottom, d.verification, refs, sym);
+    // Over the calibration's own target: the Labenne references only for the Labenne table.
+    References over = refs;
+    if (!d.target_is_labenne) {
+      over.paper = ReferenceSet{};
+      over.lab = d.target_rows ? *d.target_rows : ReferenceSet{};
+      over.lab.name = "target " + std::filesystem::path(d.target).filename().string();
+    }
+    draw_curves(cv, bottom, d.verification, over, sym);
   } else {
     cv.text({bottom.x0 + 4, bottom.y0 + lh}, rgba(200, 200, 200),
             "no verification series (the calibration was stopped before it)");

@@ -536,9 +536,11 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
     std::string xs;
     for (size_t p = 0; p < c.x.size(); ++p)
       xs += (p ? " " : "") + space_.params()[p].name + "=" + fmtg(c.x[p], 4);
-    log("candidate %lld (%s, %s): %s -> error %.4g (largest term %.3g; best %.4g)", (long long)c.id,
-        phase.c_str(), L.name.c_str(), xs.c_str(), c.objective, c.max_term,
-        best_any_.id >= 0 ? best_any_.objective : kNan);
+    // The best so far is the one the result would be: on the full sample once there is one.
+    const Candidate& best = best_full_.id >= 0 ? best_full_ : best_any_;
+    log("candidate %lld (%s, %s): %s -> error %.4g (largest term %.3g; best %.4g at %s)",
+        (long long)c.id, phase.c_str(), L.name.c_str(), xs.c_str(), c.objective, c.max_term,
+        best.id >= 0 ? best.objective : kNan, best.id >= 0 ? best.level.c_str() : "-");
     candidates_.push_back(c);
   }
   (void)keys;

@@ -1,5 +1,6 @@
 # Studies (issue 11): sweep tables, the farm's API as `triax calibrate` will use it
-# (in-memory batches, failures, stop), shared samples. One executable per test_*.cpp.
+# (in-memory batches, failures, stop), shared samples; the calibration's inputs and its
+# mapping between fidelity levels (analytic evaluator). One executable per test_*.cpp.
 file(GLOB STUDIES_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${STUDIES_TESTS})
   get_filename_component(name ${src} NAME_WE)
