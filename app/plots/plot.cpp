@@ -81,6 +81,17 @@ PlotHover draw_plot(Canvas& cv, const Rect& area, const PlotOptions& opt,
       left = frame_left(yt);
     }
   }
+  // Fewer x ticks while their labels would touch (long labels such as "2.5e9" on a narrow
+  // panel); the y ticks are stacked and have room.
+  auto x_labels_fit = [&](const AxisTicks& t) {
+    float w = 0;
+    for (double v : t.values) w = std::max(w, cv.text_size(format_tick(v, t.decimals)).x);
+    return t.values.size() < 2 || (w + 8) * static_cast<float>(t.values.size()) <= right - left;
+  };
+  for (int target = opt.x_ticks - 1; target >= 2 && !x_labels_fit(xt); --target)
+    xt = opt.x_range
+             ? ticks_within(*opt.x_range, target)
+             : nice_ticks(series_range(series, true, opt.x_scale, opt.x_include_zero), target);
   auto px = [&](double x) {
     return static_cast<float>(map_linear(x * opt.x_scale, xt.lo, xt.hi, left, right));
   };

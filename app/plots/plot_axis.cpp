@@ -102,7 +102,18 @@ std::string format_tick(double v, int decimals) {
   char buf[64];
   const double a = std::abs(v);
   if (a != 0 && (a >= 1e7 || a < 1e-5)) {
+    // "2.5e7", not "2.5e+07": ticks sit side by side on an axis and must stay narrow.
     std::snprintf(buf, sizeof buf, "%.3g", v);
+    std::string s = buf;
+    const size_t e = s.find('e');
+    if (e != std::string::npos) {
+      std::string exp = s.substr(e + 1);
+      const bool neg = !exp.empty() && exp[0] == '-';
+      if (!exp.empty() && (exp[0] == '+' || exp[0] == '-')) exp.erase(0, 1);
+      exp.erase(0, std::min(exp.find_first_not_of('0'), exp.size() - 1));
+      s = s.substr(0, e + 1) + (neg ? "-" : "") + exp;
+    }
+    return s;
   } else {
     std::snprintf(buf, sizeof buf, "%.*f", std::clamp(decimals, 0, 12), v);
   }

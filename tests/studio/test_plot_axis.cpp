@@ -97,7 +97,10 @@ TEST(PlotAxis, DataRangeIgnoresNanAndDegenerate) {
 TEST(PlotAxis, FormatAndMap) {
   EXPECT_EQ(format_tick(0.05, 2), "0.05");
   EXPECT_EQ(format_tick(150, 0), "150");
-  EXPECT_EQ(format_tick(2.5e7, 0), "2.5e+07");
+  EXPECT_EQ(format_tick(2.5e7, 0), "2.5e7");
+  EXPECT_EQ(format_tick(1.5e9, 0), "1.5e9");
+  EXPECT_EQ(format_tick(-3e-6, 0), "-3e-6");
+  EXPECT_EQ(format_tick(1e10, 0), "1e10");
   EXPECT_EQ(format_tick(-0.5, 1), "-0.5");
   EXPECT_DOUBLE_EQ(map_linear(5, 0, 10, 100, 200), 150);
   EXPECT_DOUBLE_EQ(map_linear(0, 0, 10, 300, 100), 300);  // y axes run upwards
