@@ -370,5 +370,7 @@ TEST(HertzMindlin, ThreadCountsAndInstructionSetsGiveBitwiseEqualStates) {
   const uint64_t h1 = run(1, Isa::Baseline);
   EXPECT_EQ(h1, run(2, Isa::Baseline));
   EXPECT_EQ(h1, run(3, Isa::Baseline));
-  if (best_isa() != Isa::Baseline) EXPECT_EQ(h1, run(2, best_isa())) << isa_name(best_isa());
+  if (best_isa() != Isa::Baseline) {
+    EXPECT_EQ(h1, run(2, best_isa())) << isa_name(best_isa());
+  }
 }

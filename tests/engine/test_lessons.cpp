@@ -26,7 +26,12 @@ std::unique_ptr<Lesson> run(const std::string& name,
 const LessonCheck& check(const std::vector<LessonCheck>& cs, const std::string& prefix) {
   for (const LessonCheck& c : cs)
     if (c.name.rfind(prefix, 0) == 0) return c;
-  static LessonCheck none{"missing", NAN, 0, 0};
+  static const LessonCheck none = [] {
+    LessonCheck c;
+    c.name = "missing";
+    c.measured = NAN;
+    return c;
+  }();
   ADD_FAILURE() << "no check named '" << prefix << "...'";
   return none;
 }

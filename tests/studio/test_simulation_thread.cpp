@@ -68,7 +68,9 @@ TEST(SimulationThread, CommandsFromAnotherThreadWhileTheGuiPolls) {
         EXPECT_GT(sum, 0);
         ++snapshots_seen;
       }
-      if (u.fabric) EXPECT_FALSE(u.fabric->radius.counts.empty());
+      if (u.fabric) {
+        EXPECT_FALSE(u.fabric->radius.counts.empty());
+      }
       std::this_thread::sleep_for(2ms);
     }
   });
