@@ -662,7 +662,9 @@ void group_panel(
                          MarkerShape::Circle, sz.line(1.5f), sz.line(3.5f)));
   }
   PlotOptions o;
-  o.title = allx.empty() ? title + " (no completed test)" : title;
+  o.title = allx.empty() && title.find(" (no ") == std::string::npos
+                ? title + " (no completed test)"
+                : title;
   o.x_label = x_label;
   o.y_label = y_label;
   o.x_include_zero = o.y_include_zero = false;
@@ -731,8 +733,18 @@ void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const
        (sym.greek ? "μ" : "mu") + std::string(" [deg]"), sym.phi() + " [deg]", 1},
       {"material.eta", "dilatancy_angle_deg", sym.psi() + " against " + (sym.greek ? "η" : "eta"),
        sym.greek ? "η" : "eta", sym.psi() + " [deg]", 1}};
+  // Hertz-Mindlin calibrations move the grains' E and nu where the linear law moves kn, alpha.
+  auto moves_grains = [](const std::optional<Table>& t) {
+    return t && t->column("material.kn_pa") < 0 && t->column("material.young_pa") >= 0;
+  };
+  const bool hertz = moves_grains(d.sensitivity) || (!d.sensitivity && moves_grains(d.candidates));
   for (size_t k = 0; k < panels.size(); ++k) {
-    const Fig11& f = panels[k];
+    Fig11 f = panels[k];
+    if (hertz && k == 0)
+      f = {"material.young_pa", f.measure, "E against grain E", "grain E [Pa]", f.y_label, 1};
+    if (hertz && k == 1)
+      f = {"material.poisson",  f.measure, sym.nu() + " against grain " + sym.nu(),
+           "grain " + sym.nu(), f.y_label, 1};
     std::map<double, std::vector<std::pair<double, double>>> by_sigma3;
     if (d.sensitivity) {
       const Table& t = *d.sensitivity;

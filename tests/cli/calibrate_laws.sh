@@ -48,6 +48,13 @@ cmp -s "$work/cal/calibrated.toml" "$work/cal/hertz_mindlin/calibrated.toml" \
   || fail "calibrated.toml is not the better law's"
 grep -q 'contact_law = "hertz_mindlin"' "$work/cal/calibrated.toml" || fail "calibrated.toml lacks its law"
 grep -q "better" "$work/err.txt" || fail "no comparison table on stderr"
+# Each law's figure: under Hertz-Mindlin the stiffness panels are against the grains' E and nu
+"$triax" plot "$work/cal/hertz_mindlin" --what calibration --out "$work/hm.svg" 2>"$work/plot.err" \
+  || fail "triax plot hertz_mindlin exit $?: $(cat "$work/plot.err")"
+grep -q "E against grain E" "$work/hm.svg" || fail "Hertz-Mindlin figure lacks 'E against grain E'"
+"$triax" plot "$work/cal/linear" --what calibration --out "$work/lin.svg" 2>>"$work/plot.err" \
+  || fail "triax plot linear exit $?: $(cat "$work/plot.err")"
+grep -q "E against kn" "$work/lin.svg" || fail "linear figure lacks 'E against kn'"
 # --laws with an unknown law or a law twice: exit 2 naming it
 rc=0; "$triax" calibrate "${pk[@]}" --target "$work/target.csv" --out "$work/bad" --free kn \
   --laws linear,hooke -q 2>"$work/bad.err" >/dev/null || rc=$?
