@@ -240,6 +240,10 @@ std::vector<CurvePoint> read_curve_csv(const std::string& path) {
 
 }  // namespace
 
+bool CalibrationData::target_is_labenne() const {
+  return target.empty() || fs::path(target).filename() == "labenne_sand_experiment.csv";
+}
+
 CalibrationData read_calibration(const std::string& dir) {
   CalibrationData d;
   d.dir = dir;
@@ -257,14 +261,11 @@ CalibrationData read_calibration(const std::string& dir) {
     } catch (const std::exception&) {
       // an unreadable report: the default references are drawn
     }
-    if (!d.target.empty()) {
-      d.target_is_labenne = fs::path(d.target).filename() == "labenne_sand_experiment.csv";
-      if (!d.target_is_labenne && fs::exists(d.target)) {
-        try {
-          d.target_rows = load_reference_csv(d.target, "target");
-        } catch (const std::exception&) {
-          // a subset of the columns: not drawable as a reference table
-        }
+    if (!d.target_is_labenne() && fs::exists(d.target)) {
+      try {
+        d.target_rows = load_reference_csv(d.target, "target");
+      } catch (const std::exception&) {
+        // a subset of the columns: not drawable as a reference table
       }
     }
   }

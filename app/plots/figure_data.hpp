@@ -57,8 +57,9 @@ struct CalibrationData {
   // The calibration's target file (report.json) and its rows where it has every column of a
   // reference table; a target other than the Labenne table replaces the lab references.
   std::string target;
-  bool target_is_labenne = true;
   std::optional<ReferenceSet> target_rows;
+  // No target recorded counts as the Labenne table (the calibration's default).
+  bool target_is_labenne() const;
 };
 
 enum class PathKind { Run, Series, Sweep, Calibration };

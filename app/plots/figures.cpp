@@ -644,7 +644,7 @@ void group_panel(
     Canvas& cv, const Rect& cell, const std::string& title, const std::string& x_label,
     const std::string& y_label,
     const std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>>& groups,
-    bool legend) {
+    bool legend, const std::string& empty_note = "no completed test") {
   const Sizes sz(cv);
   Columns store;
   std::vector<PlotSeries> ser;
@@ -662,9 +662,7 @@ void group_panel(
                          MarkerShape::Circle, sz.line(1.5f), sz.line(3.5f)));
   }
   PlotOptions o;
-  o.title = allx.empty() && title.find(" (no ") == std::string::npos
-                ? title + " (no completed test)"
-                : title;
+  o.title = allx.empty() ? title + " (" + empty_note + ")" : title;
   o.x_label = x_label;
   o.y_label = y_label;
   o.x_include_zero = o.y_include_zero = false;
@@ -721,10 +719,27 @@ void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const
     std::string title, x_label, y_label;
     double y_scale;
   };
+  // Hertz-Mindlin calibrations move the grains' E and nu where the linear law moves kn, alpha.
+  auto moves_grains = [](const std::optional<Table>& t) {
+    return t && t->column("material.kn_pa") < 0 && t->column("material.young_pa") >= 0;
+  };
+  const bool hertz = moves_grains(d.sensitivity) || moves_grains(d.candidates);
+  const Fig11 stiffness =
+      hertz ? Fig11{"material.young_pa", "young_modulus_MPa", "E against grain E",
+                    "grain E [Pa]",      "E [MPa]",           1}
+            : Fig11{"material.kn_pa", "young_modulus_MPa", "E against kn", "kn [Pa]", "E [MPa]", 1};
+  const Fig11 ratio =
+      hertz ? Fig11{"material.poisson",  "poisson_ratio",   sym.nu() + " against grain " + sym.nu(),
+                    "grain " + sym.nu(), sym.nu() + " [-]", 1}
+            : Fig11{"material.alpha",
+                    "poisson_ratio",
+                    sym.nu() + " against " + (sym.greek ? "α" : "alpha"),
+                    sym.greek ? "α = ks/kn" : "alpha = ks/kn",
+                    sym.nu() + " [-]",
+                    1};
   const std::vector<Fig11> panels = {
-      {"material.kn_pa", "young_modulus_MPa", "E against kn", "kn [Pa]", "E [MPa]", 1},
-      {"material.alpha", "poisson_ratio", sym.nu() + " against " + (sym.greek ? "α" : "alpha"),
-       sym.greek ? "α = ks/kn" : "alpha = ks/kn", sym.nu() + " [-]", 1},
+      stiffness,
+      ratio,
       {"material.beta", "peak_friction_angle_deg",
        sym.phi() + " against " + (sym.greek ? "β" : "beta"), sym.greek ? "β" : "beta",
        sym.phi() + " [deg]", 1},
@@ -733,18 +748,8 @@ void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const
        (sym.greek ? "μ" : "mu") + std::string(" [deg]"), sym.phi() + " [deg]", 1},
       {"material.eta", "dilatancy_angle_deg", sym.psi() + " against " + (sym.greek ? "η" : "eta"),
        sym.greek ? "η" : "eta", sym.psi() + " [deg]", 1}};
-  // Hertz-Mindlin calibrations move the grains' E and nu where the linear law moves kn, alpha.
-  auto moves_grains = [](const std::optional<Table>& t) {
-    return t && t->column("material.kn_pa") < 0 && t->column("material.young_pa") >= 0;
-  };
-  const bool hertz = moves_grains(d.sensitivity) || (!d.sensitivity && moves_grains(d.candidates));
   for (size_t k = 0; k < panels.size(); ++k) {
-    Fig11 f = panels[k];
-    if (hertz && k == 0)
-      f = {"material.young_pa", f.measure, "E against grain E", "grain E [Pa]", f.y_label, 1};
-    if (hertz && k == 1)
-      f = {"material.poisson",  f.measure, sym.nu() + " against grain " + sym.nu(),
-           "grain " + sym.nu(), f.y_label, 1};
+    const Fig11& f = panels[k];
     std::map<double, std::vector<std::pair<double, double>>> by_sigma3;
     if (d.sensitivity) {
       const Table& t = *d.sensitivity;
@@ -764,14 +769,14 @@ void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const
     std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>> groups;
     for (auto& [s3, pts] : by_sigma3)
       groups.push_back({sym.sigma3() + fmt(" = %.0f kPa", s3), std::move(pts)});
-    group_panel(cv, cells[k + 1], d.sensitivity ? f.title : f.title + " (no sensitivity runs)",
-                f.x_label, f.y_label, groups, true);
+    group_panel(cv, cells[k + 1], f.title, f.x_label, f.y_label, groups, true,
+                d.sensitivity ? "no completed test" : "no sensitivity runs");
   }
   // 7. The verification series over the lab values (the studio's reference lines).
   if (!d.verification.runs.empty()) {
     // Over the calibration's own target: the Labenne references only for the Labenne table.
     References over = refs;
-    if (!d.target_is_labenne) {
+    if (!d.target_is_labenne()) {
       over.paper = ReferenceSet{};
       over.lab = d.target_rows ? *d.target_rows : ReferenceSet{};
       over.lab.name = "target " + std::filesystem::path(d.target).filename().string();

@@ -61,10 +61,13 @@ PlotHover draw_plot(Canvas& cv, const Rect& area, const PlotOptions& opt,
           : nice_ticks(series_range(series, false, opt.y_scale, opt.y_include_zero), opt.y_ticks);
 
   // Frame layout: room on the left for the widest y label, at the bottom for x labels.
-  auto frame_left = [&](const AxisTicks& t) {
+  auto widest_label = [&](const AxisTicks& t) {
     float w = 0;
     for (double v : t.values) w = std::max(w, cv.text_size(format_tick(v, t.decimals)).x);
-    return p0.x + w + 8 + (opt.y_label.empty() ? 0 : line_h + 4);
+    return w;
+  };
+  auto frame_left = [&](const AxisTicks& t) {
+    return p0.x + widest_label(t) + 8 + (opt.y_label.empty() ? 0 : line_h + 4);
   };
   float left = frame_left(yt);
   const float top = p0.y + (opt.title.empty() ? 4 : line_h + 6);
@@ -84,9 +87,8 @@ PlotHover draw_plot(Canvas& cv, const Rect& area, const PlotOptions& opt,
   // Fewer x ticks while their labels would touch (long labels such as "2.5e9" on a narrow
   // panel); the y ticks are stacked and have room.
   auto x_labels_fit = [&](const AxisTicks& t) {
-    float w = 0;
-    for (double v : t.values) w = std::max(w, cv.text_size(format_tick(v, t.decimals)).x);
-    return t.values.size() < 2 || (w + 8) * static_cast<float>(t.values.size()) <= right - left;
+    return t.values.size() < 2 ||
+           (widest_label(t) + 8) * static_cast<float>(t.values.size()) <= right - left;
   };
   for (int target = opt.x_ticks - 1; target >= 2 && !x_labels_fit(xt); --target)
     xt = opt.x_range

@@ -185,6 +185,8 @@ class Calibration {
   std::vector<TestRecord> tests_;
   std::vector<Candidate> candidates_;
   Candidate best_full_, best_any_;
+  // What run() would return now: the best on the full sample, else the best at any level.
+  const Candidate& best_so_far() const { return best_full_.id >= 0 ? best_full_ : best_any_; }
   int64_t next_candidate_ = 0;
   int64_t runs_ = 0, replayed_ = 0, reused_ = 0;  // reused: asked twice this session
   double offset_ = 0, elapsed_ = 0;
@@ -253,8 +255,7 @@ void Calibration::notify_candidate(const Candidate& c) const {
   e.decisive = c.elastic == !need_strength_;
   e.objective = c.objective;
   e.largest_term = c.max_term;
-  // What run() would return now: the best on the full sample, else the best at any level.
-  const Candidate& best = best_full_.id >= 0 ? best_full_ : best_any_;
+  const Candidate& best = best_so_far();
   e.best_candidate = best.id;
   e.best_objective = best.id >= 0 ? best.objective : std::numeric_limits<double>::infinity();
   e.best_x = best.x;
@@ -536,8 +537,7 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
     std::string xs;
     for (size_t p = 0; p < c.x.size(); ++p)
       xs += (p ? " " : "") + space_.params()[p].name + "=" + fmtg(c.x[p], 4);
-    // The best so far is the one the result would be: on the full sample once there is one.
-    const Candidate& best = best_full_.id >= 0 ? best_full_ : best_any_;
+    const Candidate& best = best_so_far();
     log("candidate %lld (%s, %s): %s -> error %.4g (largest term %.3g; best %.4g at %s)",
         (long long)c.id, phase.c_str(), L.name.c_str(), xs.c_str(), c.objective, c.max_term,
         best.id >= 0 ? best.objective : kNan, best.id >= 0 ? best.level.c_str() : "-");
@@ -1193,7 +1193,7 @@ CalibrationOutcome Calibration::run() {
     stopped_by = "interrupted";
   else if (elapsed_ > opt_.budget_minutes * 60)
     stopped_by = "budget";
-  Candidate best = best_full_.id >= 0 ? best_full_ : best_any_;
+  Candidate best = best_so_far();
   CalibrationOutcome out;
   if (best.id < 0) {
     log("no candidate completed every test; nothing calibrated");

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "app/formats/config_file.hpp"
 #include "app/studies/calibration.hpp"
 #include "app/studies/target_table.hpp"
@@ -112,7 +114,8 @@ TEST(CalibrationMapping, ReachesTheFullOptimumFromABiasedScreenLevel) {
   EXPECT_LE(ev.full_tests, 2 * 2 * 4) << "more than four mapping rounds of two pressures";
   const std::string cands = read_all(dir / "candidates.csv");
   EXPECT_NE(cands.find(",mapped,"), std::string::npos) << "no mapped candidate";
-  const std::string report = read_all(dir / "report.json");
-  EXPECT_NE(report.find("\"full_elastic\""), std::string::npos);
+  // The result is the full level's candidate, not the screen level's.
+  const auto report = nlohmann::json::parse(read_all(dir / "report.json"));
+  EXPECT_EQ(report["calibration_sample"]["level"], "full_elastic");
   fs::remove_all(dir);
 }
