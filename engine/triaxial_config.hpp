@@ -32,6 +32,10 @@ struct TestConfig {
   double snapshot_interval = 0.01;  // axial strain between stored full snapshots (0: none)
   double small_strain = 0.005;      // E and nu fit range
   double stress_tolerance = 0.01;   // isotropic stage: |sigma - sigma3| / sigma3
+  // Friction during isotropic compression (deg), the test's mu restored for shear; < 0: the
+  // material's mu throughout. Lower friction packs denser with more contacts (YADE's
+  // compFricDegree): the state at the start of shear, not the shear law, changes.
+  double compaction_mu_deg = -1;
   double unbalanced_tolerance = 0.01;
   double dt_safety = 0.8;   // dt = dt_safety * critical time step
   double dt = 0;            // s; if > 0 a fixed time step instead (benchmarks)

@@ -39,7 +39,7 @@ CurvePoint curve_point(int64_t step, const double* v) {
 
 // The test parameters the driver reads, as bits: a config that went through text (kPa,
 // decimal) could come back an ulp away.
-constexpr int kTestDoubles = 12;
+constexpr int kTestDoubles = 13;
 std::vector<double> test_values(const TestConfig& t) {
   return {t.sigma3,
           t.axial_strain_max,
@@ -52,7 +52,8 @@ std::vector<double> test_values(const TestConfig& t) {
           t.unbalanced_tolerance,
           t.dt_safety,
           t.dt,
-          t.servo_gain};
+          t.servo_gain,
+          t.compaction_mu_deg};
 }
 void set_test_values(TestConfig& t, const std::vector<double>& v) {
   double* fields[kTestDoubles] = {&t.sigma3,
@@ -66,7 +67,8 @@ void set_test_values(TestConfig& t, const std::vector<double>& v) {
                                   &t.unbalanced_tolerance,
                                   &t.dt_safety,
                                   &t.dt,
-                                  &t.servo_gain};
+                                  &t.servo_gain,
+                                  &t.compaction_mu_deg};
   for (int k = 0; k < kTestDoubles; ++k) *fields[k] = v[k];
 }
 

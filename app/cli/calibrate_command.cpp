@@ -53,13 +53,16 @@ void add_calibrate_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", opt->out, "Output directory")->required();
-  cmd->add_option("--free", opt->free,
-                  "Free parameters: kn, alpha, mu, beta, eta, or config keys (material.kn_pa)")
+  cmd->add_option(
+         "--free", opt->free,
+         "Free parameters: kn, alpha, mu, beta, eta (young, poisson under hertz_mindlin), porosity "
+         "(the sample's: each candidate grows its own), or config keys (material.kn_pa)")
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--bounds", opt->bounds,
                   "KEY=LO:HI bounds of a free parameter, e.g. --bounds kn=1e8:1e10,mu=20:40 "
-                  "(defaults: kn base/20..base*20, alpha 0.005..1, mu 5..60, beta 0..1, eta 0..3)")
+                  "(defaults: kn base/20..base*20, alpha 0.005..1, mu 5..60, beta 0..1, eta 0..3, "
+                  "porosity 0.36..0.46)")
       ->delimiter(',');
   cmd->add_option("--jobs", opt->jobs, "DEM tests run at once (each with its own threads)")
       ->check(CLI::Range(1, 256))

@@ -203,6 +203,8 @@ const std::vector<KeySpec>& key_specs() {
      "upper end of the E and nu fit range"},
     {"test.stress_tolerance", field<kTest, &TestConfig::stress_tolerance>(), gt(0), "",
      "isotropic stage: |sigma - sigma3| / sigma3"},
+    {"test.compaction_mu_deg", field<kTest, &TestConfig::compaction_mu_deg>(), closed(-1, 89), "deg",
+     "friction during isotropic compression, material.mu_deg restored for shear (< 0: material.mu_deg throughout)"},
     {"test.unbalanced_tolerance", field<kTest, &TestConfig::unbalanced_tolerance>(), gt(0), "",
      "isotropic stage: unbalanced force ratio"},
     {"test.dt_safety", field<kTest, &TestConfig::dt_safety>(), open_closed(0, 1), "",

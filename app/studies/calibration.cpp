@@ -40,6 +40,10 @@ struct Level {
   bool elastic = false;  // shear only to elastic_strain: E and nu, no peak
   bool full = false;     // the config's own sample
   std::string packing;   // the level's prepared sample (common to every candidate)
+  // When a sample.* key is free: the level's generation (base material, the level's count
+  // and box) that each candidate's sample values are put into; packing is then unused.
+  std::string sample_name;  // "screen" or "full"
+  SampleConfig sample;
 };
 
 // One DEM test of the calibration (a row of calibration.csv).
@@ -128,6 +132,12 @@ class Calibration {
     if (slots_.empty())
       throw ConfigError(target_.origin + ": every target has weight 0: nothing to calibrate");
     need_strength_ = target_.has(Measure::Phi) || target_.has(Measure::Psi);
+    for (const FreeParameter& p : space_.params())
+      if (p.key.rfind("sample.", 0) == 0) sample_keys_.push_back(p.key);
+    if (!sample_keys_.empty() && !base_.sample.packing_file.empty())
+      throw ConfigError("--free " + sample_keys_[0] + ": the sample is read from " +
+                        base_.sample.packing_file +
+                        ", so its generation keys change nothing; drop sample.packing_file");
   }
 
   CalibrationOutcome run();
@@ -150,7 +160,10 @@ class Calibration {
   }
   std::string prepare_level_sample(const std::string& name, const TriaxConfig& cfg);
   void setup_levels();
-  TriaxConfig level_config(const Level& L, const std::vector<double>& x) const;
+  TriaxConfig level_config(const Level& L, const std::vector<double>& x);
+  // The level's sample for these values of the free sample.* keys: generated once per
+  // distinct set (base material, the level's seed, count and box) and kept in DIR/samples/.
+  std::string candidate_sample(const Level& L, const TriaxConfig& applied);
   std::vector<Candidate> evaluate(const std::string& phase, const Level& L,
                                   const std::vector<std::vector<double>>& us);
   double objective_of(const Eigen::VectorXd& r, const std::vector<Measure>& M, bool* ok) const;
@@ -181,6 +194,8 @@ class Calibration {
   Level screen_elastic_, screen_, full_elastic_, full_;
   bool screening_ = false;
   int64_t screen_count_ = 0;
+  std::vector<std::string> sample_keys_;        // free sample.* keys (porosity)
+  std::map<std::string, std::string> samples_;  // candidate sample name -> packing path
   std::unique_ptr<Journal> journal_;
   std::vector<TestRecord> tests_;
   std::vector<Candidate> candidates_;
@@ -293,7 +308,8 @@ std::string Calibration::prepare_level_sample(const std::string& name, const Tri
   const std::string tmp = path.string() + ".tmp";
   write_packing(tmp, pk,
                 "triax calibrate: the " + name + " level's sample (" + std::to_string(p.size()) +
-                    " spheres, porosity " + fmtg(w.porosity(), 4) + "), common to every candidate");
+                    " spheres, porosity " + fmtg(w.porosity(), 4) + "), common to every candidate" +
+                    (sample_keys_.empty() ? "" : " with these sample keys"));
   fs::rename(tmp, path);
   return path.string();
 }
@@ -306,8 +322,8 @@ void Calibration::setup_levels() {
   if (n_screen < 0) n_screen = base_.sample.count / 5 >= 1000 ? base_.sample.count / 5 : 0;
   screening_ = !has_packing && n_screen > 0 && n_screen < base_.sample.count;
   screen_count_ = screening_ ? n_screen : 0;
-  full_ = {"full", false, true, ""};
-  full_elastic_ = {"full_elastic", true, true, ""};
+  full_ = {"full", false, true, "", "full", cfg.sample};
+  full_elastic_ = {"full_elastic", true, true, "", "full", cfg.sample};
   full_.packing = full_elastic_.packing =
       has_packing ? base_.sample.packing_file : prepare_level_sample("full", cfg);
   if (screening_) {
@@ -316,8 +332,8 @@ void Calibration::setup_levels() {
     // Same porosity, radii and slenderness: the box scales with the cube root of the count.
     s.sample.size *= std::cbrt(static_cast<double>(n_screen) / base_.sample.count);
     try {
-      screen_ = {"screen", false, false, prepare_level_sample("screen", s)};
-      screen_elastic_ = {"screen_elastic", true, false, screen_.packing};
+      screen_ = {"screen", false, false, prepare_level_sample("screen", s), "screen", s.sample};
+      screen_elastic_ = {"screen_elastic", true, false, screen_.packing, "screen", s.sample};
     } catch (const SimulationError& e) {
       log("no screening: the %lld-sphere screen sample could not be made (%s)",
           static_cast<long long>(n_screen), e.what());
@@ -329,6 +345,10 @@ void Calibration::setup_levels() {
     screen_ = full_;
     screen_elastic_ = full_elastic_;
   }
+  if (!sample_keys_.empty())
+    log("%s free: every candidate grows its own sample (the level's seed, count and box, the "
+        "base material), once per distinct value, kept in samples/",
+        sample_keys_[0].c_str());
   if (!need_strength_) {
     // Only E and nu are targeted: the elastic levels are exact (a shear to elastic_strain is
     // the first part of the longer one, step for step).
@@ -337,9 +357,28 @@ void Calibration::setup_levels() {
   }
 }
 
-TriaxConfig Calibration::level_config(const Level& L, const std::vector<double>& x) const {
+std::string Calibration::candidate_sample(const Level& L, const TriaxConfig& applied) {
+  TriaxConfig g = base_;
+  g.test.threads = opt_.threads_per_test > 0 ? opt_.threads_per_test : base_.test.threads;
+  // The candidate's sample keys with the level's count and box (count and seed are never
+  // free: ParameterSpace refuses them).
+  g.sample = applied.sample;
+  g.sample.count = L.sample.count;
+  g.sample.size = L.sample.size;
+  g.sample.packing_file.clear();
+  std::string name = L.sample_name;
+  for (const std::string& key : sample_keys_)
+    name += "_" + key.substr(7) + fmtg(config_number(applied, key), 10);
+  auto it = samples_.find(name);
+  if (it != samples_.end()) return it->second;
+  const std::string path = prepare_level_sample(name, g);
+  samples_[name] = path;
+  return path;
+}
+
+TriaxConfig Calibration::level_config(const Level& L, const std::vector<double>& x) {
   TriaxConfig c = space_.apply(x);
-  c.sample.packing_file = L.packing;
+  c.sample.packing_file = sample_keys_.empty() ? L.packing : candidate_sample(L, c);
   if (L.elastic) c.test.axial_strain_max = std::max(opt_.elastic_strain, c.test.small_strain);
   c.test.snapshot_interval = 0;
   c.test.threads = opt_.threads_per_test > 0 ? opt_.threads_per_test : base_.test.threads;
@@ -403,6 +442,9 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
       cfg = level_config(L, c.x);
     } catch (const ConfigError& e) {
       log("candidate %lld refused by the config's validation: %s", (long long)c.id, e.what());
+      valid = false;
+    } catch (const SimulationError& e) {
+      log("candidate %lld: its sample could not be generated: %s", (long long)c.id, e.what());
       valid = false;
     }
     for (size_t r = 0; r < target_.rows.size() && valid; ++r) {

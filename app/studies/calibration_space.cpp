@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,10 +17,14 @@ struct Alias {
   const char* name;
   const char* key;
 };
-constexpr Alias kAliases[] = {{"kn", "material.kn_pa"},       {"alpha", "material.alpha"},
-                              {"mu", "material.mu_deg"},      {"beta", "material.beta"},
-                              {"eta", "material.eta"},        {"young", "material.young_pa"},
-                              {"poisson", "material.poisson"}};
+constexpr Alias kAliases[] = {{"kn", "material.kn_pa"},        {"alpha", "material.alpha"},
+                              {"mu", "material.mu_deg"},       {"beta", "material.beta"},
+                              {"eta", "material.eta"},         {"young", "material.young_pa"},
+                              {"poisson", "material.poisson"}, {"porosity", "sample.porosity"}};
+
+// Keys a calibration must not move: the target fixes the pressure, and a seed or a sphere
+// count would fit the sample's noise, not the sand.
+constexpr const char* kNotCalibrated[] = {"sample.seed", "sample.count", "test.sigma3_kpa"};
 
 bool known_key(const std::string& key) {
   for (const std::string& k : config_keys())
@@ -27,10 +32,11 @@ bool known_key(const std::string& key) {
   return false;
 }
 
+// Shortest text that reads back as the same double (messages show 0.2, not 0.2000...01).
 std::string fmt(double v) {
   char b[64];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
+  const auto res = std::to_chars(b, b + sizeof b, v);
+  return std::string(b, res.ptr);
 }
 
 bool parse_double(const std::string& s, double& v) {
@@ -63,9 +69,10 @@ std::string ParameterSpace::resolve_key(const std::string& name) {
     }
   if (known_key(name)) return name;
   if (known_key("material." + name)) return "material." + name;
-  throw ConfigError("unknown free parameter '" + name +
-                    "' (short names: kn, alpha, mu, beta, eta; or a config key such as "
-                    "material.kn_pa, see `triax config --keys`)");
+  throw ConfigError(
+      "unknown free parameter '" + name +
+      "' (short names: kn, alpha, mu, beta, eta, young, poisson, porosity; or a config "
+      "key such as material.kn_pa, see `triax config --keys`)");
 }
 
 ParameterSpace::ParameterSpace(const TriaxConfig& base, const std::vector<std::string>& free,
@@ -76,6 +83,11 @@ ParameterSpace::ParameterSpace(const TriaxConfig& base, const std::vector<std::s
     FreeParameter p;
     p.name = name;
     p.key = resolve_key(name);
+    for (const char* k : kNotCalibrated)
+      if (p.key == k)
+        throw ConfigError("--free " + name + ": '" + p.key +
+                          "' cannot be calibrated (the target sets the pressures; a seed or a "
+                          "count would fit the sample's noise)");
     for (const FreeParameter& q : params_)
       if (q.key == p.key) throw ConfigError("--free: '" + p.key + "' named twice");
     const double v = config_number(base, p.key);
@@ -91,6 +103,8 @@ ParameterSpace::ParameterSpace(const TriaxConfig& base, const std::vector<std::s
       p.lo = 0, p.hi = 3;
     } else if (p.key == "material.poisson") {  // base/10..base*10 would leave [0, 0.5]
       p.lo = 0.05, p.hi = 0.45;
+    } else if (p.key == "sample.porosity") {  // the lab's 0.37 to looser than the paper's 0.40
+      p.lo = 0.36, p.hi = 0.46;
     } else if (v > 0) {
       p.lo = v / 10, p.hi = v * 10;
       p.log_scale = p.key.size() > 3 && p.key.compare(p.key.size() - 3, 3, "_pa") == 0;

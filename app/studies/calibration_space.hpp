@@ -18,11 +18,12 @@ struct FreeParameter {
 };
 
 // Short names: kn, alpha, mu, beta, eta (the paper's Table 2), young, poisson (the
-// Hertz-Mindlin law's keys when the config has them); any numeric config key is accepted
-// as is ("material.young_pa"). Default bounds:
+// Hertz-Mindlin law's keys when the config has them), porosity (the sample's: each
+// candidate then grows its own sample); any numeric config key is accepted as is
+// ("material.young_pa") except sample.seed, sample.count and test.sigma3_kpa. Default bounds:
 //   kn_pa  [base/20, base*20] (log)   alpha [0.005, 1] (log)   mu_deg [5, 60]
 //   beta   [0, 1]                     eta   [0, 3]          poisson [0.05, 0.45]
-//   other  [base/10, base*10] (log when the key ends in _pa)
+//   porosity [0.36, 0.46]             other [base/10, base*10] (log when the key ends in _pa)
 class ParameterSpace {
  public:
   // `free` names the parameters; `bounds` holds "key=lo:hi" entries (key or short name).

@@ -31,5 +31,10 @@ expect2 "bounds mu: 'material.mu_deg' is not a free parameter" --target "$good" 
 expect2 "bounds kn: the range 5e9:1e9 is empty" --target "$good" --free kn --bounds kn=5e9:1e9
 expect2 "material.kn_pa = -1" --target "$good" --free kn --bounds kn=-1:1e9
 expect2 "bounds kn: expected two numbers" --target "$good" --free kn --bounds kn=1e8:x
+expect2 "free sample.seed: 'sample.seed' cannot be calibrated" --target "$good" --free kn,sample.seed
+expect2 "free sample.count: 'sample.count' cannot be calibrated" --target "$good" --free sample.count
+expect2 "bounds sample.porosity=0.2:0.45: sample.porosity = 0.2: must be in (0.3, 0.6)" --target "$good" --free porosity --bounds porosity=0.2:0.45
+expect2 "free sample.porosity: the sample is read from" --target "$good" --free kn,porosity \
+  --set "sample.packing_file=$src/tests/cli/data/tiny_packing_300.txt"
 [ ! -e "$work/cal/journal.jsonl" ] || fail "a refused calibration wrote a journal"
 echo "cli calibrate bad input: ok"

@@ -147,3 +147,26 @@ TEST_F(TriaxialTrends, IsotropicTimeStepFollowsTheFormingContacts) {
                          << c.test.dt_safety << ")";
   EXPECT_LT(t.world().dt(), 0.8 * loose_dt) << "the dense sample's step is that of the loose one";
 }
+
+// Frictionless isotropic compression (YADE's compFricDegree = 0) packs the sample denser
+// than compression with the test's friction, which jams near the grown porosity; shear
+// then runs with the material's friction.
+TEST_F(TriaxialTrends, CompactionFrictionSetsTheDensityAtTheStartOfShear) {
+  auto compact = [](double compaction_mu) {
+    TriaxConfig c = small_sample();
+    c.test.compaction_mu_deg = compaction_mu;
+    auto t = std::make_unique<TriaxialTest>(c, prep_->world());
+    EXPECT_EQ(t->world().material().mu_deg, compaction_mu < 0 ? 30.0 : compaction_mu);
+    while (t->stage() == Stage::Isotropic && t->advance(1000)) {
+    }
+    EXPECT_EQ(t->stage(), Stage::Shear) << t->progress().message;
+    EXPECT_EQ(t->world().material().mu_deg, 30.0) << "shear runs with material.mu_deg";
+    return t->world().porosity();
+  };
+  const double with_test_mu = compact(-1);
+  const double frictionless = compact(0);
+  std::printf("  porosity at the start of shear: %.4f (mu 30), %.4f (compaction mu 0)\n",
+              with_test_mu, frictionless);
+  EXPECT_GT(with_test_mu, 0.39);
+  EXPECT_LT(frictionless, with_test_mu - 0.005);
+}

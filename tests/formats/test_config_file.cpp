@@ -51,6 +51,7 @@ void expect_same(const TriaxConfig& a, const TriaxConfig& b) {
   EXPECT_EQ(a.test.small_strain, b.test.small_strain);
   EXPECT_EQ(a.test.stress_tolerance, b.test.stress_tolerance);
   EXPECT_EQ(a.test.unbalanced_tolerance, b.test.unbalanced_tolerance);
+  EXPECT_EQ(a.test.compaction_mu_deg, b.test.compaction_mu_deg);
   EXPECT_EQ(a.test.dt_safety, b.test.dt_safety);
   EXPECT_EQ(a.test.dt, b.test.dt);
   EXPECT_EQ(a.test.servo_gain, b.test.servo_gain);
@@ -124,7 +125,7 @@ TEST(ConfigFile, ToTomlWritesEveryKey) {
     ASSERT_NE(sec_pos, std::string::npos) << section;
     EXPECT_NE(text.find(line, sec_pos), std::string::npos) << key;
   }
-  EXPECT_EQ(config_keys().size(), 36u);  // 11 material, 2 wall, 9 sample, 14 test
+  EXPECT_EQ(config_keys().size(), 37u);  // 11 material, 2 wall, 9 sample, 15 test
 }
 
 // Tripwire: every field of TriaxConfig must have a key (to_toml writes every key, and
@@ -135,7 +136,7 @@ TEST(ConfigFile, EveryConfigFieldHasAKey) {
   EXPECT_EQ(sizeof(Material), 80u) << "new Material field? add a material.* key";
   EXPECT_EQ(sizeof(WallMaterial), 16u) << "new WallMaterial field? add a wall.* key";
   EXPECT_EQ(sizeof(SampleConfig), 80u + sizeof(std::string)) << "new SampleConfig field?";
-  EXPECT_EQ(sizeof(TestConfig), 112u) << "new TestConfig field? add a test.* key";
+  EXPECT_EQ(sizeof(TestConfig), 120u) << "new TestConfig field? add a test.* key";
 }
 
 TEST(ConfigFile, RoundTripOfDefaultsIsExact) {
@@ -161,6 +162,7 @@ TEST(ConfigFile, RoundTripOfAwkwardValuesIsExact) {
   c.test.strain_rate = 12345678901234567890.0;  // shortest text has no '.' or exponent
   c.test.threads = 7;
   c.test.max_isotropic_steps = 1;
+  c.test.compaction_mu_deg = 0.1 + 0.7;
   c.test.dt = 1.2345678901234567e-5;
   const TriaxConfig back = parse_config(to_toml(c), "awkward.toml");
   expect_same(back, c);
