@@ -30,7 +30,8 @@ namespace {
 using studies::Measure;
 using Clock = std::chrono::steady_clock;
 
-// One of the paper's five parameters with its bound fields.
+// One free parameter (the paper's five, the Hertz-Mindlin grains', the porosity) with its
+// bound fields.
 struct FreeField {
   const char* name;   // short name (--free)
   const char* label;  // shown
@@ -54,8 +55,12 @@ struct CalibratePanelState {
       {"beta", "beta", "Rolling stiffness coefficient: the peak (and E)"},
       {"eta", "eta", "Plastic moment coefficient: the post-peak"},
       {"young", "E grain", "Hertz-Mindlin: Young's modulus of the grains (Pa): sets E"},
-      {"poisson", "nu grain", "Hertz-Mindlin: Poisson ratio of the grains: Ks/Kn, so nu"}};
-  std::array<double, 7> bounds_base{NAN, NAN, NAN, NAN, NAN, NAN, NAN};  // of the defaults
+      {"poisson", "nu grain", "Hertz-Mindlin: Poisson ratio of the grains: Ks/Kn, so nu"},
+      {"porosity", "porosity",
+       "The sample's, not a micro parameter: each candidate grows its own sample\n"
+       "(looser: lower nu, phi, psi and E)",
+       false}};
+  std::array<double, 8> bounds_base{NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};  // of the defaults
   int jobs = 2;
   double budget_minutes = 60;
   int64_t screen_count = -1;
@@ -95,13 +100,13 @@ std::string fmtg(double v, int digits = 4) {
 // The CLI's default bounds for the edited config (ParameterSpace), refreshed when the base
 // values change; fields the user did not touch follow them.
 void refresh_default_bounds(CalibratePanelState& s, const TriaxConfig& base) {
-  const std::array<double, 7> now{base.material.kn,     base.material.alpha, base.material.mu_deg,
-                                  base.material.beta,   base.material.eta,   base.material.young,
-                                  base.material.poisson};
+  const std::array<double, 8> now{base.material.kn,      base.material.alpha, base.material.mu_deg,
+                                  base.material.beta,    base.material.eta,   base.material.young,
+                                  base.material.poisson, base.sample.porosity};
   if (now == s.bounds_base) return;
   try {
     const studies::ParameterSpace space(
-        base, {"kn", "alpha", "mu", "beta", "eta", "young", "poisson"}, {});
+        base, {"kn", "alpha", "mu", "beta", "eta", "young", "poisson", "porosity"}, {});
     for (size_t k = 0; k < s.fields.size(); ++k) {
       FreeField& f = s.fields[k];
       const bool untouched = f.lo == f.def_lo && f.hi == f.def_hi;
@@ -360,9 +365,9 @@ void draw_free_fields(CalibratePanelState& s, const TriaxConfig& base, bool lock
     ImGui::TableSetupColumn("lower bound");
     ImGui::TableSetupColumn("upper bound");
     ImGui::TableHeadersRow();
-    const double starts[7] = {base.material.kn,     base.material.alpha, base.material.mu_deg,
-                              base.material.beta,   base.material.eta,   base.material.young,
-                              base.material.poisson};
+    const double starts[8] = {base.material.kn,      base.material.alpha, base.material.mu_deg,
+                              base.material.beta,    base.material.eta,   base.material.young,
+                              base.material.poisson, base.sample.porosity};
     for (size_t k = 0; k < s.fields.size(); ++k) {
       FreeField& f = s.fields[k];
       if (!shown_for(f, base)) continue;
@@ -741,6 +746,13 @@ bool start_calibration(StudioApp& app, const CalibrateRequest& r) {
   load_target(s);
   for (FreeField& f : s.fields)
     f.on = std::find(r.free.begin(), r.free.end(), f.name) != r.free.end();
+  try {  // and the bounds asked (a bad one is refused, with its message, by launch below)
+    const studies::ParameterSpace space(app.edit, r.free, r.bounds);
+    for (const studies::FreeParameter& p : space.params())
+      for (FreeField& f : s.fields)
+        if (studies::ParameterSpace::resolve_key(f.name) == p.key) f.lo = p.lo, f.hi = p.hi;
+  } catch (const std::exception&) {
+  }
   s.jobs = r.jobs;
   s.budget_minutes = r.budget_minutes;
   s.screen_count = r.screen_count;

@@ -113,7 +113,24 @@ TEST(ParameterSpace, RefusesBadNamesAndBounds) {
   EXPECT_NE(msg({"kn"}, {"alpha=0.01:0.1"}).find("not a free parameter"), std::string::npos);
   EXPECT_NE(msg({"kn"}, {"kn=2:1"}).find("is empty"), std::string::npos);
   EXPECT_NE(msg({"kn"}, {"kn=0:1e9"}).find("material.kn_pa"), std::string::npos);  // kn > 0
-  EXPECT_EQ(msg({"test.sigma3_kpa"}, {}), "");  // any numeric key is accepted
+  EXPECT_EQ(msg({"test.inertial_number"}, {}), "");  // any other numeric key is accepted
+  // The target sets the pressures (a free sigma3 would be overwritten by every test); a seed
+  // or a count would fit the sample's noise.
+  for (const char* k : {"test.sigma3_kpa", "sample.seed", "sample.count"})
+    EXPECT_NE(msg({"kn", k}, {}).find(std::string("'") + k + "' cannot be calibrated"),
+              std::string::npos)
+        << k;
+}
+
+TEST(ParameterSpace, PorosityIsTheSamplesWithBoundsTheConfigAccepts) {
+  const TriaxConfig base = parse_config("", "<defaults>");
+  const ParameterSpace s(base, {"porosity"}, {});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s.params()[0].key, "sample.porosity");
+  EXPECT_FALSE(s.params()[0].log_scale);
+  EXPECT_EQ(s.params()[0].lo, 0.36);
+  EXPECT_EQ(s.params()[0].hi, 0.46);
+  EXPECT_EQ(s.apply({0.43}).sample.porosity, 0.43);
 }
 
 TEST(ParameterSpace, HertzMindlinKeysHaveValidDefaultBounds) {
