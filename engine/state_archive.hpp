@@ -20,9 +20,9 @@
 
 namespace triax {
 
-// Bumped whenever the set, names or meaning of the arrays change.
-constexpr int64_t kStateLayoutVersion =
-    3;  // 2: contact law, Hertz moduli, kinematic; 3: compaction mu
+// Bumped whenever the set, names or meaning of the arrays change (2: contact law, Hertz
+// moduli, kinematic; 3: test.compaction_mu_deg).
+constexpr int64_t kStateLayoutVersion = 3;
 // A digest of the engine's sources at build time: a state continues bitwise only in the
 // engine that wrote it (the same step, the same bits). "unknown" in builds without it.
 const char* engine_version();

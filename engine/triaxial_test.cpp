@@ -203,18 +203,16 @@ void TriaxialTest::step_generation() {
   begin_isotropic();
 }
 
-Material TriaxialTest::stage_material() const {
+Material TriaxialTest::material_for(Stage s) const {
   Material m = cfg_.material;
-  if (stage_ == Stage::Isotropic && cfg_.test.compaction_mu_deg >= 0)
+  if (s == Stage::Isotropic && cfg_.test.compaction_mu_deg >= 0)
     m.mu_deg = cfg_.test.compaction_mu_deg;
   return m;
 }
 
 void TriaxialTest::begin_isotropic() {
   World& w = *world_;
-  const Stage from = stage_;
-  stage_ = Stage::Isotropic;  // stage_material() reads it; the event is fired below
-  w.set_material(stage_material());
+  w.set_material(material_for(Stage::Isotropic));
   w.invalidate_neighbors();
   w.step();  // forms the contacts so that the time step sees them
   update_dt();
@@ -224,7 +222,6 @@ void TriaxialTest::begin_isotropic() {
           ? cfg_.test.strain_rate
           : cfg_.test.inertial_number / (d50 * std::sqrt(cfg_.material.density / cfg_.test.sigma3));
   isotropic_steps_ = 0;
-  stage_ = from;
   set_stage(Stage::Isotropic);
 }
 
@@ -280,14 +277,14 @@ void TriaxialTest::step_isotropic() {
 void TriaxialTest::begin_shear() {
   World& w = *world_;
   for (int k = 0; k < 6; ++k) w.walls()[k].velocity = 0;
-  set_stage(Stage::Shear);
-  if (cfg_.test.compaction_mu_deg >= 0) w.set_material(stage_material());
+  if (cfg_.test.compaction_mu_deg >= 0) w.set_material(material_for(Stage::Shear));
   update_dt();
   h0_ = w.walls().length(1);
   lx0_ = w.walls().length(0);
   lz0_ = w.walls().length(2);
   v0_ = w.walls().volume();
   initial_porosity_ = w.porosity();
+  set_stage(Stage::Shear);
   set_strain_rate(strain_rate_);
   curve_.push_back(measure());
   if (events_.on_record) events_.on_record(curve_.back());
@@ -407,13 +404,13 @@ TestSummary TriaxialTest::summary() const {
 
 void TriaxialTest::set_friction_deg(double mu_deg) {
   cfg_.material.mu_deg = mu_deg;
-  if (stage_ != Stage::Generation) world_->set_material(stage_material());
+  if (stage_ != Stage::Generation) world_->set_material(material_for(stage_));
 }
 
 void TriaxialTest::set_rolling(double beta, double eta) {
   cfg_.material.beta = beta;
   cfg_.material.eta = eta;
-  if (stage_ != Stage::Generation) world_->set_material(stage_material());
+  if (stage_ != Stage::Generation) world_->set_material(material_for(stage_));
 }
 
 void TriaxialTest::set_damping(double damping) {

@@ -105,9 +105,9 @@ class TriaxialTest {
  private:
   struct RestoreTag {};
   TriaxialTest(const TriaxConfig& cfg, RestoreTag);
-  // The material of the current stage: the config's, with test.compaction_mu_deg while
-  // the sample is compacted.
-  Material stage_material() const;
+  // The material of a stage: the config's, with test.compaction_mu_deg while the sample is
+  // compacted (isotropic stage).
+  Material material_for(Stage s) const;
   void begin_isotropic();
   void begin_shear();
   void step_generation();
