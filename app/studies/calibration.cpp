@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -366,9 +367,12 @@ std::string Calibration::candidate_sample(const Level& L, const TriaxConfig& app
   g.sample.count = L.sample.count;
   g.sample.size = L.sample.size;
   g.sample.packing_file.clear();
+  // At the base config's values it is the level's own sample (the same generation).
+  const std::vector<double> v = config_numbers(applied, sample_keys_);
+  if (v == config_numbers(base_, sample_keys_)) return L.packing;
   std::string name = L.sample_name;
-  for (const std::string& key : sample_keys_)
-    name += "_" + key.substr(7) + fmtg(config_number(applied, key), 10);
+  for (size_t k = 0; k < v.size(); ++k)
+    name += "_" + sample_keys_[k].substr(std::strlen("sample.")) + fmtg(v[k], 10);
   auto it = samples_.find(name);
   if (it != samples_.end()) return it->second;
   const std::string path = prepare_level_sample(name, g);

@@ -49,14 +49,27 @@ bool parse_double(const std::string& s, double& v) {
 
 }  // namespace
 
+std::vector<double> config_numbers(const TriaxConfig& cfg, const std::vector<std::string>& keys) {
+  std::vector<double> out(keys.size());
+  std::vector<bool> found(keys.size(), false);
+  for (const ConfigEntry& e : config_entries(cfg))
+    for (size_t k = 0; k < keys.size(); ++k) {
+      if (e.key != keys[k]) continue;
+      if (const double* d = std::get_if<double>(&e.value))
+        out[k] = *d;
+      else if (const int64_t* i = std::get_if<int64_t>(&e.value))
+        out[k] = static_cast<double>(*i);
+      else
+        throw ConfigError("'" + keys[k] + "' is not a numeric key and cannot be calibrated");
+      found[k] = true;
+    }
+  for (size_t k = 0; k < keys.size(); ++k)
+    if (!found[k]) throw ConfigError("unknown config key '" + keys[k] + "'");
+  return out;
+}
+
 double config_number(const TriaxConfig& cfg, const std::string& key) {
-  for (const ConfigEntry& e : config_entries(cfg)) {
-    if (e.key != key) continue;
-    if (const double* d = std::get_if<double>(&e.value)) return *d;
-    if (const int64_t* i = std::get_if<int64_t>(&e.value)) return static_cast<double>(*i);
-    throw ConfigError("'" + key + "' is not a numeric key and cannot be calibrated");
-  }
-  throw ConfigError("unknown config key '" + key + "'");
+  return config_numbers(cfg, {key})[0];
 }
 
 std::string ParameterSpace::resolve_key(const std::string& name) {

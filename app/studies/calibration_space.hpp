@@ -54,5 +54,7 @@ class ParameterSpace {
 
 // The value of a numeric key in cfg (units of its name). Throws ConfigError.
 double config_number(const TriaxConfig& cfg, const std::string& key);
+// The same for several keys in one pass over the config (the studio asks every frame).
+std::vector<double> config_numbers(const TriaxConfig& cfg, const std::vector<std::string>& keys);
 
 }  // namespace triax::studies

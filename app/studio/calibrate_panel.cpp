@@ -39,6 +39,9 @@ struct FreeField {
   bool on = true;
   double lo = 0, hi = 0;          // shown (config units: Pa, -, deg)
   double def_lo = 0, def_hi = 0;  // the CLI's defaults for the current base
+  double start = NAN;             // the base config's value
+  bool log_scale = false;         // as ParameterSpace searches it
+  std::string key;                // the config key (resolved once)
 };
 
 }  // namespace
@@ -60,7 +63,6 @@ struct CalibratePanelState {
        "The sample's, not a micro parameter: each candidate grows its own sample\n"
        "(looser: lower nu, phi, psi and E)",
        false}};
-  std::array<double, 8> bounds_base{NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};  // of the defaults
   int jobs = 2;
   double budget_minutes = 60;
   int64_t screen_count = -1;
@@ -100,21 +102,28 @@ std::string fmtg(double v, int digits = 4) {
 // The CLI's default bounds for the edited config (ParameterSpace), refreshed when the base
 // values change; fields the user did not touch follow them.
 void refresh_default_bounds(CalibratePanelState& s, const TriaxConfig& base) {
-  const std::array<double, 8> now{base.material.kn,      base.material.alpha, base.material.mu_deg,
-                                  base.material.beta,    base.material.eta,   base.material.young,
-                                  base.material.poisson, base.sample.porosity};
-  if (now == s.bounds_base) return;
+  std::vector<std::string> names, keys;
+  for (FreeField& f : s.fields) {
+    if (f.key.empty()) f.key = studies::ParameterSpace::resolve_key(f.name);
+    names.push_back(f.name);
+    keys.push_back(f.key);
+  }
+  const std::vector<double> now = studies::config_numbers(base, keys);
+  bool same = true;
+  for (size_t k = 0; k < s.fields.size(); ++k) same = same && now[k] == s.fields[k].start;
+  if (same) return;
   try {
-    const studies::ParameterSpace space(
-        base, {"kn", "alpha", "mu", "beta", "eta", "young", "poisson", "porosity"}, {});
+    const studies::ParameterSpace space(base, names, {});
     for (size_t k = 0; k < s.fields.size(); ++k) {
       FreeField& f = s.fields[k];
+      const studies::FreeParameter& p = space.params()[k];
       const bool untouched = f.lo == f.def_lo && f.hi == f.def_hi;
-      f.def_lo = space.params()[k].lo;
-      f.def_hi = space.params()[k].hi;
+      f.def_lo = p.lo;
+      f.def_hi = p.hi;
+      f.log_scale = p.log_scale;
       if (untouched) f.lo = f.def_lo, f.hi = f.def_hi;
+      f.start = now[k];  // unclamped, as the config has it
     }
-    s.bounds_base = now;
   } catch (const std::exception&) {
     // An invalid edit in progress: keep the previous defaults.
   }
@@ -365,9 +374,6 @@ void draw_free_fields(CalibratePanelState& s, const TriaxConfig& base, bool lock
     ImGui::TableSetupColumn("lower bound");
     ImGui::TableSetupColumn("upper bound");
     ImGui::TableHeadersRow();
-    const double starts[8] = {base.material.kn,      base.material.alpha, base.material.mu_deg,
-                              base.material.beta,    base.material.eta,   base.material.young,
-                              base.material.poisson, base.sample.porosity};
     for (size_t k = 0; k < s.fields.size(); ++k) {
       FreeField& f = s.fields[k];
       if (!shown_for(f, base)) continue;
@@ -377,7 +383,7 @@ void draw_free_fields(CalibratePanelState& s, const TriaxConfig& base, bool lock
       ImGui::Checkbox(f.label, &f.on);
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", f.tip);
       ImGui::TableNextColumn();
-      ImGui::TextDisabled("%s", fmtg(starts[k], 3).c_str());
+      ImGui::TextDisabled("%s", fmtg(f.start, 3).c_str());
       ImGui::BeginDisabled(!f.on);
       ImGui::TableNextColumn();
       ImGui::SetNextItemWidth(-1);
@@ -387,8 +393,7 @@ void draw_free_fields(CalibratePanelState& s, const TriaxConfig& base, bool lock
       ImGui::InputDouble("##hi", &f.hi, 0, 0, "%.4g");
       if (ImGui::IsItemHovered())
         ImGui::SetTooltip("default %s .. %s (as `triax calibrate`)%s", fmtg(f.def_lo, 6).c_str(),
-                          fmtg(f.def_hi, 6).c_str(),
-                          (k <= 1 || k == 5) ? "; searched in log scale" : "");
+                          fmtg(f.def_hi, 6).c_str(), f.log_scale ? "; searched in log scale" : "");
       ImGui::EndDisabled();
       ImGui::PopID();
     }
@@ -750,7 +755,7 @@ bool start_calibration(StudioApp& app, const CalibrateRequest& r) {
     const studies::ParameterSpace space(app.edit, r.free, r.bounds);
     for (const studies::FreeParameter& p : space.params())
       for (FreeField& f : s.fields)
-        if (studies::ParameterSpace::resolve_key(f.name) == p.key) f.lo = p.lo, f.hi = p.hi;
+        if (f.key == p.key) f.lo = p.lo, f.hi = p.hi;
   } catch (const std::exception&) {
   }
   s.jobs = r.jobs;
