@@ -21,6 +21,7 @@ namespace {
 struct CalibrateOptions {
   ConfigOptions config;
   std::string target;
+  std::string target_curves;
   std::string out;
   std::vector<std::string> free{"kn", "alpha", "mu", "beta", "eta"};
   std::vector<std::string> bounds;
@@ -42,7 +43,8 @@ void add_calibrate_command(CLI::App& app) {
       "Find the micro parameters (kn, alpha, mu, beta, eta, or any numeric config key) that "
       "make the numerical sand match a laboratory table (sigma3_kPa, young_modulus_MPa, "
       "poisson_ratio, peak_friction_angle_deg, dilatancy_angle_deg; any subset; optional "
-      "weight_* columns), then verify the result with a series on a freshly prepared full "
+      "weight_* columns) and/or measured curves (--target-curves), then verify the result with a "
+      "series on a freshly prepared full "
       "sample. Writes DIR/calibrated.toml, DIR/calibration.csv + .h5 (every DEM test), "
       "DIR/candidates.csv, DIR/report.json, DIR/verification/ and DIR/journal.jsonl (a rerun "
       "with the same arguments continues from it). Under `mpirun -n N` the DEM tests go to the MPI "
@@ -50,7 +52,12 @@ void add_calibrate_command(CLI::App& app) {
       "3 interrupted (best so far written, not verified), 1 other failure.");
   add_config_options(*cmd, opt->config);
   cmd->add_option("-t,--target", opt->target, "Laboratory target table (CSV)")
-      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--target-curves", opt->target_curves,
+                  "Measured curves (CSV: sigma3_kPa, axial_strain, deviator_kPa and/or "
+                  "volumetric_strain, one row per point): one error term per curve and quantity, "
+                  "the RMS misfit over the measured points as a fraction of the curve's scale "
+                  "(largest q, range of epsv; tolerance 10 %). With or instead of --target")
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", opt->out, "Output directory")->required();
   cmd->add_option(
@@ -94,9 +101,21 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
   cmd->callback([opt]() {
     const TriaxConfig base = load_config_or_exit(opt->config);
+    if (opt->target.empty() && opt->target_curves.empty()) {
+      std::fprintf(stderr,
+                   "triax: calibrate needs a target: --target TABLE.csv and/or "
+                   "--target-curves CURVES.csv\n");
+      throw CLI::RuntimeError(2);
+    }
     studies::TargetTable target;
+    studies::TargetCurves curves;
     try {
-      target = studies::load_target_table(opt->target);
+      if (!opt->target.empty()) target = studies::load_target_table(opt->target);
+      if (!opt->target_curves.empty()) {
+        curves = studies::load_target_curves(opt->target_curves);
+        if (opt->target.empty()) target.origin = opt->target_curves;
+        studies::add_curve_pressures(target, curves);
+      }
     } catch (const studies::TargetError& e) {
       std::fprintf(stderr, "triax: target error: %s\n", e.what());
       throw CLI::RuntimeError(2);
@@ -104,7 +123,11 @@ void add_calibrate_command(CLI::App& app) {
     studies::CalibrationOptions co;
     co.out_dir = opt->out;
     co.config_origin = opt->config.file;
-    co.target_origin = opt->target;
+    co.target_origin = opt->target.empty() ? opt->target_curves : opt->target;
+    if (!opt->target_curves.empty()) {
+      co.curves = &curves;
+      co.curves_origin = opt->target_curves;
+    }
     co.free = opt->free;
     co.bounds = opt->bounds;
     co.budget_minutes = opt->budget_minutes;

@@ -285,6 +285,16 @@ CalibrationData read_calibration(const std::string& dir) {
       std::snprintf(label, sizeof label, "verified %.0f kPa", r.sigma3 / 1e3);
       r.label = label;
       r.macro = extract_macro(r.curve);
+      if (fs::exists(e.path() / "target_curve.csv")) {  // --target-curves
+        const Table tc = read_table((e.path() / "target_curve.csv").string());
+        const int ce = tc.column("eps1"), cq = tc.column("q_kpa"), cv = tc.column("epsv");
+        if (ce >= 0 && cq >= 0 && cv >= 0) {
+          r.measured.eps1 = tc.numbers(ce);
+          r.measured.q = tc.numbers(cq);
+          for (double& q : r.measured.q) q *= 1e3;
+          r.measured.epsv = tc.numbers(cv);
+        }
+      }
       d.verification.runs.push_back(std::move(r));
     }
     std::sort(d.verification.runs.begin(), d.verification.runs.end(),

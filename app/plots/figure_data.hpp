@@ -27,6 +27,11 @@ struct RunData {
   std::vector<CurvePoint> curve;
   MacroParameters macro;  // the summary's, else extracted from the curve
   std::optional<Fabric> fabric_final, fabric_isotropic;
+  // A measured curve to draw over this one (a calibration's target curve at this sigma3):
+  // eps1, q (Pa) and epsv, NaN where a point lacks the quantity. Empty: none.
+  struct Measured {
+    std::vector<double> eps1, q, epsv;
+  } measured;
 };
 
 struct SeriesData {

@@ -133,6 +133,24 @@ void draw_curves(Canvas& cv, const Rect& r, const SeriesData& s, const Reference
     v.push_back(series(run.label, xs, cols.add(std::move(yv)), c, SeriesStyle::Line,
                        MarkerShape::Circle, sz.line(2.0f)));
   }
+  // Measured curves (a calibration's targets), as markers in their run's colour.
+  for (size_t i = 0; i < s.runs.size(); ++i) {
+    const RunData::Measured& m = s.runs[i].measured;
+    std::vector<double> xq, yq, xv, yv;
+    for (size_t k = 0; k < m.eps1.size(); ++k) {
+      if (k < m.q.size() && std::isfinite(m.q[k])) xq.push_back(m.eps1[k]), yq.push_back(m.q[k]);
+      if (k < m.epsv.size() && std::isfinite(m.epsv[k]))
+        xv.push_back(m.eps1[k]), yv.push_back(m.epsv[k]);
+    }
+    const std::string label = "measured " + fmt("%.0f kPa", s.runs[i].sigma3 / 1e3);
+    const Color c = single ? kLab : run_color(s, i);
+    if (!xq.empty())
+      q.push_back(series(label, cols.add(std::move(xq)), cols.add(std::move(yq)), c,
+                         SeriesStyle::Markers, MarkerShape::Diamond, 1, sz.line(4.0f)));
+    if (!xv.empty())
+      v.push_back(series(label, cols.add(std::move(xv)), cols.add(std::move(yv)), c,
+                         SeriesStyle::Markers, MarkerShape::Diamond, 1, sz.line(4.0f)));
+  }
   if (o.references) {
     for (size_t i = 0; i < s.runs.size(); ++i) {
       const RunData& run = s.runs[i];

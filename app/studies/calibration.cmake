@@ -5,6 +5,7 @@ find_package(NLopt REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 target_sources(triax_studies PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/target_table.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/target_curves.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration_space.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration_journal.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration_farm.cpp

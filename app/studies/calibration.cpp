@@ -21,6 +21,7 @@
 #include "app/formats/table_file.hpp"
 #include "app/studies/calibration_journal.hpp"
 #include "app/studies/calibration_space.hpp"
+#include "app/studies/target_curves.hpp"
 #include "engine/error.hpp"
 #include "engine/macro.hpp"
 #include "engine/packing_io.hpp"
@@ -58,6 +59,8 @@ struct TestRecord {
   bool counted = false;        // a finished DEM test (run or replayed), not one cut short
   double elapsed = 0;
   std::array<double, kMeasures> error{kNan, kNan, kNan, kNan};  // raw: rel, rel, deg, deg
+  // Against the target curves (curve_misfit: a fraction of the measured scale), q and epsv.
+  std::array<double, kCurveQuantities> curve_error{kNan, kNan};
 };
 
 // A candidate parameter set evaluated at one level (all target pressures).
@@ -73,12 +76,17 @@ struct Candidate {
   double elapsed = 0;
 };
 
-// One error term: a measure at a target row.
+// One error term: a measure at a target row, or (curve >= 0) a target curve's quantity there.
 struct Slot {
   int row = 0;
   Measure m = Measure::E;
   double weight = 1;
+  int curve = -1;  // CurveQuantity
 };
+
+const char* slot_name(const Slot& s) {
+  return s.curve >= 0 ? (s.curve == 0 ? "q-curve" : "epsv-curve") : measure_name(s.m);
+}
 
 bool is_elastic_key(const std::string& k) {
   return k == "material.kn_pa" || k == "material.alpha" || k == "material.young_pa" ||
@@ -123,16 +131,29 @@ class Calibration {
  public:
   Calibration(const TriaxConfig& base, const TargetTable& target, const CalibrationOptions& opt,
               Evaluator& ev)
-      : base_(base), target_(target), opt_(opt), ev_(ev), space_(base, opt.free, opt.bounds) {
-    for (size_t r = 0; r < target_.rows.size(); ++r)
-      for (int m = 0; m < kMeasures; ++m) {
-        const TargetRow& row = target_.rows[r];
+      : base_(base),
+        target_(target),
+        opt_(opt),
+        ev_(ev),
+        space_(base, opt.free, opt.bounds),
+        curves_(opt.curves) {
+    if (curves_) add_curve_pressures(target_, *curves_);
+    for (size_t r = 0; r < target_.rows.size(); ++r) {
+      const TargetRow& row = target_.rows[r];
+      for (int m = 0; m < kMeasures; ++m)
         if (row.has(Measure(m)) && row.weight[m] > 0)
           slots_.push_back({int(r), Measure(m), row.weight[m]});
-      }
+      const TargetCurve* tc = curves_ ? curves_->at(row.sigma3) : nullptr;
+      for (int q = 0; tc && q < kCurveQuantities; ++q)
+        if (tc->has(CurveQuantity(q))) slots_.push_back({int(r), Measure::E, 1.0, q});
+    }
     if (slots_.empty())
       throw ConfigError(target_.origin + ": every target has weight 0: nothing to calibrate");
     need_strength_ = target_.has(Measure::Phi) || target_.has(Measure::Psi);
+    // Curves measured past the elastic levels' strain need the full shear.
+    for (const TargetCurve& tc : curves_ ? curves_->curves : std::vector<TargetCurve>{})
+      if (tc.eps1.back() > std::max(opt_.elastic_strain, base_.test.small_strain))
+        need_strength_ = true;
     for (const FreeParameter& p : space_.params())
       if (p.key.rfind("sample.", 0) == 0) sample_keys_.push_back(p.key);
     if (!sample_keys_.empty() && !base_.sample.packing_file.empty())
@@ -167,7 +188,13 @@ class Calibration {
   std::string candidate_sample(const Level& L, const TriaxConfig& applied);
   std::vector<Candidate> evaluate(const std::string& phase, const Level& L,
                                   const std::vector<std::vector<double>>& us);
-  double objective_of(const Eigen::VectorXd& r, const std::vector<Measure>& M, bool* ok) const;
+  // Whether slot s is a term of the measures M at level L: a table slot when M has its
+  // measure; a curve slot when the level's shear reaches two of its measured points.
+  bool counts(size_t s, const std::vector<Measure>& M, const Level& L) const;
+  double objective_of(const Eigen::VectorXd& r, const std::vector<Measure>& M, const Level& L,
+                      bool* ok) const;
+  // rec.curve_error from the test's curve (empty: left NaN).
+  void fill_curve_errors(TestRecord& rec, size_t row, const std::vector<CurvePoint>& curve) const;
   std::vector<Measure> measures_at(const Level& L) const;
   void consider_best(const Candidate& c);
   // --- the phases
@@ -190,6 +217,7 @@ class Calibration {
   CalibrationOptions opt_;
   Evaluator& ev_;
   ParameterSpace space_;
+  const TargetCurves* curves_ = nullptr;  // --target-curves, or null
   std::vector<Slot> slots_;
   bool need_strength_ = false;
   Level screen_elastic_, screen_, full_elastic_, full_;
@@ -254,6 +282,7 @@ void Calibration::notify_test(int64_t evaluation, const TestRecord& rec, const s
   e.error = rec.result.error;
   e.summary = rec.result.summary;
   e.error_terms = rec.error;
+  e.curve_terms = rec.curve_error;
   e.wall_seconds = rec.result.wall_seconds;
   e.elapsed = rec.elapsed;
   e.curve = curve;
@@ -394,12 +423,34 @@ std::vector<Measure> Calibration::measures_at(const Level& L) const {
   return {Measure::E, Measure::Nu, Measure::Phi, Measure::Psi};
 }
 
+bool Calibration::counts(size_t s, const std::vector<Measure>& M, const Level& L) const {
+  const Slot& sl = slots_[s];
+  if (sl.curve < 0) return std::find(M.begin(), M.end(), sl.m) != M.end();
+  const TargetCurve* tc = curves_->at(target_.rows[sl.row].sigma3);
+  // The shear's end, with room for the last recorded point's round-off past it.
+  const double reach = (L.elastic ? std::max(opt_.elastic_strain, base_.test.small_strain)
+                                  : base_.test.axial_strain_max) *
+                       1.001;
+  int n = 0;
+  for (size_t i = 0; i < tc->eps1.size(); ++i)
+    n += tc->eps1[i] <= reach && std::isfinite(tc->value[sl.curve][i]) ? 1 : 0;
+  return n >= 2;
+}
+
+void Calibration::fill_curve_errors(TestRecord& rec, size_t row,
+                                    const std::vector<CurvePoint>& curve) const {
+  const TargetCurve* tc = curves_ ? curves_->at(target_.rows[row].sigma3) : nullptr;
+  if (!tc || curve.empty()) return;
+  for (int q = 0; q < kCurveQuantities; ++q)
+    if (tc->has(CurveQuantity(q))) rec.curve_error[q] = curve_misfit(*tc, CurveQuantity(q), curve);
+}
+
 double Calibration::objective_of(const Eigen::VectorXd& r, const std::vector<Measure>& M,
-                                 bool* ok) const {
+                                 const Level& L, bool* ok) const {
   double sum = 0, w = 0;
   bool all = true;
   for (size_t s = 0; s < slots_.size(); ++s) {
-    if (std::find(M.begin(), M.end(), slots_[s].m) == M.end()) continue;
+    if (!counts(s, M, L)) continue;
     w += slots_[s].weight;
     if (std::isfinite(r[s]))
       sum += r[s] * r[s];
@@ -469,6 +520,8 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
         elapsed_ = std::max(elapsed_, e->elapsed);
         ++(e->previous ? replayed_ : reused_);
         fill_errors(rec, r, L);
+        fill_curve_errors(rec, r, e->result.curve);
+        rec.result.curve.clear();
         notify_test(static_cast<int64_t>(tests_.size()), rec, key, {});
       } else if (auto it = key_to_job.find(key); it != key_to_job.end()) {
         test_of[k][r] = -2 - static_cast<int64_t>(it->second);  // same test as another job
@@ -480,7 +533,7 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
         j.id = static_cast<int64_t>(jobs.size());
         j.config = tc;
         j.label = phase + " #" + std::to_string(c.id) + " " + fmtg(tc.test.sigma3 / 1e3) + " kPa";
-        j.keep_curve = opt_.events && opt_.events->keep_curves;
+        j.keep_curve = curves_ || (opt_.events && opt_.events->keep_curves);
         jobs.push_back(std::move(j));
         job_slot.push_back({k, r});
       }
@@ -512,6 +565,7 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
       rec.result = res;
       rec.result.curve.clear();
       const size_t row_index = job_slot[static_cast<size_t>(res.id)].second;
+      fill_curve_errors(rec, row_index, res.curve);
       rec.elapsed = now_elapsed();
       elapsed_ = std::max(elapsed_, rec.elapsed);
       // A test cut short by the stop request is not a result: it runs again on resume.
@@ -524,6 +578,8 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
         e.level = L.name;
         e.sigma3 = rec.sigma3;
         e.result = rec.result;
+        // The curve terms are recomputed from the journaled curve on resume.
+        if (curves_) e.result.curve = res.curve;
         e.elapsed = rec.elapsed;
         try {
           journal_->append(e);
@@ -560,8 +616,11 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
       const TargetRow& row = target_.rows[r];
       fill_errors(rec, r, L);
       for (size_t s = 0; s < slots_.size(); ++s) {
-        if (slots_[s].row != int(r)) continue;
-        if (std::find(M.begin(), M.end(), slots_[s].m) == M.end()) continue;
+        if (slots_[s].row != int(r) || !counts(s, M, L)) continue;
+        if (slots_[s].curve >= 0) {
+          c.r[s] = rec.curve_error[slots_[s].curve] / tol_.curve_rel * std::sqrt(slots_[s].weight);
+          continue;
+        }
         double sim = measure_of(rec.result.summary, slots_[s].m);
         // A completed test without a dilatant regime has psi <= 0: 0 is its error's proxy.
         if (slots_[s].m == Measure::Psi && rec.result.ok && !std::isfinite(sim)) sim = 0;
@@ -571,7 +630,7 @@ std::vector<Candidate> Calibration::evaluate(const std::string& phase, const Lev
       c.elapsed = std::max(c.elapsed, rec.elapsed);
     }
     bool ok = false;
-    c.objective = objective_of(c.r, M, &ok);
+    c.objective = objective_of(c.r, M, L, &ok);
     c.ok = ok && all_tests;
     if (!c.ok) c.objective = std::numeric_limits<double>::infinity();
     c.max_term = 0;
@@ -609,12 +668,12 @@ Candidate Calibration::gauss_newton(const std::string& phase, const Level& L,
   const int n = static_cast<int>(space_.size());
   const double h = 0.06;
   auto active = [&](size_t s, const Eigen::VectorXd& r) {
-    return std::find(M.begin(), M.end(), slots_[s].m) != M.end() && std::isfinite(r[s]);
+    return counts(s, M, L) && std::isfinite(r[s]);
   };
   // The residuals the step minimises: the level's own, or corrected by `shift`.
   auto R = [&](const Candidate& c) -> Eigen::VectorXd { return shift ? c.r + *shift : c.r; };
   auto F = [&](const Candidate& c) {
-    return c.ok ? objective_of(R(c), M, nullptr) : std::numeric_limits<double>::infinity();
+    return c.ok ? objective_of(R(c), M, L, nullptr) : std::numeric_limits<double>::infinity();
   };
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(slots_.size(), n);
   const bool have_jac = jac && jac->rows() == Eigen::Index(slots_.size()) && jac->cols() == n &&
@@ -740,9 +799,9 @@ Candidate Calibration::space_mapping(Candidate scr, const std::vector<int>& P,
       if (!std::isfinite(shift[k])) shift[k] = 0;
     std::string offsets;
     for (size_t s = 0; s < slots_.size(); ++s)
-      if (std::find(M.begin(), M.end(), slots_[s].m) != M.end() && shift[s] != 0) {
+      if (counts(s, M, screen_) && shift[s] != 0) {
         char buf[48];
-        std::snprintf(buf, sizeof buf, " %s@%g:%+.2f", measure_name(slots_[s].m),
+        std::snprintf(buf, sizeof buf, " %s@%g:%+.2f", slot_name(slots_[s]),
                       target_.rows[slots_[s].row].sigma3 / 1e3, shift[s]);
         offsets += buf;
       }
@@ -822,6 +881,7 @@ void Calibration::write_tables() const {
   num("peak_deviator_kPa", "kPa"), num("initial_porosity", ""), num("particles", ""),
       num("steps", "");
   num("err_E_rel", ""), num("err_nu_rel", ""), num("err_phi_deg", "deg"), num("err_psi_deg", "deg");
+  if (curves_) num("err_q_curve_rel", ""), num("err_epsv_curve_rel", "");
   num("wall_s", "s"), num("elapsed_s", "s");
   txt("error");
   for (size_t k = 0; k < tests_.size(); ++k) {
@@ -837,6 +897,8 @@ void Calibration::write_tables() const {
     put(r.result.summary.initial_porosity), put(double(r.result.summary.particles));
     put(double(r.result.summary.steps));
     for (int q = 0; q < kMeasures; ++q) put(r.error[q]);
+    if (curves_)
+      for (int q = 0; q < kCurveQuantities; ++q) put(r.curve_error[q]);
     put(r.result.wall_seconds), put(r.elapsed);
     puts(r.result.error);
   }
@@ -945,6 +1007,8 @@ bool Calibration::verify(const std::vector<double>& x, json& out) {
     std::snprintf(name, sizeof name, "sigma3_%gkPa", row.sigma3 / 1e3);
     fs::create_directories(vdir / name);
     write_curve_csv((vdir / name / "curve.csv").string(), curves[k]);
+    const TargetCurve* tc = curves_ ? curves_->at(row.sigma3) : nullptr;
+    if (tc) write_target_curve((vdir / name / "target_curve.csv").string(), *tc);
     write_text_file((vdir / name / "summary.json").string(), summary_json(sums[k]));
     const MacroParameters& mm = sums[k].macro;
     if (std::isfinite(mm.peak_friction_deg)) {
@@ -976,6 +1040,20 @@ bool Calibration::verify(const std::vector<double>& x, json& out) {
         else
           worst[wkeys[q]] = nullptr;
       }
+    }
+    for (int q = 0; tc && q < kCurveQuantities; ++q) {
+      if (!tc->has(CurveQuantity(q))) continue;
+      int points = 0;
+      const double err = curve_misfit(*tc, CurveQuantity(q), curves[k], &points);
+      const std::string key = std::string(curve_quantity_name(CurveQuantity(q))) + "_curve_rel";
+      jr["error_" + key] = jnum(err);
+      jr["curve_points_" + std::string(curve_quantity_name(CurveQuantity(q)))] = points;
+      if (!std::isfinite(err) || err > tol_.curve_rel) within = false;
+      if (!worst.contains(key)) worst[key] = 0.0;
+      if (std::isfinite(err) && !worst[key].is_null())
+        worst[key] = std::max(worst[key].get<double>(), err);
+      else
+        worst[key] = nullptr;
     }
     rows.push_back(jr);
   }
@@ -1073,6 +1151,10 @@ void Calibration::write_outputs(const Candidate& best, const json& verification,
                        {"nu_rel", tol_.nu_rel},
                        {"phi_deg", tol_.phi_deg},
                        {"psi_deg", tol_.psi_deg}};
+  if (curves_) {
+    rep["target_curves"] = opt_.curves_origin;
+    rep["tolerances"]["curve_rel"] = tol_.curve_rel;
+  }
   json fp = json::array();
   for (size_t p = 0; p < space_.size(); ++p) {
     const FreeParameter& f = space_.params()[p];
@@ -1117,6 +1199,10 @@ void Calibration::write_outputs(const Candidate& best, const json& verification,
                    {"error_nu_rel", jnum(r.error[1])},
                    {"error_phi_deg", jnum(r.error[2])},
                    {"error_psi_deg", jnum(r.error[3])}});
+    if (curves_) {
+      per.back()["error_q_curve_rel"] = jnum(r.curve_error[0]);
+      per.back()["error_epsv_curve_rel"] = jnum(r.curve_error[1]);
+    }
   }
   cs["per_target"] = per;
   rep["calibration_sample"] = cs;
@@ -1143,6 +1229,7 @@ CalibrationOutcome Calibration::run() {
   args << "\nbounds=";
   for (const std::string& b : opt_.bounds) args << b << ",";
   args << "\nscreen_count=" << opt_.screen_count << "\nelastic_strain=" << opt_.elastic_strain;
+  if (curves_) args << "\ncurves=" << opt_.curves_origin;
   journal_ = std::make_unique<Journal>((dir_ / "journal.jsonl").string(), args.str());
   if (journal_->resumed()) {
     offset_ = journal_->last_elapsed();
@@ -1156,6 +1243,13 @@ CalibrationOutcome Calibration::run() {
   for (const FreeParameter& p : space_.params())
     log("  %-18s start %-10s bounds [%s, %s]%s", p.key.c_str(), fmtg(p.start).c_str(),
         fmtg(p.lo).c_str(), fmtg(p.hi).c_str(), p.log_scale ? " (log)" : "");
+  for (const TargetCurve& tc : curves_ ? curves_->curves : std::vector<TargetCurve>{}) {
+    log("target curve at %g kPa: %d q points, %d epsv points, to eps1 = %g%s", tc.sigma3 / 1e3,
+        tc.count(CurveQuantity::Deviator), tc.count(CurveQuantity::Volumetric), tc.eps1.back(),
+        tc.eps1.back() > base_.test.axial_strain_max * 1.001
+            ? " (past test.axial_strain_max: the points beyond it are not compared)"
+            : "");
+  }
   setup_levels();
   if (!screening_) log("no screening level (packing file, or the sample is already small)");
 
@@ -1275,11 +1369,15 @@ CalibrationOutcome Calibration::run() {
       auto g = [&](const char* k) {
         return r.contains(k) && !r[k].is_null() ? r[k].get<double>() : kNan;
       };
-      std::printf("%10.0f %10.2f %10.2f %8.3f %8.3f %9.2f %9.2f %9.2f %9.2f\n", g("sigma3_kPa"),
+      std::printf("%10.0f %10.2f %10.2f %8.3f %8.3f %9.2f %9.2f %9.2f %9.2f", g("sigma3_kPa"),
                   g("young_modulus_MPa"), g("target_young_modulus_MPa"), g("poisson_ratio"),
                   g("target_poisson_ratio"), g("peak_friction_angle_deg"),
                   g("target_peak_friction_angle_deg"), g("dilatancy_angle_deg"),
                   g("target_dilatancy_angle_deg"));
+      if (curves_)
+        std::printf("  curve misfit q %.3f epsv %.3f", g("error_q_curve_rel"),
+                    g("error_epsv_curve_rel"));
+      std::printf("\n");
     }
   }
   out.exit_code = interrupted ? 3 : (verified ? 0 : 1);

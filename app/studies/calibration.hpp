@@ -28,6 +28,7 @@
 
 #include "app/studies/calibration_evaluator.hpp"
 #include "app/studies/calibration_events.hpp"
+#include "app/studies/target_curves.hpp"
 #include "app/studies/target_table.hpp"
 #include "engine/triaxial_config.hpp"
 
@@ -37,6 +38,10 @@ struct CalibrationOptions {
   std::string out_dir;
   std::string config_origin;  // the base config's file (report)
   std::string target_origin;  // the target file (report)
+  // Measured curves (--target-curves), or null: one more error term per curve and quantity;
+  // their pressures join the table's. Owned by the caller.
+  const TargetCurves* curves = nullptr;
+  std::string curves_origin;
   std::vector<std::string> free{"kn", "alpha", "mu", "beta", "eta"};
   std::vector<std::string> bounds;  // "key=lo:hi"
   double budget_minutes = 60;       // search; the verification comes after
@@ -52,9 +57,10 @@ struct CalibrationOptions {
 };
 
 // Acceptance tolerances the error terms are scaled by (the issue's: 10 % on E and nu,
-// 1 degree on phi and psi); a normalised term of 1 is exactly at the tolerance.
+// 1 degree on phi and psi; a curve's RMS misfit 10 % of its measured scale); a normalised
+// term of 1 is exactly at the tolerance.
 struct Tolerances {
-  double e_rel = 0.10, nu_rel = 0.10, phi_deg = 1.0, psi_deg = 1.0;
+  double e_rel = 0.10, nu_rel = 0.10, phi_deg = 1.0, psi_deg = 1.0, curve_rel = 0.10;
 };
 
 // One normalised error term of the objective (1 = exactly at the tolerance): E as

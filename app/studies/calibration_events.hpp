@@ -8,9 +8,11 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "app/studies/target_curves.hpp"
 #include "app/studies/target_table.hpp"
 #include "engine/curve.hpp"
 #include "engine/triaxial_test.hpp"
@@ -32,6 +34,10 @@ struct CalibrationTestEvent {
   // Raw errors against the target row: E and nu relative (sim/lab - 1), phi and psi in
   // degrees (sim - lab); NaN where the row has no target or the level does not measure it.
   std::array<double, kMeasures> error_terms{};
+  // Against the target curves (--target-curves): the RMS misfits of q and epsv as fractions
+  // of the measured curves' scales; NaN where there is no such curve.
+  std::array<double, kCurveQuantities> curve_terms{std::numeric_limits<double>::quiet_NaN(),
+                                                   std::numeric_limits<double>::quiet_NaN()};
   double wall_seconds = 0;
   double elapsed = 0;  // s of calibration time when it ended
   // The q-eps1 / epsv-eps1 curve, when CalibrationEvents::keep_curves and the test ran in

@@ -25,26 +25,32 @@ double from(const json& j, const char* k) {
 json to_json(const JournalEntry& e) {
   const MacroParameters& m = e.result.summary.macro;
   const TestSummary& s = e.result.summary;
-  return json{{"key", e.key},
-              {"level", e.level},
-              {"sigma3_pa", e.sigma3},
-              {"ok", e.result.ok},
-              {"error", e.result.error},
-              {"young_modulus_pa", num(m.young_modulus)},
-              {"secant_modulus_1pct_pa", num(m.secant_modulus_1pct)},
-              {"poisson_ratio", num(m.poisson_ratio)},
-              {"peak_friction_deg", num(m.peak_friction_deg)},
-              {"dilatancy_deg", num(m.dilatancy_deg)},
-              {"peak_deviator_pa", num(m.peak_deviator)},
-              {"axial_strain_at_peak", num(m.axial_strain_at_peak)},
-              {"characteristic_strain", num(m.characteristic_strain)},
-              {"characteristic_epsv", num(m.characteristic_epsv)},
-              {"initial_porosity", num(s.initial_porosity)},
-              {"particles", s.particles},
-              {"steps", s.steps},
-              {"status", s.status},
-              {"wall_seconds", e.result.wall_seconds},
-              {"elapsed_s", e.elapsed}};
+  json j{{"key", e.key},
+         {"level", e.level},
+         {"sigma3_pa", e.sigma3},
+         {"ok", e.result.ok},
+         {"error", e.result.error},
+         {"young_modulus_pa", num(m.young_modulus)},
+         {"secant_modulus_1pct_pa", num(m.secant_modulus_1pct)},
+         {"poisson_ratio", num(m.poisson_ratio)},
+         {"peak_friction_deg", num(m.peak_friction_deg)},
+         {"dilatancy_deg", num(m.dilatancy_deg)},
+         {"peak_deviator_pa", num(m.peak_deviator)},
+         {"axial_strain_at_peak", num(m.axial_strain_at_peak)},
+         {"characteristic_strain", num(m.characteristic_strain)},
+         {"characteristic_epsv", num(m.characteristic_epsv)},
+         {"initial_porosity", num(s.initial_porosity)},
+         {"particles", s.particles},
+         {"steps", s.steps},
+         {"status", s.status},
+         {"wall_seconds", e.result.wall_seconds},
+         {"elapsed_s", e.elapsed}};
+  if (!e.result.curve.empty()) {
+    json c = json::array();
+    for (const CurvePoint& p : e.result.curve) c.push_back({p.eps1, num(p.q), num(p.epsv)});
+    j["curve"] = std::move(c);
+  }
+  return j;
 }
 
 JournalEntry from_json(const json& j) {
@@ -73,6 +79,14 @@ JournalEntry from_json(const json& j) {
   e.result.wall_seconds = j.at("wall_seconds").get<double>();
   s.wall_seconds = e.result.wall_seconds;
   e.elapsed = j.at("elapsed_s").get<double>();
+  if (j.contains("curve"))
+    for (const json& p : j.at("curve")) {
+      CurvePoint cp;
+      cp.eps1 = p.at(0).get<double>();
+      cp.q = p.at(1).is_null() ? MacroParameters::nan : p.at(1).get<double>();
+      cp.epsv = p.at(2).is_null() ? MacroParameters::nan : p.at(2).get<double>();
+      e.result.curve.push_back(cp);
+    }
   return e;
 }
 }  // namespace
@@ -151,8 +165,7 @@ void Journal::append(const JournalEntry& e) {
   std::fputs(line.c_str(), f_);
   std::fflush(f_);
   fsync(fileno(f_));
-  entries_[e.key] = e;
-  entries_[e.key].result.curve.clear();
+  entries_[e.key] = e;  // with the curve where the caller kept one (target curves)
   entries_[e.key].previous = false;
 }
 

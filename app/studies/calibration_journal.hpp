@@ -19,7 +19,7 @@ struct JournalEntry {
   std::string key;        // job_key()
   std::string level;      // fidelity level
   double sigma3 = 0;      // Pa
-  EvalResult result;      // without the curve
+  EvalResult result;      // the curve (eps1, q, epsv) only with target curves
   double elapsed = 0;     // s of calibration time when it finished (all sessions)
   bool previous = false;  // read from the file (an earlier session), not appended now
 };

@@ -98,6 +98,10 @@ LawResult read_law_result(const std::string& dir, const Tolerances& tol) {
     for (const Col& c : cols)
       if (const double tgt = number_or_nan(row, c.target); std::isfinite(tgt))
         term(normalised_term(c.m, number_or_nan(row, c.sim), tgt, tol));
+  // The target curves' terms, where the calibration had some.
+  for (const json& row : v.value("per_target", json::array()))
+    for (const char* k : {"error_q_curve_rel", "error_epsv_curve_rel"})
+      if (row.contains(k)) term(number_or_nan(row, k) / tol.curve_rel);
   const json worst = v.value("worst_abs_error", json::object());
   r.worst_e_rel = number_or_nan(worst, "E_rel");
   r.worst_nu_rel = number_or_nan(worst, "nu_rel");

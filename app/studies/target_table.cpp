@@ -1,11 +1,11 @@
 #include "app/studies/target_table.hpp"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
+
+#include "app/studies/csv_fields.hpp"
 
 namespace triax::studies {
 
@@ -15,34 +15,9 @@ constexpr const char* kColumns[kMeasures] = {"young_modulus_MPa", "poisson_ratio
                                              "peak_friction_angle_deg", "dilatancy_angle_deg"};
 constexpr const char* kNames[kMeasures] = {"E", "nu", "phi", "psi"};
 
-std::string trim(const std::string& s) {
-  size_t a = 0, b = s.size();
-  while (a < b && (s[a] == ' ' || s[a] == '\t' || s[a] == '\r')) ++a;
-  while (b > a && (s[b - 1] == ' ' || s[b - 1] == '\t' || s[b - 1] == '\r')) --b;
-  return s.substr(a, b - a);
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> f;
-  std::string cur;
-  for (char c : line) {
-    if (c == ',') {
-      f.push_back(trim(cur));
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  f.push_back(trim(cur));
-  return f;
-}
-
-// Where a problem is: "file:LINE: column C (NAME): ".
-std::string at(const std::string& origin, int line, int col, const std::string& name) {
-  std::ostringstream m;
-  m << origin << ":" << line << ": column " << col << " (" << name << "): ";
-  return m.str();
-}
+using csv::at;
+using csv::split;
+using csv::trim;
 
 }  // namespace
 
@@ -117,12 +92,9 @@ TargetTable parse_target_table(const std::string& text, const std::string& origi
                           "poisson_ratio, peak_friction_angle_deg, dilatancy_angle_deg");
       continue;
     }
-    if (f.size() != header.size()) {
-      std::ostringstream m;
-      m << origin << ":" << line_no << ": column " << std::min(f.size(), header.size()) + 1 << ": "
-        << f.size() << " fields, but the header (line " << header_line << ") has " << header.size();
-      throw TargetError(m.str());
-    }
+    if (const std::string m = csv::ragged(origin, line_no, f.size(), header_line, header.size());
+        !m.empty())
+      throw TargetError(m);
     TargetRow row;
     row.line = line_no;
     double row_weight = 1;
@@ -134,11 +106,8 @@ TargetTable parse_target_table(const std::string& text, const std::string& origi
         if (role[c] == 0) throw TargetError(where + "empty: every row needs its sigma3_kPa");
         continue;  // no target / default weight
       }
-      errno = 0;
-      char* end = nullptr;
-      const double v = std::strtod(cell.c_str(), &end);
-      if (end == cell.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-        throw TargetError(where + "expected a number, got '" + cell + "'");
+      double v = 0;
+      if (!csv::number(cell, v)) throw TargetError(where + "expected a number, got '" + cell + "'");
       const int r = role[c];
       if (r == 0) {
         if (!(v > 0)) throw TargetError(where + "sigma3 must be > 0 kPa, got " + cell);
@@ -187,11 +156,9 @@ TargetTable parse_target_table(const std::string& text, const std::string& origi
 }
 
 TargetTable load_target_table(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw TargetError(path + ": cannot read the target file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_target_table(s.str(), path);
+  std::string text;
+  if (!csv::read_file(path, text)) throw TargetError(path + ": cannot read the target file");
+  return parse_target_table(text, path);
 }
 
 }  // namespace triax::studies

@@ -41,7 +41,7 @@ struct FreeField {
   double def_lo = 0, def_hi = 0;  // the CLI's defaults for the current base
   double start = NAN;             // the base config's value
   bool log_scale = false;         // as ParameterSpace searches it
-  std::string key;                // the config key (resolved once)
+  std::string key = "";           // the config key (resolved once)
 };
 
 }  // namespace
@@ -51,6 +51,10 @@ struct CalibratePanelState {
   std::string loaded_path;  // the target shown
   studies::TargetTable target;
   std::string target_error;
+  std::string curves_path;  // measured curves (optional)
+  std::string loaded_curves;
+  studies::TargetCurves curves;
+  std::string curves_error;
   std::vector<FreeField> fields{
       {"kn", "kn (Pa)", "Normal contact stiffness modulus: sets E nearly linearly"},
       {"alpha", "alpha", "Shear / normal stiffness ratio: sets nu"},
@@ -140,12 +144,25 @@ CalibratePanelState& state(StudioApp& app) {
 
 void load_target(CalibratePanelState& s) {
   s.loaded_path = s.target_path;
+  s.target = {};
+  s.target_error.clear();
+  if (s.target_path.empty()) return;  // curves alone
   try {
     s.target = studies::load_target_table(s.target_path);
-    s.target_error.clear();
   } catch (const std::exception& e) {
-    s.target = {};
     s.target_error = e.what();
+  }
+}
+
+void load_curves(CalibratePanelState& s) {
+  s.loaded_curves = s.curves_path;
+  s.curves = {};
+  s.curves_error.clear();
+  if (s.curves_path.empty()) return;
+  try {
+    s.curves = studies::load_target_curves(s.curves_path);
+  } catch (const std::exception& e) {
+    s.curves_error = e.what();
   }
 }
 
@@ -209,6 +226,7 @@ CalibrationSetup setup_from_fields(StudioApp& app, CalibratePanelState& s) {
   c.base = app.edit;
   c.config_origin = app.config_path;
   c.target_path = s.target_path;
+  c.curves_path = s.curves_path;
   c.free.clear();
   for (const FreeField& f : s.fields) {
     if (!f.on || !shown_for(f, app.edit)) continue;
@@ -324,20 +342,48 @@ void draw_buttons(StudioApp& app, CalibratePanelState& s) {
 
 // -- the setup column -------------------------------------------------------------------
 
-void draw_target(CalibratePanelState& s, bool locked) {
-  if (s.loaded_path != s.target_path && !ImGui::IsAnyItemActive()) load_target(s);
+// A target file's path field with its "load" button: true when the file is to be (re)read
+// (Enter, the button, or the path changed while no field is being edited).
+bool file_field(const char* id, const char* hint, const char* tip, std::string& path,
+                const std::string& loaded, bool locked) {
+  bool load = loaded != path && !ImGui::IsAnyItemActive();
+  ImGui::PushID(id);
   ImGui::BeginDisabled(locked);
   ImGui::SetNextItemWidth(std::max(120.0f, ImGui::GetContentRegionAvail().x - 52));
-  if (ImGui::InputTextWithHint("##target", "target table (CSV)", &s.target_path,
-                               ImGuiInputTextFlags_EnterReturnsTrue))
-    load_target(s);
+  load |= ImGui::InputTextWithHint("##path", hint, &path, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::EndDisabled();
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip(
-        "Laboratory table: sigma3_kPa and any of young_modulus_MPa, poisson_ratio,\n"
-        "peak_friction_angle_deg, dilatancy_angle_deg (weight_* columns optional)");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
   ImGui::SameLine();
-  if (ImGui::Button("load")) load_target(s);
+  load |= ImGui::Button("load");
+  ImGui::PopID();
+  return load;
+}
+
+// The optional measured curves: a file field and a line per curve (or the file's error).
+void draw_curves_file(CalibratePanelState& s, bool locked) {
+  if (file_field("curves", "target curves (CSV, optional)",
+                 "Measured curves, one row per point: sigma3_kPa, axial_strain (a fraction) and\n"
+                 "deviator_kPa and/or volumetric_strain (contraction +). Each curve is one more\n"
+                 "error term: its RMS misfit as a fraction of its scale (tolerance 10 %)",
+                 s.curves_path, s.loaded_curves, locked))
+    load_curves(s);
+  ImGui::PushTextWrapPos(0);
+  if (!s.curves_error.empty()) ImGui::TextColored(kRed, "%s", s.curves_error.c_str());
+  for (const studies::TargetCurve& c : s.curves.curves)
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kLabColor),
+                       "curve %.0f kPa: %d q, %d epsv points to eps1 = %.3g %%", c.sigma3 / 1e3,
+                       c.count(studies::CurveQuantity::Deviator),
+                       c.count(studies::CurveQuantity::Volumetric), c.eps1.back() * 100);
+  ImGui::PopTextWrapPos();
+}
+
+void draw_target(CalibratePanelState& s, bool locked) {
+  if (file_field("target", "target table (CSV)",
+                 "Laboratory table: sigma3_kPa and any of young_modulus_MPa, poisson_ratio,\n"
+                 "peak_friction_angle_deg, dilatancy_angle_deg (weight_* columns optional)",
+                 s.target_path, s.loaded_path, locked))
+    load_target(s);
+  draw_curves_file(s, locked);
   if (!s.target_error.empty()) {
     ImGui::PushTextWrapPos(0);
     ImGui::TextColored(kRed, "%s", s.target_error.c_str());
@@ -346,7 +392,7 @@ void draw_target(CalibratePanelState& s, bool locked) {
   }
   const ImGuiTableFlags tf =
       ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchSame;
-  if (ImGui::BeginTable("target", 5, tf)) {
+  if (!s.target.rows.empty() && ImGui::BeginTable("target", 5, tf)) {
     for (const char* h : {"sigma3 kPa", "E MPa", "nu", "phi deg", "psi deg"})
       ImGui::TableSetupColumn(h);
     ImGui::TableHeadersRow();
@@ -490,7 +536,9 @@ void cell(const char* fmt, double v) {
 
 void draw_tests_table(CalibratePanelState& s, const CalibrationProgress& v, ImVec2 size) {
   const int np = static_cast<int>(v.params.size());
-  const int ncol = 4 + np + 11;
+  // Two more columns with target curves: their misfits in % of the measured scale.
+  const bool curves = s.session && !s.session->curves().curves.empty();
+  const int ncol = 4 + np + 11 + (curves ? 2 : 0);
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                 ImGuiTableFlags_ScrollY | ImGuiTableFlags_ScrollX |
                                 ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_Resizable;
@@ -498,9 +546,10 @@ void draw_tests_table(CalibratePanelState& s, const CalibrationProgress& v, ImVe
   ImGui::TableSetupScrollFreeze(1, 1);
   for (const char* h : {"#", "phase", "level", "cand"}) ImGui::TableSetupColumn(h);
   for (const auto& p : v.params) ImGui::TableSetupColumn(p.name.c_str());
-  for (const char* h :
-       {"s3 kPa", "E MPa", "nu", "phi", "psi", "dE %", "dnu %", "dphi", "dpsi", "wall s", "source"})
+  for (const char* h : {"s3 kPa", "E MPa", "nu", "phi", "psi", "dE %", "dnu %", "dphi", "dpsi"})
     ImGui::TableSetupColumn(h);
+  if (curves) ImGui::TableSetupColumn("q fit %"), ImGui::TableSetupColumn("epsv fit %");
+  for (const char* h : {"wall s", "source"}) ImGui::TableSetupColumn(h);
   ImGui::TableHeadersRow();
   const bool follow = ImGui::GetScrollY() >= ImGui::GetScrollMaxY() - 2;
   for (const CalibrationTestRow& r : v.tests) {
@@ -527,6 +576,7 @@ void draw_tests_table(CalibratePanelState& s, const CalibrationProgress& v, ImVe
     cell("%+.1f", r.error_terms[1] * 100);
     cell("%+.2f", r.error_terms[2]);
     cell("%+.2f", r.error_terms[3]);
+    if (curves) cell("%.1f", r.curve_terms[0] * 100), cell("%.1f", r.curve_terms[1] * 100);
     cell("%.1f", r.wall_seconds);
     ImGui::TableNextColumn();
     if (r.ok) {
@@ -581,7 +631,8 @@ std::vector<ShownCurve> best_curves(const CalibrationProgress& v, std::string* w
   return out;
 }
 
-void draw_curves(const CalibrationProgress& v, const studies::TargetTable& target, ImVec2 size) {
+void draw_curves(const CalibrationProgress& v, const studies::TargetTable& target,
+                 const studies::TargetCurves& measured, ImVec2 size) {
   std::string what = "no candidate yet";
   const std::vector<ShownCurve> shown = best_curves(v, &what);
   Columns cols;
@@ -606,6 +657,21 @@ void draw_curves(const CalibrationProgress& v, const studies::TargetTable& targe
     q.push_back({label, xs, cols.add(std::move(yq)), pressure_colour(c.sigma3), SeriesStyle::Line});
     ev.push_back(
         {label, xs, cols.add(std::move(yv)), pressure_colour(c.sigma3), SeriesStyle::Line});
+  }
+  // The measured curves (diamonds in their pressure's colour).
+  for (const studies::TargetCurve& c : measured.curves) {
+    std::vector<double> xq, yq, xv, yv;
+    for (size_t k = 0; k < c.eps1.size(); ++k) {
+      if (std::isfinite(c.value[0][k])) xq.push_back(c.eps1[k]), yq.push_back(c.value[0][k]);
+      if (std::isfinite(c.value[1][k])) xv.push_back(c.eps1[k]), yv.push_back(c.value[1][k]);
+    }
+    const plots::Color col = pressure_colour(c.sigma3);
+    if (!xq.empty())
+      q.push_back({"", cols.add(std::move(xq)), cols.add(std::move(yq)), col, SeriesStyle::Markers,
+                   MarkerShape::Diamond, 1.5f, 4.0f});
+    if (!xv.empty())
+      ev.push_back({"", cols.add(std::move(xv)), cols.add(std::move(yv)), col, SeriesStyle::Markers,
+                    MarkerShape::Diamond, 1.5f, 4.0f});
   }
   // The lab values of the target table: initial modulus and peak deviator on q, 1 - 2 nu
   // and the dilatancy slope (through the curve's minimum volume) on epsv.
@@ -722,6 +788,10 @@ void add_calibrate_options(CLI::App& cli, CalibrateRequest& r) {
                  "Start a calibration of the config against this lab table (Calibrate panel; "
                  "with --quit-when-done: until it has ended)")
       ->check(CLI::ExistingFile);
+  cli.add_option("--calibrate-curves", r.curves,
+                 "Measured curves as targets (as triax calibrate --target-curves); with or "
+                 "without --calibrate")
+      ->check(CLI::ExistingFile);
   cli.add_option("--calibrate-free", r.free, "Free parameters (kn,alpha,mu,beta,eta or keys)")
       ->delimiter(',');
   cli.add_option("--calibrate-bounds", r.bounds, "KEY=LO:HI bounds (as triax calibrate --bounds)")
@@ -749,6 +819,8 @@ bool start_calibration(StudioApp& app, const CalibrateRequest& r) {
   // The panel's fields show what was asked.
   s.target_path = r.target;
   load_target(s);
+  s.curves_path = r.curves;
+  load_curves(s);
   for (FreeField& f : s.fields)
     f.on = std::find(r.free.begin(), r.free.end(), f.name) != r.free.end();
   try {  // and the bounds asked (a bad one is refused, with its message, by launch below)
@@ -769,6 +841,7 @@ bool start_calibration(StudioApp& app, const CalibrateRequest& r) {
   c.base = app.edit;
   c.config_origin = app.config_path;
   c.target_path = r.target;
+  c.curves_path = r.curves;
   c.free = r.free;
   c.bounds = r.bounds;
   c.jobs = r.jobs;
@@ -949,7 +1022,8 @@ void draw_calibrate_window(StudioApp& app, ImVec2 pos, ImVec2 size) {
   const float rest_h = ImGui::GetContentRegionAvail().y;
   const float curves_w = std::floor(avail.x * 0.58f);
   ImGui::BeginGroup();
-  draw_curves(v, s.session ? s.session->target() : s.target, ImVec2(curves_w, rest_h));
+  draw_curves(v, s.session ? s.session->target() : s.target,
+              s.session ? s.session->curves() : s.curves, ImVec2(curves_w, rest_h));
   ImGui::EndGroup();
   ImGui::SameLine();
   ImGui::BeginGroup();

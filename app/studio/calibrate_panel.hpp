@@ -23,7 +23,8 @@ struct CalibratePanelState;
 
 // The scripted mode's --calibrate* options (main.cpp).
 struct CalibrateRequest {
-  std::string target;  // --calibrate TARGET.csv (empty: no calibration)
+  std::string target;  // --calibrate TARGET.csv
+  std::string curves;  // --calibrate-curves CURVES.csv (either, or both: a calibration)
   std::vector<std::string> free{"kn", "alpha", "mu", "beta", "eta"};
   std::vector<std::string> bounds;
   std::string out;  // empty: studio-out/calibration-<time>
@@ -35,7 +36,7 @@ struct CalibrateRequest {
   bool no_sensitivity = false;
   bool apply = false;      // Apply when it has ended (done or stopped with a result)
   double stop_after = -1;  // press Stop this many seconds after the start
-  bool requested() const { return !target.empty(); }
+  bool requested() const { return !target.empty() || !curves.empty(); }
 };
 void add_calibrate_options(CLI::App& cli, CalibrateRequest& r);
 

@@ -28,7 +28,15 @@ const char* calibration_state_name(CalibrationState s) {
 }
 
 CalibrateSession::CalibrateSession(CalibrationSetup setup) : setup_(std::move(setup)) {
-  target_ = load_target_table(setup_.target_path);  // TargetError: line and column
+  // TargetError: line and column
+  if (setup_.target_path.empty() && setup_.curves_path.empty())
+    throw TargetError("no target: a target table and/or target curves");
+  if (!setup_.target_path.empty()) target_ = load_target_table(setup_.target_path);
+  if (!setup_.curves_path.empty()) {
+    curves_ = load_target_curves(setup_.curves_path);
+    if (setup_.target_path.empty()) target_.origin = setup_.curves_path;
+    add_curve_pressures(target_, curves_);
+  }
   const ParameterSpace space(setup_.base, setup_.free, setup_.bounds);  // ConfigError: key
   work_.params = space.params();
   work_.phase = "starting";
@@ -85,6 +93,7 @@ void CalibrateSession::run() {
     r.error = e.error;
     r.macro = e.summary.macro;
     r.error_terms = e.error_terms;
+    r.curve_terms = e.curve_terms;
     r.wall_seconds = e.wall_seconds;
     if (!e.curve.empty()) {
       r.curve = std::make_shared<const std::vector<CurvePoint>>(e.curve);
@@ -132,7 +141,11 @@ void CalibrateSession::run() {
   CalibrationOptions co;
   co.out_dir = setup_.out_dir;
   co.config_origin = setup_.config_origin;
-  co.target_origin = setup_.target_path;
+  co.target_origin = setup_.target_path.empty() ? setup_.curves_path : setup_.target_path;
+  if (!setup_.curves_path.empty()) {
+    co.curves = &curves_;
+    co.curves_origin = setup_.curves_path;
+  }
   co.free = setup_.free;
   co.bounds = setup_.bounds;
   co.budget_minutes = setup_.budget_minutes;

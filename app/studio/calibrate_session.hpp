@@ -7,6 +7,7 @@
 // verified) and the state ends as Stopped with exit code 3. No ImGui here.
 #pragma once
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -17,6 +18,7 @@
 
 #include "app/studies/calibration.hpp"
 #include "app/studies/calibration_space.hpp"
+#include "app/studies/target_curves.hpp"
 #include "app/studies/target_table.hpp"
 #include "engine/triaxial_config.hpp"
 
@@ -26,7 +28,8 @@ namespace triax::studio {
 struct CalibrationSetup {
   TriaxConfig base;           // the studio's edited config
   std::string config_origin;  // its file, for the report ("" when none)
-  std::string target_path;
+  std::string target_path;    // the table ("" when only curves)
+  std::string curves_path;    // measured curves (--target-curves), or ""
   std::vector<std::string> free{"kn", "alpha", "mu", "beta", "eta"};
   std::vector<std::string> bounds;  // "key=lo:hi"
   int jobs = 2;
@@ -52,6 +55,8 @@ struct CalibrationTestRow {
   std::string error;
   MacroParameters macro;
   std::array<double, studies::kMeasures> error_terms{};  // rel, rel, deg, deg
+  std::array<double, studies::kCurveQuantities> curve_terms{
+      NAN, NAN};  // q, epsv misfits (target curves)
   double wall_seconds = 0;
   SharedCurve curve;  // null where none is known (journal replays)
 };
@@ -108,7 +113,9 @@ class CalibrateSession {
   bool stop_requested() const { return stop_.load(); }
   bool finished() const { return finished_.load(); }
   const CalibrationSetup& setup() const { return setup_; }
+  // The table with the curves' pressures added, and the curves (empty when none).
   const studies::TargetTable& target() const { return target_; }
+  const studies::TargetCurves& curves() const { return curves_; }
   // The latest published state (never null).
   std::shared_ptr<const CalibrationProgress> progress() const;
 
@@ -118,6 +125,7 @@ class CalibrateSession {
 
   CalibrationSetup setup_;
   studies::TargetTable target_;
+  studies::TargetCurves curves_;
   std::atomic<bool> stop_{false}, finished_{false};
   CalibrationProgress work_;  // the worker's copy (worker thread only)
   mutable std::mutex mu_;

@@ -17,3 +17,4 @@ triax_add_fuzzer(reference_csv SOURCES fuzz_reference_csv.cpp
                  ${PROJECT_SOURCE_DIR}/app/plots/reference_data.cpp)
 triax_add_fuzzer(sweep_table SOURCES fuzz_sweep_table.cpp LIBS triax_studies)
 triax_add_fuzzer(calibration_target SOURCES fuzz_calibration_target.cpp LIBS triax_studies)
+triax_add_fuzzer(calibration_curves SOURCES fuzz_calibration_curves.cpp LIBS triax_studies)

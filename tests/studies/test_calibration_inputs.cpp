@@ -1,11 +1,13 @@
-// triax calibrate's inputs: the target table (columns, weights, errors by line and column)
-// and the free-parameter space (names, default and given bounds, unit coordinates).
+// triax calibrate's inputs: the target table (columns, weights, errors by line and column),
+// the target curves (grouping, units, the misfit against a DEM curve) and the free-parameter space
+// (names, default and given bounds, unit coordinates).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "app/formats/config_file.hpp"
 #include "app/studies/calibration_space.hpp"
+#include "app/studies/target_curves.hpp"
 #include "app/studies/target_table.hpp"
 
 using namespace triax;
@@ -145,4 +147,97 @@ TEST(ParameterSpace, HertzMindlinKeysHaveValidDefaultBounds) {
   EXPECT_DOUBLE_EQ(s.params()[1].hi, 0.45);
   const TriaxConfig c = s.apply(s.from_unit({0.5, 1.0}));
   EXPECT_DOUBLE_EQ(c.material.poisson, 0.45);
+}
+
+TEST(TargetCurves, GroupsPointsByPressureInSiUnits) {
+  const TargetCurves t = parse_target_curves(
+      "# two tests\n"
+      "sigma3_kPa,axial_strain,deviator_kPa,volumetric_strain,who\n"
+      "100,0,0,0,lab\n"
+      "200,0,0,,lab\n"
+      "100,0.001,60,0.0006,lab\n"
+      "200,0.002,170,,lab\n"
+      "100,0.002,110,-0.0002,lab\n",
+      "c.csv");
+  ASSERT_EQ(t.curves.size(), 2u);
+  const TargetCurve& a = t.curves[0];
+  EXPECT_DOUBLE_EQ(a.sigma3, 100e3);
+  EXPECT_EQ(a.first_line, 3);
+  ASSERT_EQ(a.eps1.size(), 3u);
+  EXPECT_DOUBLE_EQ(a.value[0][2], 110e3);  // kPa in, Pa inside
+  EXPECT_DOUBLE_EQ(a.scale(CurveQuantity::Deviator), 110e3);
+  EXPECT_DOUBLE_EQ(a.scale(CurveQuantity::Volumetric), 0.0008);  // range 0.0006 - (-0.0002)
+  const TargetCurve* b = t.at(200e3);
+  ASSERT_NE(b, nullptr);
+  EXPECT_TRUE(b->has(CurveQuantity::Deviator));
+  EXPECT_FALSE(b->has(CurveQuantity::Volumetric));  // empty cells: not measured
+  EXPECT_EQ(t.at(300e3), nullptr);
+  // The table gains the curves' pressures it lacks, with no table target there.
+  TargetTable table = parse_target_table("sigma3_kPa,young_modulus_MPa\n200,90\n", "t.csv");
+  add_curve_pressures(table, t);
+  ASSERT_EQ(table.rows.size(), 2u);
+  EXPECT_DOUBLE_EQ(table.rows[1].sigma3, 100e3);
+  EXPECT_FALSE(table.rows[1].has(Measure::E));
+}
+
+TEST(TargetCurves, MisfitIsTheRmsOverTheReachedPointsOverTheScale) {
+  // DEM: q = 10 MPa * eps1 recorded every 0.2 % to 1 %; measured: 1.1 times that at
+  // 0.25, 0.5, 0.75, 1 % and at 1.5 % (beyond the DEM curve: not compared).
+  std::vector<CurvePoint> dem;
+  for (int i = 0; i <= 5; ++i) {
+    CurvePoint p;
+    p.eps1 = 0.002 * i;
+    p.q = 1e7 * p.eps1;
+    p.epsv = 0.5 * p.eps1;
+    dem.push_back(p);
+  }
+  std::string text = "sigma3_kPa,axial_strain,deviator_kPa,volumetric_strain\n";
+  const double e[] = {0.0025, 0.005, 0.0075, 0.01, 0.015};
+  for (double x : e)
+    text += "100," + std::to_string(x) + "," + std::to_string(1.1 * 1e4 * x) + "," +
+            std::to_string(0.5 * x) + "\n";
+  const TargetCurves t = parse_target_curves(text, "c.csv");
+  int n = 0;
+  const double m = curve_misfit(t.curves[0], CurveQuantity::Deviator, dem, &n);
+  EXPECT_EQ(n, 4);
+  double ss = 0;
+  for (int i = 0; i < 4; ++i) ss += std::pow(0.1 * 1e7 * e[i], 2);
+  const double scale = 1.1 * 1e7 * 0.015;  // the largest measured q, the unreached one too
+  EXPECT_NEAR(m, std::sqrt(ss / 4) / scale, 1e-6 * m);
+  // epsv measured as the DEM gives it: no misfit (interpolation of a line is exact).
+  EXPECT_NEAR(curve_misfit(t.curves[0], CurveQuantity::Volumetric, dem), 0.0, 1e-6);
+  // A DEM curve that reaches only one measured point: no misfit.
+  dem.resize(2);  // to eps1 = 0.2 %
+  EXPECT_TRUE(std::isnan(curve_misfit(t.curves[0], CurveQuantity::Deviator, dem)));
+}
+
+TEST(TargetCurves, ErrorsNameLineAndColumn) {
+  auto error_of = [](const std::string& text) -> std::string {
+    try {
+      parse_target_curves(text, "c.csv");
+    } catch (const TargetError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error_of("sigma3_kPa,deviator_kPa\n1,2\n")
+                .find("c.csv:1: the header has no column "
+                      "'axial_strain'"),
+            std::string::npos);
+  EXPECT_NE(error_of("sigma3_kPa,axial_strain,deviator_kPa\n100,0,0\n100,0,5\n")
+                .find("c.csv:3: column 2 (axial_strain): the axial strain must rise"),
+            std::string::npos);
+  EXPECT_NE(error_of("sigma3_kPa,axial_strain,deviator_kPa\n-5,0,0\n")
+                .find("c.csv:2: column 1 (sigma3_kPa): sigma3 must be > 0"),
+            std::string::npos);
+  EXPECT_NE(error_of("sigma3_kPa,axial_strain,volumetric_strain\n100,0,0\n100,0.01,3\n")
+                .find("c.csv:3: column 3 (volumetric_strain): the volumetric strain must be in"),
+            std::string::npos);
+  EXPECT_NE(error_of("sigma3_kPa,axial_strain,deviator_kPa\n100,0,0\n100,0.01,1e306\n")
+                .find("c.csv:3: column 3 (deviator_kPa): the deviator 1e306 kPa is too large"),
+            std::string::npos);
+  EXPECT_NE(error_of("sigma3_kPa,axial_strain,deviator_kPa\n100,0,\n")
+                .find("c.csv:2: a point "
+                      "with neither"),
+            std::string::npos);
 }

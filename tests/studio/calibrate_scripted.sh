@@ -9,6 +9,8 @@
 #     and "Apply best so far" puts that set into the config.
 # (3) The same arguments and folder once more (what the panel's Continue does) replay the
 #     stopped calibration's journal.
+# (4) Measured curves as the only target (--calibrate-curves, the CLI's --target-curves):
+#     the panel writes the CLI's calibrated.toml and draws the measured points.
 set -euo pipefail
 studio="$1"; triax="$2"; src="$3"; work="$4"
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
@@ -107,6 +109,23 @@ if a["best_candidate"] >= 0:
 print(f"continued: {r['runs']['replayed_from_journal']} tests replayed from the journal, "
       f"{r['runs']['run_this_session']} run; {b['candidates']} candidates")
 PY
+# -- (4) measured curves as the target: q and epsv of kn = 2e9 to 1 % axial strain
+$py - ref/curve.csv curves.csv <<'PY'
+import csv, sys
+rows = [r for r in csv.DictReader(open(sys.argv[1])) if float(r["eps1"]) <= 0.0101]
+with open(sys.argv[2], "w") as f:
+    f.write("sigma3_kPa,axial_strain,deviator_kPa,volumetric_strain\n")
+    f.writelines(f"150,{r['eps1']},{r['q_kpa']},{r['epsv']}\n" for r in rows)
+PY
+"$triax" calibrate "${pk[@]}" -j 1 --target-curves curves.csv --out cli_curves --free kn --jobs 2 \
+  --refine-evaluations 4 --no-sensitivity 2>cli_curves.err >/dev/null || fail "triax calibrate --target-curves exit $?"
+LP_NUM_THREADS=1 timeout 120 "${gui[@]}" --calibrate-curves curves.csv --calibrate-free kn \
+  --calibrate-jobs 2 --calibrate-refine-evaluations 4 --calibrate-no-sensitivity \
+  --calibrate-out panel_curves --screenshot curves.png --quit-when-done >curves.out 2>&1 \
+  || fail "studio (curves) exit $?: $(tail -5 curves.out)"
+grep -q "state=done exit=0" curves.out || fail "curves: $(grep calibration curves.out)"
+cmp cli_curves/calibrated.toml panel_curves/calibrated.toml \
+  || fail "curves: calibrated.toml differs: $(diff cli_curves/calibrated.toml panel_curves/calibrated.toml | head)"
 s=$(( $(date +%s) - t0 ))
 echo "studio calibrate panel: ok in ${s} s"
 [ "$s" -lt 90 ] || fail "took ${s} s (limit 90 s)"
