@@ -27,6 +27,18 @@ constexpr double kServoIntegral = 0.01;  // integral gain of the wall servo, per
 // sample never came to rest (kinetic energy held by the instability against the damping)
 // and the stage failed on its unbalanced-force criterion.
 constexpr int kHertzDtInterval = 50;  // steps
+// Under Hertz-Mindlin the first isotropic steps refresh it more often: a sample read from a
+// packing starts with overlaps near zero, where the bound stands on the reference overlap,
+// and walls closing at their speed limit press the first contacts far past it within a few
+// dozen steps (measured: soft grains, E 1.5-9 GPa, blew up at steps 12-46 of 50, 17 % of
+// 720 tests from packings). Every step for the first 100, every 10 up to 1,000; then as
+// above. A function of the stage's step count, so a resumed test refreshes at the same steps.
+bool isotropic_dt_refresh(bool hertz_law, int64_t step) {
+  if (!hertz_law) return step % kHertzDtInterval == 0;
+  if (step <= 100) return true;
+  if (step <= 1000) return step % 10 == 0;
+  return step % kHertzDtInterval == 0;
+}
 
 bool hertz(const Material& m) {
   return m.contact_law == ContactLaw::HertzMindlin;
@@ -246,7 +258,7 @@ void TriaxialTest::step_isotropic() {
     servo_wall(k, cfg_.test.sigma3, 2 * strain_rate_ * w.walls().length(k / 2));
   w.step();
   ++isotropic_steps_;
-  if (isotropic_steps_ % kHertzDtInterval == 0) update_dt();
+  if (isotropic_dt_refresh(hertz(cfg_.material), isotropic_steps_)) update_dt();
   if (isotropic_steps_ % kConvergenceCheck != 0) return;
   double worst = 0;
   for (int k = 0; k < 6; ++k)

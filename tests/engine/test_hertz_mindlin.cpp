@@ -9,6 +9,7 @@
 #include "engine/contact_law.hpp"
 #include "engine/sample_generation.hpp"
 #include "engine/state_hash.hpp"
+#include "engine/triaxial_test.hpp"
 #include "engine/world.hpp"
 
 using namespace triax;
@@ -330,6 +331,36 @@ TEST(HertzMindlin, CriticalTimeStepFollowsTheOverlap) {
   lone.add_particle(Vec3::Zero(), r);
   // isolated: one like contact at the reference overlap
   EXPECT_NEAR(lone.critical_time_step() / floor, 1.0, 1e-12);
+}
+
+// Soft grains from a packing (overlaps near zero, the step on the reference overlap): walls
+// closing at their speed limit pressed the first contacts past the bound within a few dozen
+// steps, and 5 of these 6 tests blew up (steps 19-38) while the step was refreshed every 50.
+// The step must stay within the bound of the current overlaps from the first step on.
+TEST(HertzMindlin, SoftGrainsFromAPackingKeepTheStepWithinItsBound) {
+  for (double young : {1.5e9, 3e9, 7e9})
+    for (double sigma3 : {100e3, 300e3}) {
+      TriaxConfig c;
+      c.material.contact_law = ContactLaw::HertzMindlin;
+      c.material.young = young;
+      c.material.poisson = 0.2;
+      c.sample.packing_file =
+          std::string(TRIAX_ASSETS_DIR) + "/../tests/cli/data/tiny_packing_300.txt";
+      c.test.sigma3 = sigma3;
+      c.test.threads = 1;
+      TriaxialTest t(c);
+      while (t.stage() == Stage::Generation) t.advance(1000);
+      double worst = 0;
+      for (int k = 0; k < 200 && t.stage() == Stage::Isotropic; ++k) {
+        ASSERT_NO_THROW(t.advance(1)) << "E " << young << " sigma3 " << sigma3 << " step " << k;
+        worst = std::max(worst, t.world().dt() / t.world().critical_time_step());
+      }
+      while (t.stage() == Stage::Isotropic && t.advance(1000)) {
+      }
+      EXPECT_EQ(t.stage(), Stage::Shear)
+          << "E " << young << " sigma3 " << sigma3 << ": " << t.progress().message;
+      EXPECT_LT(worst, 1.0) << "E " << young << " sigma3 " << sigma3;
+    }
 }
 
 TEST(HertzMindlin, ThreadCountsAndInstructionSetsGiveBitwiseEqualStates) {
