@@ -22,7 +22,9 @@ for seed in 11 12 13 14 15 16; do
   before=$((seed % 2 + 1)); after=$(((seed / 2) % 2 + 1))
   "$triax" run "${sample[@]}" -j $before --checkpoint-every 0.02s --out "$d" -q >/dev/null 2>&1 &
   pid=$!
-  for _ in $(seq 1 1000); do [ -e "$d/checkpoint.h5" ] && break; sleep 0.005; done
+  # The first checkpoint, then a random moment: wait for it as long as a loaded machine
+  # needs (up to 60 s; 5 s was once too short beside the rest of ctest -j2).
+  for _ in $(seq 1 12000); do [ -e "$d/checkpoint.h5" ] && break; kill -0 $pid 2>/dev/null || break; sleep 0.005; done
   sleep "0.$(printf %03d $((RANDOM % 350)))"
   if kill -9 $pid 2>/dev/null; then killed=$((killed + 1)); fi
   wait $pid 2>/dev/null || true
