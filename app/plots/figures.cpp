@@ -707,7 +707,12 @@ void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const
   const float row_h = (body.height() - 2 * lh) / 3;
   const Rect top{body.x0, body.y0, body.x1, body.y0 + 2 * row_h + lh};
   const Rect bottom{body.x0, top.y1 + lh, body.x1, body.y1};
-  const auto cells = grid_cells(top, 3, 2, lh);
+  // With the sample's porosity free, two more panels (E and psi against it): a 4 x 2 grid.
+  auto frees_porosity = [](const std::optional<Table>& t) {
+    return t && t->column("sample.porosity") >= 0;
+  };
+  const bool porosity = frees_porosity(d.sensitivity) || frees_porosity(d.candidates);
+  const auto cells = grid_cells(top, porosity ? 4 : 3, 2, lh);
 
   // 1. The objective of every candidate (log10) and the best so far.
   {
@@ -755,7 +760,7 @@ void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const
                     sym.greek ? "α = ks/kn" : "alpha = ks/kn",
                     sym.nu() + " [-]",
                     1};
-  const std::vector<Fig11> panels = {
+  std::vector<Fig11> panels = {
       stiffness,
       ratio,
       {"material.beta", "peak_friction_angle_deg",
@@ -766,6 +771,12 @@ void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const
        (sym.greek ? "μ" : "mu") + std::string(" [deg]"), sym.phi() + " [deg]", 1},
       {"material.eta", "dilatancy_angle_deg", sym.psi() + " against " + (sym.greek ? "η" : "eta"),
        sym.greek ? "η" : "eta", sym.psi() + " [deg]", 1}};
+  if (porosity) {  // the density: E and the dilatancy move most with it
+    panels.push_back(
+        {"sample.porosity", "young_modulus_MPa", "E against porosity", "porosity", "E [MPa]", 1});
+    panels.push_back({"sample.porosity", "dilatancy_angle_deg", sym.psi() + " against porosity",
+                      "porosity", sym.psi() + " [deg]", 1});
+  }
   for (size_t k = 0; k < panels.size(); ++k) {
     const Fig11& f = panels[k];
     std::map<double, std::vector<std::pair<double, double>>> by_sigma3;

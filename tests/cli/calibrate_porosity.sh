@@ -32,4 +32,9 @@ c = r["calibration_sample"]["per_target"][0]
 assert abs(v["young_modulus_MPa"] / c["young_modulus_MPa"] - 1) < 0.02, (v, c)
 assert abs(v["young_modulus_MPa"] / E - 1) < 0.1, (v, E)
 PY
+# The figure adds E and psi against the porosity (the sensitivity runs move it alone).
+"$triax" plot "$work/cal" --what calibration --out "$work/fig.svg" 2>"$work/plot.err" \
+  || fail "triax plot calibration exit $?: $(cat "$work/plot.err")"
+grep -q "E against porosity" "$work/fig.svg" || fail "the figure lacks the porosity panels"
+grep -q "E against porosity (no completed test)" "$work/fig.svg" && fail "E against porosity drawn empty"
 echo "cli calibrate porosity: ok"
