@@ -51,7 +51,8 @@ void add_calibrate_command(CLI::App& app) {
       "ranks (--jobs is then ignored).\nExit codes: 0 done, 2 bad input, "
       "3 interrupted (best so far written, not verified), 1 other failure.");
   add_config_options(*cmd, opt->config);
-  cmd->add_option("-t,--target", opt->target, "Laboratory target table (CSV)")
+  cmd->add_option("-t,--target", opt->target,
+                  "Laboratory target table (CSV); this and/or --target-curves")
       ->check(CLI::ExistingFile);
   cmd->add_option("--target-curves", opt->target_curves,
                   "Measured curves (CSV: sigma3_kPa, axial_strain, deviator_kPa and/or "
