@@ -102,21 +102,9 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
   cmd->callback([opt]() {
     const TriaxConfig base = load_config_or_exit(opt->config);
-    if (opt->target.empty() && opt->target_curves.empty()) {
-      std::fprintf(stderr,
-                   "triax: calibrate needs a target: --target TABLE.csv and/or "
-                   "--target-curves CURVES.csv\n");
-      throw CLI::RuntimeError(2);
-    }
-    studies::TargetTable target;
-    studies::TargetCurves curves;
+    studies::CalibrationTargets targets;
     try {
-      if (!opt->target.empty()) target = studies::load_target_table(opt->target);
-      if (!opt->target_curves.empty()) {
-        curves = studies::load_target_curves(opt->target_curves);
-        if (opt->target.empty()) target.origin = opt->target_curves;
-        studies::add_curve_pressures(target, curves);
-      }
+      targets = studies::load_calibration_targets(opt->target, opt->target_curves);
     } catch (const studies::TargetError& e) {
       std::fprintf(stderr, "triax: target error: %s\n", e.what());
       throw CLI::RuntimeError(2);
@@ -124,11 +112,7 @@ void add_calibrate_command(CLI::App& app) {
     studies::CalibrationOptions co;
     co.out_dir = opt->out;
     co.config_origin = opt->config.file;
-    co.target_origin = opt->target.empty() ? opt->target_curves : opt->target;
-    if (!opt->target_curves.empty()) {
-      co.curves = &curves;
-      co.curves_origin = opt->target_curves;
-    }
+    targets.apply_to(co);
     co.free = opt->free;
     co.bounds = opt->bounds;
     co.budget_minutes = opt->budget_minutes;
@@ -162,9 +146,9 @@ void add_calibrate_command(CLI::App& app) {
       if (!opt->laws.empty()) {
         std::vector<ContactLaw> laws;
         for (const std::string& l : opt->laws) laws.push_back(studies::parse_contact_law(l));
-        r = studies::run_law_comparison(base, target, co, laws, *evaluator);
+        r = studies::run_law_comparison(base, targets.table, co, laws, *evaluator);
       } else {
-        r = studies::run_calibration(base, target, co, *evaluator);
+        r = studies::run_calibration(base, targets.table, co, *evaluator);
       }
     } catch (const ConfigError& e) {
       std::fprintf(stderr, "triax: %s\n", e.what());

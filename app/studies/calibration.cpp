@@ -82,6 +82,8 @@ struct Slot {
   Measure m = Measure::E;
   double weight = 1;
   int curve = -1;  // CurveQuantity
+  // A curve slot is a term at the levels whose shear reaches two of its measured points.
+  bool on_elastic = true, on_full = true;
 };
 
 const char* slot_name(const Slot& s) {
@@ -144,16 +146,23 @@ class Calibration {
         if (row.has(Measure(m)) && row.weight[m] > 0)
           slots_.push_back({int(r), Measure(m), row.weight[m]});
       const TargetCurve* tc = curves_ ? curves_->at(row.sigma3) : nullptr;
+      // The shears' ends, with room for the last recorded point's round-off past them.
+      const double elastic_end = std::max(opt_.elastic_strain, base_.test.small_strain) * 1.001;
+      const double full_end = base_.test.axial_strain_max * 1.001;
       for (int q = 0; tc && q < kCurveQuantities; ++q)
-        if (tc->has(CurveQuantity(q))) slots_.push_back({int(r), Measure::E, 1.0, q});
+        if (tc->has(CurveQuantity(q)))
+          slots_.push_back({int(r), Measure::E, 1.0, q,
+                            tc->count(CurveQuantity(q), elastic_end) >= 2,
+                            tc->count(CurveQuantity(q), full_end) >= 2});
     }
     if (slots_.empty())
       throw ConfigError(target_.origin + ": every target has weight 0: nothing to calibrate");
     need_strength_ = target_.has(Measure::Phi) || target_.has(Measure::Psi);
     // Curves measured past the elastic levels' strain need the full shear.
-    for (const TargetCurve& tc : curves_ ? curves_->curves : std::vector<TargetCurve>{})
-      if (tc.eps1.back() > std::max(opt_.elastic_strain, base_.test.small_strain))
-        need_strength_ = true;
+    if (curves_)
+      for (const TargetCurve& tc : curves_->curves)
+        if (tc.eps1.back() > std::max(opt_.elastic_strain, base_.test.small_strain))
+          need_strength_ = true;
     for (const FreeParameter& p : space_.params())
       if (p.key.rfind("sample.", 0) == 0) sample_keys_.push_back(p.key);
     if (!sample_keys_.empty() && !base_.sample.packing_file.empty())
@@ -426,15 +435,7 @@ std::vector<Measure> Calibration::measures_at(const Level& L) const {
 bool Calibration::counts(size_t s, const std::vector<Measure>& M, const Level& L) const {
   const Slot& sl = slots_[s];
   if (sl.curve < 0) return std::find(M.begin(), M.end(), sl.m) != M.end();
-  const TargetCurve* tc = curves_->at(target_.rows[sl.row].sigma3);
-  // The shear's end, with room for the last recorded point's round-off past it.
-  const double reach = (L.elastic ? std::max(opt_.elastic_strain, base_.test.small_strain)
-                                  : base_.test.axial_strain_max) *
-                       1.001;
-  int n = 0;
-  for (size_t i = 0; i < tc->eps1.size(); ++i)
-    n += tc->eps1[i] <= reach && std::isfinite(tc->value[sl.curve][i]) ? 1 : 0;
-  return n >= 2;
+  return L.elastic ? sl.on_elastic : sl.on_full;
 }
 
 void Calibration::fill_curve_errors(TestRecord& rec, size_t row,
@@ -1243,13 +1244,13 @@ CalibrationOutcome Calibration::run() {
   for (const FreeParameter& p : space_.params())
     log("  %-18s start %-10s bounds [%s, %s]%s", p.key.c_str(), fmtg(p.start).c_str(),
         fmtg(p.lo).c_str(), fmtg(p.hi).c_str(), p.log_scale ? " (log)" : "");
-  for (const TargetCurve& tc : curves_ ? curves_->curves : std::vector<TargetCurve>{}) {
-    log("target curve at %g kPa: %d q points, %d epsv points, to eps1 = %g%s", tc.sigma3 / 1e3,
-        tc.count(CurveQuantity::Deviator), tc.count(CurveQuantity::Volumetric), tc.eps1.back(),
-        tc.eps1.back() > base_.test.axial_strain_max * 1.001
-            ? " (past test.axial_strain_max: the points beyond it are not compared)"
-            : "");
-  }
+  if (curves_)
+    for (const TargetCurve& tc : curves_->curves)
+      log("target curve at %g kPa: %d q points, %d epsv points, to eps1 = %g%s", tc.sigma3 / 1e3,
+          tc.count(CurveQuantity::Deviator), tc.count(CurveQuantity::Volumetric), tc.eps1.back(),
+          tc.eps1.back() > base_.test.axial_strain_max * 1.001
+              ? " (past test.axial_strain_max: the points beyond it are not compared)"
+              : "");
   setup_levels();
   if (!screening_) log("no screening level (packing file, or the sample is already small)");
 
@@ -1400,6 +1401,30 @@ double normalised_term(Measure m, double sim, double target, const Tolerances& t
       return (sim - target) / tol.psi_deg;
   }
   return std::numeric_limits<double>::quiet_NaN();
+}
+
+CalibrationTargets load_calibration_targets(const std::string& table_path,
+                                            const std::string& curves_path) {
+  if (table_path.empty() && curves_path.empty())
+    throw TargetError(
+        "calibrate needs a target: a table (--target) and/or measured curves "
+        "(--target-curves)");
+  CalibrationTargets t;
+  t.table_path = table_path;
+  t.curves_path = curves_path;
+  if (!table_path.empty()) t.table = load_target_table(table_path);
+  if (!curves_path.empty()) {
+    t.curves = load_target_curves(curves_path);
+    if (table_path.empty()) t.table.origin = curves_path;
+    add_curve_pressures(t.table, t.curves);
+  }
+  return t;
+}
+
+void CalibrationTargets::apply_to(CalibrationOptions& opt) const {
+  opt.target_origin = table_path.empty() ? curves_path : table_path;
+  opt.curves = curves_path.empty() ? nullptr : &curves;
+  opt.curves_origin = curves_path;
 }
 
 CalibrationOutcome run_calibration(const TriaxConfig& base, const TargetTable& target,

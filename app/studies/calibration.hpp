@@ -76,6 +76,19 @@ struct CalibrationOutcome {
   bool within_tolerance = false;
 };
 
+// A calibration's targets as the user names them (the CLI's --target / --target-curves, the
+// studio panel's two files): a table and/or measured curves.
+struct CalibrationTargets {
+  TargetTable table;    // the table's rows, then the curves' pressures it lacks
+  TargetCurves curves;  // empty without curves
+  std::string table_path, curves_path;
+  // Sets opt.target_origin, opt.curves and opt.curves_origin (which then point into *this).
+  void apply_to(CalibrationOptions& opt) const;
+};
+// Either path may be empty, not both. Throws TargetError (the file, line and column).
+CalibrationTargets load_calibration_targets(const std::string& table_path,
+                                            const std::string& curves_path);
+
 // Throws ConfigError (bad --free / --bounds) and std::runtime_error (output directory).
 CalibrationOutcome run_calibration(const TriaxConfig& base, const TargetTable& target,
                                    const CalibrationOptions& opt, Evaluator& evaluator);

@@ -29,9 +29,10 @@ const char* curve_quantity_column(CurveQuantity c) {
   return kColumns[static_cast<int>(c)];
 }
 
-int TargetCurve::count(CurveQuantity c) const {
+int TargetCurve::count(CurveQuantity c, double up_to) const {
+  const std::vector<double>& v = value[static_cast<int>(c)];
   int n = 0;
-  for (double v : value[static_cast<int>(c)]) n += std::isfinite(v) ? 1 : 0;
+  for (size_t i = 0; i < v.size(); ++i) n += std::isfinite(v[i]) && eps1[i] <= up_to ? 1 : 0;
   return n;
 }
 

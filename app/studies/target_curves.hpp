@@ -10,6 +10,7 @@
 // divided by the measured curve's scale (the largest |q|, the range of epsv). A term of
 // 0.10 is 10 % of that scale off on average.
 #pragma once
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,8 @@ struct TargetCurve {
   std::vector<double> eps1;
   // Per quantity, parallel to eps1 (Pa for q); NaN where that point has no value.
   std::vector<double> value[kCurveQuantities];
-  int count(CurveQuantity c) const;  // points with a value
+  // Points with a value (at eps1 <= up_to).
+  int count(CurveQuantity c, double up_to = std::numeric_limits<double>::infinity()) const;
   bool has(CurveQuantity c) const { return count(c) >= 2; }
   // The scale the error is divided by: the largest |q|, or the range of epsv.
   double scale(CurveQuantity c) const;

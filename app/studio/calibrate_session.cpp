@@ -28,16 +28,8 @@ const char* calibration_state_name(CalibrationState s) {
 }
 
 CalibrateSession::CalibrateSession(CalibrationSetup setup) : setup_(std::move(setup)) {
-  // TargetError: line and column
-  if (setup_.target_path.empty() && setup_.curves_path.empty())
-    throw TargetError("no target: a target table and/or target curves");
-  if (!setup_.target_path.empty()) target_ = load_target_table(setup_.target_path);
-  if (!setup_.curves_path.empty()) {
-    curves_ = load_target_curves(setup_.curves_path);
-    if (setup_.target_path.empty()) target_.origin = setup_.curves_path;
-    add_curve_pressures(target_, curves_);
-  }
-  const ParameterSpace space(setup_.base, setup_.free, setup_.bounds);  // ConfigError: key
+  targets_ = load_calibration_targets(setup_.target_path, setup_.curves_path);  // TargetError
+  const ParameterSpace space(setup_.base, setup_.free, setup_.bounds);          // ConfigError: key
   work_.params = space.params();
   work_.phase = "starting";
   published_ = std::make_shared<const CalibrationProgress>(work_);
@@ -141,11 +133,7 @@ void CalibrateSession::run() {
   CalibrationOptions co;
   co.out_dir = setup_.out_dir;
   co.config_origin = setup_.config_origin;
-  co.target_origin = setup_.target_path.empty() ? setup_.curves_path : setup_.target_path;
-  if (!setup_.curves_path.empty()) {
-    co.curves = &curves_;
-    co.curves_origin = setup_.curves_path;
-  }
+  targets_.apply_to(co);
   co.free = setup_.free;
   co.bounds = setup_.bounds;
   co.budget_minutes = setup_.budget_minutes;
@@ -168,7 +156,7 @@ void CalibrateSession::run() {
     fo.stop = &stop_;
     auto farm = make_local_farm(fo);
     auto evaluator = make_farm_evaluator(*farm);
-    const CalibrationOutcome out = run_calibration(setup_.base, target_, co, *evaluator);
+    const CalibrationOutcome out = run_calibration(setup_.base, targets_.table, co, *evaluator);
     work_.exit_code = out.exit_code;
     work_.calibrated = out.calibrated;
     work_.runs = out.runs;

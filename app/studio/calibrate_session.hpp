@@ -18,8 +18,6 @@
 
 #include "app/studies/calibration.hpp"
 #include "app/studies/calibration_space.hpp"
-#include "app/studies/target_curves.hpp"
-#include "app/studies/target_table.hpp"
 #include "engine/triaxial_config.hpp"
 
 namespace triax::studio {
@@ -114,8 +112,8 @@ class CalibrateSession {
   bool finished() const { return finished_.load(); }
   const CalibrationSetup& setup() const { return setup_; }
   // The table with the curves' pressures added, and the curves (empty when none).
-  const studies::TargetTable& target() const { return target_; }
-  const studies::TargetCurves& curves() const { return curves_; }
+  const studies::TargetTable& target() const { return targets_.table; }
+  const studies::TargetCurves& curves() const { return targets_.curves; }
   // The latest published state (never null).
   std::shared_ptr<const CalibrationProgress> progress() const;
 
@@ -124,8 +122,7 @@ class CalibrateSession {
   void publish();  // worker: work_ -> a new immutable snapshot
 
   CalibrationSetup setup_;
-  studies::TargetTable target_;
-  studies::TargetCurves curves_;
+  studies::CalibrationTargets targets_;
   std::atomic<bool> stop_{false}, finished_{false};
   CalibrationProgress work_;  // the worker's copy (worker thread only)
   mutable std::mutex mu_;
