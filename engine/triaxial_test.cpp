@@ -30,8 +30,8 @@ constexpr int kHertzDtInterval = 50;  // steps
 // Under Hertz-Mindlin the first isotropic steps refresh it more often: a sample read from a
 // packing starts with overlaps near zero, where the bound stands on the reference overlap,
 // and walls closing at their speed limit press the first contacts far past it within a few
-// dozen steps (measured: soft grains, E 1.5-9 GPa, blew up at steps 12-46 of 50, 17 % of
-// 720 tests from packings). Every step for the first 100, every 10 up to 1,000; then as
+// dozen steps (measured: soft grains, E 1.5-9 GPa, blew up at steps 12-46 of 50, 95 of 720
+// tests from packings). Every step for the first 100, every 10 up to 1,000; then as
 // above. A function of the stage's step count, so a resumed test refreshes at the same steps.
 bool isotropic_dt_refresh(bool hertz_law, int64_t step) {
   if (!hertz_law) return step % kHertzDtInterval == 0;

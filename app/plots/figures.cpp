@@ -707,11 +707,13 @@ void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const
   const float row_h = (body.height() - 2 * lh) / 3;
   const Rect top{body.x0, body.y0, body.x1, body.y0 + 2 * row_h + lh};
   const Rect bottom{body.x0, top.y1 + lh, body.x1, body.y1};
-  // With the sample's porosity free, two more panels (E and psi against it): a 4 x 2 grid.
-  auto frees_porosity = [](const std::optional<Table>& t) {
-    return t && t->column("sample.porosity") >= 0;
+  // Which keys were free: the sensitivity runs' or the candidates' columns.
+  auto free_key = [&](const char* key) {
+    return (d.sensitivity && d.sensitivity->column(key) >= 0) ||
+           (d.candidates && d.candidates->column(key) >= 0);
   };
-  const bool porosity = frees_porosity(d.sensitivity) || frees_porosity(d.candidates);
+  // With the sample's porosity free, two more panels (E and psi against it): a 4 x 2 grid.
+  const bool porosity = free_key("sample.porosity");
   const auto cells = grid_cells(top, porosity ? 4 : 3, 2, lh);
 
   // 1. The objective of every candidate (log10) and the best so far.
@@ -743,10 +745,7 @@ void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const
     double y_scale;
   };
   // Hertz-Mindlin calibrations move the grains' E and nu where the linear law moves kn, alpha.
-  auto moves_grains = [](const std::optional<Table>& t) {
-    return t && t->column("material.kn_pa") < 0 && t->column("material.young_pa") >= 0;
-  };
-  const bool hertz = moves_grains(d.sensitivity) || moves_grains(d.candidates);
+  const bool hertz = !free_key("material.kn_pa") && free_key("material.young_pa");
   const Fig11 stiffness =
       hertz ? Fig11{"material.young_pa", "young_modulus_MPa", "E against grain E",
                     "grain E [Pa]",      "E [MPa]",           1}
