@@ -1,6 +1,6 @@
 # The README stays a newcomer's page that works: at most 200 lines; every `triax SUB ...` and
-# `triax-studio ...` line of its code blocks parses (`--help` of that command exits 0 and
-# lists every option the line uses); the quick-start targets exist (`make -n run`,
+# `triax-studio ...` line of its code blocks (and of docs/'s) parses (`--help` of that
+# command exits 0 and lists every option the line uses); the quick-start targets exist (`make -n run`,
 # `make -n test`); every page under docs/ is linked from it and every relative link of the
 # README and of docs/ leads to a file; `triax --help` lists each subcommand on one line.
 source "$(dirname "$0")/common.sh"
@@ -16,43 +16,44 @@ for target in run test; do
     fail "make -n $target: $(tail -3 "$work/make_$target.txt")"
 done
 
-# The command lines of the README's code blocks, one per line (continuations joined,
-# comments dropped), as: PROGRAM SUBCOMMAND OPTION...
-/usr/bin/python3 - "$src/README.md" >"$work/commands.txt" <<'PY'
-import re, shlex, sys
-text = open(sys.argv[1]).read()
-for block in re.findall(r"^```[a-z]*\n(.*?)^```", text, re.S | re.M):
-    for line in block.replace("\\\n", " ").splitlines():
-        line = re.sub(r"\s#\s.*$", "", line).strip()
-        first = (line.split() or [""])[0]
-        if first == "mpirun":
-            first = (line.split()[3:] or [""])[0]
-        if first.rsplit("/", 1)[-1] not in ("triax", "triax-studio"):
-            continue  # not a command of ours (make, a layout line)
-        try:
-            words = shlex.split(line)
-        except ValueError:
-            sys.exit("README: cannot split %r" % line)
-        if words[:1] == ["mpirun"]:  # mpirun -n N triax ...
-            words = words[3:]
-        if not words:
-            continue
-        prog = words[0].rsplit("/", 1)[-1]
-        if prog == "triax":
-            if len(words) < 2 or words[1].startswith("-"):
-                sys.exit("README: no subcommand in %r" % line)
-            sub, rest = words[1], words[2:]
-        elif prog == "triax-studio":
-            sub, rest = "-", words[1:]
-        else:
-            continue
-        opts = [w.split("=", 1)[0] for w in rest if w.startswith("-") and w != "-"]
-        print(prog, sub, *opts)
+# The command lines of the code blocks, one per line (continuations joined, comments
+# dropped), as: FILE PROGRAM SUBCOMMAND OPTION...
+/usr/bin/python3 - "$src" >"$work/commands.txt" <<'PY'
+import glob, os, re, shlex, sys
+src = sys.argv[1]
+pages = ["README.md"] + sorted(os.path.relpath(p, src) for p in
+                               glob.glob(os.path.join(src, "docs", "**", "*.md"), recursive=True))
+def commands(page, text):
+    for block in re.findall(r"^```[a-z]*\n(.*?)^```", text, re.S | re.M):
+        for line in block.replace("\\\n", " ").splitlines():
+            line = re.sub(r"\s#\s.*$", "", line).strip()
+            words = line.split()
+            while words[:1] in (["time"], ["srun"]):
+                words = words[1:]
+            if words[:1] == ["mpirun"]:  # mpirun -n N triax ...
+                words = words[3:]
+            if not words or words[0].rsplit("/", 1)[-1] not in ("triax", "triax-studio"):
+                continue  # not a command of ours (make, a layout line)
+            try:
+                words = shlex.split(" ".join(words))
+            except ValueError:
+                sys.exit("%s: cannot split %r" % (page, line))
+            prog = words[0].rsplit("/", 1)[-1]
+            if prog == "triax":
+                if len(words) < 2 or words[1].startswith("-"):
+                    sys.exit("%s: no subcommand in %r" % (page, line))
+                sub, rest = words[1], words[2:]
+            else:
+                sub, rest = "-", words[1:]
+            yield prog, sub, [w.split("=", 1)[0] for w in rest if w.startswith("-") and w != "-"]
+for page in pages:
+    for prog, sub, opts in commands(page, open(os.path.join(src, page)).read()):
+        print(page, prog, sub, *opts)
 PY
-n=$(wc -l <"$work/commands.txt")
+n=$(grep -c "^README.md " "$work/commands.txt" || true)
 [ "$n" -ge 10 ] || fail "only $n command lines found in README.md's code blocks"
 checked=0
-while read -r prog sub opts; do
+while read -r page prog sub opts; do
   if [ "$prog" = triax-studio ]; then
     [ -n "$studio" ] || { echo "skip (no studio built): triax-studio $opts"; continue; }
     help_cmd=("$studio" --help)
@@ -62,11 +63,11 @@ while read -r prog sub opts; do
   "${help_cmd[@]}" >"$work/help.txt" 2>&1 || fail "'${help_cmd[*]}' exits $?"
   for o in $opts; do
     grep -qE -- "(^|[^A-Za-z0-9_-])$o([^A-Za-z0-9_-]|$)" "$work/help.txt" ||
-      fail "README: '$prog $sub' uses $o, which '${help_cmd[*]}' does not list"
+      fail "$page: '$prog $sub' uses $o, which '${help_cmd[*]}' does not list"
   done
   checked=$((checked + 1))
 done <"$work/commands.txt"
-echo "README: $checked command lines parse"
+echo "README.md and docs/: $checked command lines parse"
 
 # Links: every docs page from the README; every relative link to an existing file.
 /usr/bin/python3 - "$src" <<'PY' || fail "links"
