@@ -6,13 +6,13 @@
 
 namespace triax {
 
+void Fnv1a::bytes(const void* p, size_t n) {
+  const auto* b = static_cast<const unsigned char*>(p);
+  for (size_t k = 0; k < n; ++k) h_ = (h_ ^ b[k]) * 1099511628211ull;
+}
+
 namespace {
-struct Fnv {
-  uint64_t h = 1469598103934665603ull;
-  void bytes(const void* p, size_t n) {
-    const auto* b = static_cast<const unsigned char*>(p);
-    for (size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
-  }
+struct Fnv : Fnv1a {
   template <class T>
   void value(const T& v) {
     bytes(&v, sizeof(T));
@@ -46,7 +46,7 @@ uint64_t state_hash(const World& w) {
     f.value(w.walls()[k].velocity);
     f.value(w.walls()[k].force);
   }
-  return f.h;
+  return f.digest();
 }
 
 }  // namespace triax

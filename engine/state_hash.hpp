@@ -1,9 +1,21 @@
 // A 64-bit FNV-1a hash over the whole dynamic state of a World (particles in id order,
 // contact history, walls, step count): equal hashes mean bitwise equal states.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 
 namespace triax {
 class World;
 uint64_t state_hash(const World& w);
+
+// The 64-bit FNV-1a digest that state_hash uses, fed bytes in pieces; the app's files
+// checksum their attributes with it too.
+class Fnv1a {
+ public:
+  void bytes(const void* p, size_t n);
+  uint64_t digest() const { return h_; }
+
+ private:
+  uint64_t h_ = 1469598103934665603ull;
+};
 }  // namespace triax

@@ -1,19 +1,19 @@
-// checkpoint.h5 (layout and atomic write in checkpoint_file.hpp), with HDF5's C API: the
+// checkpoint.h5 (layout and atomic write in checkpoint_file.hpp), on the HDF5 layer: the
 // arrays are plain typed vectors, and every failure becomes a CheckpointError that says
 // which file and which dataset.
 #include "app/formats/checkpoint_file.hpp"
 
 #include <fcntl.h>
-#include <hdf5.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <vector>
 
-#include "app/formats/hdf5_integrity.hpp"
+#include "app/formats/hdf5/easy.hpp"
 
 namespace triax {
 
@@ -21,57 +21,33 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Types {
-  hid_t file, mem;
-};
-Types types_of(ElemType t) {
+h5::Elem elem_of(ElemType t) {
   switch (t) {
     case ElemType::F64:
-      return {H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE};
+      return h5::Elem::F64;
     case ElemType::I64:
-      return {H5T_STD_I64LE, H5T_NATIVE_INT64};
+      return h5::Elem::I64;
     case ElemType::U32:
-      return {H5T_STD_U32LE, H5T_NATIVE_UINT32};
+      return h5::Elem::U32;
     case ElemType::U8:
-      return {H5T_STD_U8LE, H5T_NATIVE_UINT8};
+      return h5::Elem::U8;
   }
-  return {H5T_NATIVE_UINT8, H5T_NATIVE_UINT8};
+  return h5::Elem::U8;
 }
 
-// Closes an HDF5 handle at scope exit.
-struct Handle {
-  hid_t id = -1;
-  herr_t (*close)(hid_t) = nullptr;
-  Handle(hid_t i, herr_t (*c)(hid_t)) : id(i), close(c) {}
-  ~Handle() {
-    if (id >= 0 && close) close(id);
-  }
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  operator hid_t() const { return id; }
-};
-
-std::string hdf5_detail() {
-  const std::string s = hdf5_error_stack();
-  return s.empty() ? std::string("HDF5 error") : s;
-}
-
-void write_dataset(hid_t file, const std::string& path, ElemType type, const void* data,
+void write_dataset(h5::File& file, const std::string& path, ElemType type, const void* data,
                    size_t count, const std::string& file_path) {
-  const hsize_t dims[1] = {count}, maxdims[1] = {H5S_UNLIMITED};
-  Handle space(H5Screate_simple(1, dims, maxdims), H5Sclose);
-  Handle dcpl(checksummed_dcpl(1, dims, elem_size(type)), H5Pclose);
-  Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
-  H5Pset_create_intermediate_group(lcpl, 1);
-  const Types t = types_of(type);
-  Handle d(H5Dcreate2(file, path.c_str(), t.file, space, lcpl, dcpl, H5P_DEFAULT), H5Dclose);
-  if (d.id < 0 || (count > 0 && H5Dwrite(d, t.mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
-    throw CheckpointError(file_path + ": writing " + path + ": " + hdf5_detail());
+  try {
+    file.create_dataset(path, elem_of(type), {count}, h5::kChecksummed, h5::Mode::Create)
+        .write(data, elem_of(type));
+  } catch (const h5::Error& e) {
+    throw CheckpointError(file_path + ": writing " + e.what());
+  }
 }
 
 class FileWriter : public StateWriter {
  public:
-  FileWriter(hid_t file, std::string file_path) : file_(file), path_(std::move(file_path)) {}
+  FileWriter(h5::File& file, std::string file_path) : file_(file), path_(std::move(file_path)) {}
   void put(const std::string& name, ElemType type, const void* data, size_t count) override {
     if (name.empty() || name.find("..") != std::string::npos || name.front() == '/')
       throw CheckpointError(path_ + ": bad state array name '" + name + "'");
@@ -81,26 +57,22 @@ class FileWriter : public StateWriter {
   size_t bytes() const { return bytes_; }
 
  private:
-  hid_t file_;
+  h5::File& file_;
   std::string path_;
   size_t bytes_ = 0;
 };
 
-void write_text(hid_t file, const std::string& name, const std::string& text,
+void write_text(h5::File& file, const std::string& name, const std::string& text,
                 const std::string& path) {
   write_dataset(file, name, ElemType::U8, text.data(), text.size(), path);
 }
 
-void write_i64(hid_t file, const std::string& name, int64_t v, const std::string& path) {
+void write_i64(h5::File& file, const std::string& name, int64_t v, const std::string& path) {
   write_dataset(file, name, ElemType::I64, &v, 1, path);
 }
 
-void put_root_attr(hid_t file, const char* name, const std::string& text) {
-  Handle t(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(t, text.size() + 1);
-  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle a(H5Acreate2(file, name, t, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  if (a.id >= 0) H5Awrite(a, t, text.c_str());
+void put_root_attr(h5::File& file, const char* name, const std::string& text) {
+  file.set_attribute(name, text, h5::Mode::Create, h5::Text::CString);
 }
 
 void fsync_path(const std::string& p, bool directory) {
@@ -121,28 +93,35 @@ std::string previous_checkpoint_path(const std::string& path) {
 
 size_t write_checkpoint(const std::string& path, const std::string& config_toml,
                         const std::function<void(StateWriter&)>& fill) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const std::string tmp = path + ".tmp";
   size_t bytes = 0;
   {
-    Handle fapl(integrity_fapl(true), H5Pclose);
-    H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
-    Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose);
-    if (file.id < 0) throw CheckpointError(tmp + ": cannot create: " + hdf5_detail());
+    std::optional<h5::File> opened;
+    try {
+      opened.emplace(h5::File::create(tmp, h5::Format::V110, true));
+    } catch (const h5::Error& e) {
+      throw CheckpointError(e.what());
+    }
+    h5::File& file = *opened;
     write_i64(file, "/format_version", kCheckpointFormatVersion, tmp);
     write_i64(file, "/state_layout", kStateLayoutVersion, tmp);
     write_text(file, "/engine_version", triax::engine_version(), tmp);
     write_text(file, "/config_toml", config_toml, tmp);
-    put_root_attr(file, "format", "triax checkpoint " + std::to_string(kCheckpointFormatVersion));
-    put_root_attr(file, "engine_version", triax::engine_version());
+    try {
+      put_root_attr(file, "format", "triax checkpoint " + std::to_string(kCheckpointFormatVersion));
+      put_root_attr(file, "engine_version", triax::engine_version());
+    } catch (const h5::Error&) {
+      // only for people reading the file with h5dump: the datasets above hold the same
+    }
     FileWriter w(file, tmp);
     fill(w);
     bytes = w.bytes();
-    if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0)
-      throw CheckpointError(tmp + ": flush failed: " + hdf5_detail());
-    const hid_t id = file.id;
-    file.id = -1;
-    if (H5Fclose(id) < 0) throw CheckpointError(tmp + ": close failed: " + hdf5_detail());
+    try {
+      file.flush();
+      file.close();
+    } catch (const h5::Error& e) {
+      throw CheckpointError(e.what());
+    }
   }
   fsync_path(tmp, false);
   std::error_code ec;
@@ -170,7 +149,7 @@ size_t write_checkpoint(const std::string& path, const std::string& config_toml,
 
 struct CheckpointReader::Impl {
   std::string path;
-  hid_t file = -1;
+  std::optional<h5::File> file;
   std::string engine, config;
   struct Info {
     ElemType type;
@@ -185,27 +164,19 @@ struct CheckpointReader::Impl {
 
   // Reads a whole 1-D dataset of `type`, naming it on any failure.
   std::vector<unsigned char> read(const std::string& dpath, ElemType type) const {
-    Handle d(H5Dopen2(file, dpath.c_str(), H5P_DEFAULT), H5Dclose);
-    if (d.id < 0) fail(dpath + ": missing or unreadable (" + hdf5_detail() + ")");
-    Handle space(H5Dget_space(d), H5Sclose);
-    if (H5Sget_simple_extent_ndims(space) != 1) fail(dpath + ": not a 1-D array");
-    hsize_t n = 0;
-    H5Sget_simple_extent_dims(space, &n, nullptr);
-    const Types t = types_of(type);
-    Handle ft(H5Dget_type(d), H5Tclose);
-    if (H5Tequal(ft, t.file) <= 0)
-      fail(dpath + ": holds another type than " + std::string(elem_type_name(type)));
-    if (n > (hsize_t(1) << 40) / elem_size(type)) fail(dpath + ": implausibly large");
-    if (const std::string why = implausible_storage(d, double(n) * double(elem_size(type)));
-        !why.empty())
-      fail(dpath + ": damaged (" + why + ")");
-    std::vector<unsigned char> bytes(n * elem_size(type));
-    if (n > 0 && H5Dread(d, t.mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()) < 0) {
-      const std::string stack = hdf5_detail();
-      fail(dpath + (hdf5_checksum_failed(stack) ? ": damaged (Fletcher-32 checksum mismatch)"
-                                                : ": cannot be read (" + stack + ")"));
+    try {
+      const h5::Dataset d = file->dataset(dpath);
+      const std::vector<uint64_t> shape = d.shape();
+      if (shape.size() != 1) fail(dpath + ": not a 1-D array");
+      if (!d.holds(elem_of(type)))
+        fail(dpath + ": holds another type than " + std::string(elem_type_name(type)));
+      if (shape[0] > (uint64_t(1) << 40) / elem_size(type)) fail(dpath + ": implausibly large");
+      std::vector<unsigned char> bytes(shape[0] * elem_size(type));
+      d.read(bytes.data(), elem_of(type));  // storage checked first, then Fletcher-32
+      return bytes;
+    } catch (const h5::Error& e) {  // missing, unreadable or damaged: e names dpath
+      fail(e.what());
     }
-    return bytes;
   }
   std::string text(const std::string& dpath) const {
     const std::vector<unsigned char> b = read(dpath, ElemType::U8);
@@ -220,32 +191,19 @@ struct CheckpointReader::Impl {
   }
 };
 
-namespace {
-struct Walk {
-  std::vector<std::string> datasets;
-};
-herr_t visit(hid_t, const char* name, const H5O_info_t* info, void* data) {
-  if (info->type == H5O_TYPE_DATASET) static_cast<Walk*>(data)->datasets.push_back(name);
-  return 0;
-}
-}  // namespace
-
 CheckpointReader::CheckpointReader(const std::string& path, bool verify)
     : impl_(std::make_unique<Impl>()) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   Impl& m = *impl_;
   m.path = path;
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) m.fail("no such file");
-  if (H5Fis_hdf5(path.c_str()) <= 0) m.fail("not an HDF5 file (truncated or damaged?)");
-  {
-    Handle fapl(integrity_fapl(true), H5Pclose);
-    m.file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
-    // (read the error before the next call clears it)
-    if (m.file < 0) m.fail("cannot open (truncated or damaged?): " + hdf5_detail());
+  if (!h5::File::is_hdf5(path)) m.fail("not an HDF5 file (truncated or damaged?)");
+  try {
+    m.file.emplace(h5::File::open(path, h5::Format::V110));
+  } catch (const h5::Error& e) {
+    m.fail("cannot open (truncated or damaged?): " + std::string(e.what()));
   }
-  if (H5Lexists(m.file, "/format_version", H5P_DEFAULT) <= 0)
-    m.fail("not a triax checkpoint (no /format_version)");
+  if (!m.file->has("/format_version")) m.fail("not a triax checkpoint (no /format_version)");
   const int64_t format = m.i64("/format_version");
   if (format != kCheckpointFormatVersion)
     m.fail("checkpoint format version " + std::to_string(format) + ", this triax reads version " +
@@ -258,28 +216,30 @@ CheckpointReader::CheckpointReader(const std::string& path, bool verify)
   m.config = m.text("/config_toml");
   if (!verify) return;
   // Every dataset read once now: a damaged one is found before anything is restored.
-  Walk walk;
-  if (H5Ovisit(m.file, H5_INDEX_NAME, H5_ITER_INC, visit, &walk) < 0)
-    m.fail("cannot list its datasets (damaged?): " + hdf5_detail());
-  for (const std::string& name : walk.datasets) {
+  std::vector<std::string> datasets;
+  try {
+    datasets = m.file->datasets_below();
+  } catch (const h5::Error& e) {
+    m.fail(e.what());
+  }
+  for (const std::string& name : datasets) {
     if (name.rfind("state/", 0) != 0) continue;
-    Handle d(H5Dopen2(m.file, name.c_str(), H5P_DEFAULT), H5Dclose);
-    if (d.id < 0) m.fail("/" + name + ": cannot open: " + hdf5_detail());
-    Handle ft(H5Dget_type(d), H5Tclose);
-    ElemType type = ElemType::U8;
-    bool known = false;
-    for (ElemType t : {ElemType::F64, ElemType::I64, ElemType::U32, ElemType::U8})
-      if (H5Tequal(ft, types_of(t).file) > 0) type = t, known = true;
-    if (!known) m.fail("/" + name + ": of a type a checkpoint never holds");
-    std::vector<unsigned char> b = m.read("/" + name, type);
-    const size_t n = b.size() / elem_size(type);
-    m.arrays[name.substr(6)] = {type, n, std::move(b)};
+    std::optional<ElemType> type;
+    try {
+      const std::optional<h5::Elem> e = m.file->dataset("/" + name).elem();
+      for (ElemType t : {ElemType::F64, ElemType::I64, ElemType::U32, ElemType::U8})
+        if (e == elem_of(t)) type = t;
+    } catch (const h5::Error& e) {
+      m.fail(e.what());
+    }
+    if (!type) m.fail("/" + name + ": of a type a checkpoint never holds");
+    std::vector<unsigned char> b = m.read("/" + name, *type);
+    const size_t n = b.size() / elem_size(*type);
+    m.arrays[name.substr(6)] = {*type, n, std::move(b)};
   }
 }
 
-CheckpointReader::~CheckpointReader() {
-  if (impl_->file >= 0) H5Fclose(impl_->file);
-}
+CheckpointReader::~CheckpointReader() = default;
 
 const std::string& CheckpointReader::path() const {
   return impl_->path;

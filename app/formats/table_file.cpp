@@ -1,10 +1,10 @@
 #include "app/formats/table_file.hpp"
 
-#include <H5Cpp.h>
-
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+
+#include "app/formats/hdf5/easy.hpp"
 
 namespace triax {
 
@@ -55,37 +55,23 @@ void write_table_h5(const std::string& path, const std::string& group, const Tab
                     const std::vector<std::pair<std::string, std::string>>& attributes) {
   const std::string tmp = path + ".tmp";
   try {
-    H5::Exception::dontPrint();
-    H5::H5File f(tmp, H5F_ACC_TRUNC);
-    H5::StrType text(H5::PredType::C_S1, H5T_VARIABLE);
-    const H5::DataSpace scalar(H5S_SCALAR);
-    for (const auto& [k, v] : attributes) {
-      H5::Attribute a = f.openGroup("/").createAttribute(k, text, scalar);
-      a.write(text, v);
-    }
-    H5::Group g = f.createGroup(group);
+    // Plain (contiguous, variable-length text) for other tools: nothing here is replayed.
+    h5::File f = h5::File::create(tmp);
+    for (const auto& [k, v] : attributes)
+      f.set_attribute(k, v, h5::Mode::Create, h5::Text::Variable);
+    h5::Group g = f.create_group(group);
     std::string order;
-    const hsize_t n = t.rows();
     for (const TableColumn& col : t.columns) {
       order += (order.empty() ? "" : ",") + col.name;
-      const H5::DataSpace space(1, &n);
-      H5::DataSet d;
-      if (col.is_text) {
-        d = g.createDataSet(col.name, text, space);
-        std::vector<const char*> p;
-        for (const std::string& s : col.texts) p.push_back(s.c_str());
-        if (n) d.write(p.data(), text);
-      } else {
-        d = g.createDataSet(col.name, H5::PredType::NATIVE_DOUBLE, space);
-        if (n) d.write(col.numbers.data(), H5::PredType::NATIVE_DOUBLE);
-      }
-      H5::Attribute u = d.createAttribute("unit", text, scalar);
-      u.write(text, col.unit);
+      h5::Dataset d = col.is_text ? h5::write_texts(g, col.name, col.texts, h5::Mode::Create)
+                                  : h5::write(g, col.name, std::span<const double>(col.numbers),
+                                              h5::Mode::Create, h5::kContiguous);
+      d.set_attribute("unit", col.unit, h5::Mode::Create, h5::Text::Variable);
     }
-    H5::Attribute a = g.createAttribute("columns", text, scalar);
-    a.write(text, order);
-  } catch (const H5::Exception& e) {
-    throw std::runtime_error("cannot write '" + path + "': " + e.getDetailMsg());
+    g.set_attribute("columns", order, h5::Mode::Create, h5::Text::Variable);
+    f.close();
+  } catch (const h5::Error& e) {
+    throw std::runtime_error("cannot write '" + path + "': " + e.what());
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
     throw std::runtime_error("cannot replace '" + path + "'");

@@ -1,7 +1,6 @@
 # Studies: sweeps (and calibration) drive the engine from above. The evaluation farm runs
 # batches of tests locally (threads) or under mpirun; MPI is optional at build time.
 find_package(MPI COMPONENTS CXX)
-find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 
@@ -16,7 +15,7 @@ add_library(triax_studies STATIC
 target_include_directories(triax_studies PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(triax_studies
   PUBLIC triax_engine triax_formats Threads::Threads
-  PRIVATE hdf5::hdf5_cpp hdf5::hdf5 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 if(MPI_CXX_FOUND)
   target_sources(triax_studies PRIVATE mpi_farm.cpp)
   target_compile_definitions(triax_studies PRIVATE TRIAX_HAVE_MPI=1)

@@ -1,7 +1,5 @@
 #include "app/studies/sweep_report.hpp"
 
-#include <H5Cpp.h>
-
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/formats/config_file.hpp"
+#include "app/formats/hdf5/easy.hpp"
 #include "app/studies/job_record.hpp"
 #include "engine/macro.hpp"
 
@@ -180,24 +179,17 @@ std::string report_csv(const SweepReport& r) {
 
 namespace {
 void write_h5(const std::string& path, const SweepReport& r) {
-  H5::Exception::dontPrint();
-  H5::H5File f(path, H5F_ACC_TRUNC);
-  H5::Group rows = f.createGroup("/rows");
-  const hsize_t n = r.lines.size();
-  H5::DataSpace space(1, &n);
+  h5::File f = h5::File::create(path);
+  h5::Group rows = f.create_group("/rows");
   auto strings = [&](const std::string& name, auto&& get) {
     std::vector<std::string> v;
     for (const SweepLine& l : r.lines) v.push_back(get(l));
-    std::vector<const char*> p;
-    for (const auto& s : v) p.push_back(s.c_str());
-    H5::StrType t(H5::PredType::C_S1, H5T_VARIABLE);
-    rows.createDataSet(name, t, space).write(p.data(), t);
+    h5::write_texts(rows, name, v, h5::Mode::Create);
   };
   auto numbers = [&](const std::string& name, auto&& get) {
     std::vector<double> v;
     for (const SweepLine& l : r.lines) v.push_back(get(l));
-    rows.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space)
-        .write(v.data(), H5::PredType::NATIVE_DOUBLE);
+    h5::write(rows, name, std::span<const double>(v), h5::Mode::Create, h5::kContiguous);
   };
   numbers("row", [](const SweepLine& l) { return double(l.index); });
   for (size_t c = 0; c < r.keys.size(); ++c)
@@ -225,13 +217,10 @@ void write_h5(const std::string& path, const SweepReport& r) {
       g.push_back(l.group);
       phi.push_back(l.envelope_phi_deg);
     }
-  H5::Group env = f.createGroup("/envelopes");
-  const hsize_t m = g.size();
-  H5::DataSpace es(1, &m);
-  env.createDataSet("series_group", H5::PredType::NATIVE_DOUBLE, es)
-      .write(g.data(), H5::PredType::NATIVE_DOUBLE);
-  env.createDataSet("friction_angle_deg", H5::PredType::NATIVE_DOUBLE, es)
-      .write(phi.data(), H5::PredType::NATIVE_DOUBLE);
+  h5::Group env = f.create_group("/envelopes");
+  h5::write(env, "series_group", std::span<const double>(g), h5::Mode::Create, h5::kContiguous);
+  h5::write(env, "friction_angle_deg", std::span<const double>(phi), h5::Mode::Create,
+            h5::kContiguous);
 }
 }  // namespace
 
@@ -241,8 +230,8 @@ void write_report(const std::string& dir, const SweepReport& r) {
   const std::string tmp = h5 + ".tmp";
   try {
     write_h5(tmp, r);
-  } catch (const H5::Exception& e) {
-    throw std::runtime_error(h5 + ": " + e.getDetailMsg());
+  } catch (const triax::h5::Error& e) {
+    throw std::runtime_error(h5 + ": " + e.what());
   }
   if (std::rename(tmp.c_str(), h5.c_str()) != 0) throw std::runtime_error(h5 + ": rename failed");
 }

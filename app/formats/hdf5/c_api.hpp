@@ -1,0 +1,58 @@
+// The layer's own view of libhdf5 (included by app/formats/hdf5/*.cpp only): the C types
+// behind the layer's enums, and turning a failed call into a typed error with HDF5's reason.
+// Version differences of libhdf5 are handled here and nowhere else.
+#pragma once
+#include <hdf5.h>
+
+#include <string>
+#include <type_traits>
+
+#include "app/formats/hdf5/file.hpp"
+
+namespace triax::h5::detail {
+
+static_assert(std::is_same_v<hid_t, Id>, "h5::Id must be hid_t");
+
+// Silences libhdf5's own printing of its error stack (errors become exceptions instead).
+void quiet();
+// The messages of the current HDF5 error stack, innermost first, "; "-separated (e.g.
+// "data error detected by Fletcher32 checksum; ..."); empty if none.
+std::string error_stack();
+std::string innermost(const std::string& stack);
+// The stack says a checksum failed (a damaged file).
+bool checksum_failed(const std::string& stack);
+
+// Throws E for `object`: "what (HDF5's innermost reason)". Read the stack before any other
+// HDF5 call clears it.
+template <class E = Error>
+[[noreturn]] void fail(const std::string& object, const std::string& what) {
+  const std::string why = innermost(error_stack());
+  throw E(object, why.empty() ? what : what + " (" + why + ")");
+}
+// A new identifier, or fail(object, what).
+inline Handle check(hid_t id, Handle::Kind kind, const std::string& object,
+                    const std::string& what) {
+  if (id < 0) fail(object, what);
+  return Handle(id, kind);
+}
+inline void check(herr_t rc, const std::string& object, const std::string& what) {
+  if (rc < 0) fail(object, what);
+}
+
+hid_t file_type(Elem e);  // predefined (never closed)
+hid_t mem_type(Elem e);
+
+// The file and memory types of a Type; owned ones are closed with this.
+struct Types {
+  Handle file_owned, mem_owned;
+  hid_t file = -1, mem = -1;
+};
+Types types_of(const Type& t, const std::string& object);
+
+// Reads all of dataset `d` (its plausibility checked) into `out` as `mem`, naming `object`.
+void read_dataset(hid_t d, hid_t mem, void* out, const std::string& object);
+
+// Releases what a read of variable-length strings allocated.
+void reclaim_strings(hid_t type, hid_t space, void* buf);
+
+}  // namespace triax::h5::detail
