@@ -9,7 +9,8 @@ class World;
 uint64_t state_hash(const World& w);
 
 // The 64-bit FNV-1a digest that state_hash uses, fed bytes in pieces; the app's files
-// checksum their attributes with it too.
+// checksum their attributes with it too. Its offset basis (1469598103934665603) is not the
+// published one: kept, since the state hash and every stored digest depend on it.
 class Fnv1a {
  public:
   void bytes(const void* p, size_t n);

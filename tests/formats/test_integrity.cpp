@@ -296,4 +296,24 @@ TEST_F(Integrity, CheckpointsRefuseDamageTruncationAndOtherVersions) {
   refused(file("missing.h5"), "no such file");
 }
 
+// tests/formats/data/checkpoint_c_api_writer.h5 was written before the HDF5 layer: it still
+// opens, verifies and reads back.
+TEST(IntegrityOfOlderFiles, CheckpointFromBeforeTheLayerReads) {
+  const CheckpointReader r(std::string(TRIAX_SOURCE_DIR) +
+                           "/tests/formats/data/checkpoint_c_api_writer.h5");
+  EXPECT_EQ(r.config_toml(), "[test]\nsigma3 = 1\n");
+  EXPECT_EQ(r.engine_version().rfind("triax-engine ", 0), 0u) << r.engine_version();
+  std::vector<double> x;
+  get_array(r, "world/particles/x", x);
+  ASSERT_EQ(x.size(), 3000u);
+  EXPECT_EQ(x[2999], 0.5 * 2999);
+  std::vector<uint32_t> ids;
+  get_array(r, "world/particles/id", ids);
+  EXPECT_EQ(ids, (std::vector<uint32_t>{3, 1, 2}));
+  std::vector<uint8_t> flags;
+  get_array(r, "session/flags", flags);
+  EXPECT_EQ(flags, (std::vector<uint8_t>{1, 0, 1}));
+  EXPECT_EQ(get_value<int64_t>(r, "world/step"), 77);
+}
+
 }  // namespace triax

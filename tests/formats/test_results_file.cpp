@@ -17,6 +17,7 @@
 
 #include "app/formats/config_file.hpp"
 #include "app/formats/results_file.hpp"
+#include "engine/state_hash.hpp"
 
 namespace triax {
 namespace {
@@ -445,6 +446,63 @@ TEST_F(ResultsFile, WriteTextFile) {
   } catch (const ResultsError& e) {
     EXPECT_EQ(std::string(e.what()).rfind(file("missing/a.txt") + ": ", 0), 0u);
   }
+}
+
+// tests/formats/data/results_cpp_api_writer.h5 was written by the writer on the HDF5 C++
+// API (before the HDF5 layer): it must still verify (its attribute digests recomputed the
+// same way) and read back the same values.
+TEST(ResultsFileWrittenBefore, CppApiWriterFileVerifiesAndReads) {
+  const std::string path =
+      std::string(TRIAX_SOURCE_DIR) + "/tests/formats/data/results_cpp_api_writer.h5";
+  ResultsReader r(path);
+  EXPECT_NO_THROW(r.verify());
+  const std::vector<CurvePoint> curve = r.curve();
+  ASSERT_EQ(curve.size(), 12u);
+  EXPECT_EQ(curve[7].step, 7);
+  EXPECT_EQ(curve[7].q, 7000.0);
+  EXPECT_EQ(curve[7].time, 1.0);
+  EXPECT_EQ(curve[1].eps1, 1e-4);
+  ASSERT_EQ(r.snapshot_count(), 2u);
+  const Snapshot s0 = r.snapshot(0);
+  EXPECT_EQ(s0.step, 1001);
+  EXPECT_EQ(s0.test.stage, "shear");
+  ASSERT_EQ(s0.positions.size(), 4u);
+  EXPECT_EQ(s0.positions[3][1], 0.2 * 3 + 1);
+  ASSERT_EQ(s0.contacts.size(), 3u);
+  EXPECT_EQ(s0.contacts[2].b, 4000000000u - 2);
+  EXPECT_TRUE(s0.contacts[1].sliding);
+  EXPECT_EQ(s0.walls[5].stress, 7.0);
+  EXPECT_EQ(r.snapshot(1).positions.size(), 3u);
+  const auto sum = r.summary();
+  ASSERT_TRUE(sum.has_value());
+  EXPECT_EQ(sum->status, "completed");
+  EXPECT_EQ(sum->particles, 40);
+  EXPECT_TRUE(std::isnan(sum->macro.dilatancy_deg));
+  const auto fin = r.fabric("final");
+  ASSERT_TRUE(fin.has_value());
+  EXPECT_EQ(fin->radius.counts, (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(fin->radius.quantity, "x");
+  EXPECT_EQ(r.config().test.sigma3, 150e3);
+}
+
+// The attribute digests are the engine's FNV-1a (engine/state_hash.hpp). Its offset basis is
+// 1469598103934665603, not the published 14695981039346656037 (a digit short): the state
+// hash and every stored digest depend on it, so it must not be "corrected".
+TEST(ResultsFileDigest, IsTheEnginesFnv1a) {
+  auto fnv = [](const std::string& s) {
+    Fnv1a f;
+    f.bytes(s.data(), s.size());
+    return f.digest();
+  };
+  constexpr uint64_t kBasis = 1469598103934665603ull, kPrime = 1099511628211ull;
+  EXPECT_EQ(fnv(""), kBasis);
+  EXPECT_EQ(fnv("a"), (kBasis ^ uint64_t{'a'}) * kPrime);
+  EXPECT_EQ(fnv("ab"), (((kBasis ^ uint64_t{'a'}) * kPrime) ^ uint64_t{'b'}) * kPrime);
+  Fnv1a pieces;  // fed in pieces: the same digest
+  pieces.bytes("foo", 3);
+  pieces.bytes("bar", 3);
+  EXPECT_EQ(pieces.digest(), fnv("foobar"));
+  EXPECT_NE(fnv("foobar"), fnv("foobaz"));
 }
 
 }  // namespace

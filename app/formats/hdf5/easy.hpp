@@ -26,8 +26,9 @@ template <class T>
 Dataset write(Node& at, const std::string& name, std::span<const T> v, uint64_t cols, Mode mode,
               const Storage& s = kChecksummed) {
   if (cols == 0 || v.size() % cols != 0)
-    throw ShapeError(at.path(), name + ": " + std::to_string(v.size()) +
-                                    " values are no whole rows of " + std::to_string(cols));
+    throw ShapeError(
+        at.child_path(name),
+        std::to_string(v.size()) + " values are no whole rows of " + std::to_string(cols));
   Dataset d = at.create_dataset(name, elem_of<T>(), {v.size() / cols, cols}, s, mode);
   d.write(v.data(), elem_of<T>());
   return d;

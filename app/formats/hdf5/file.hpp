@@ -39,7 +39,8 @@ class Handle {
 // Something that carries attributes: a file's root, a group or a dataset.
 class Object {
  public:
-  const std::string& path() const { return path_; }  // inside the file ("/curve")
+  const std::string& path() const { return path_; }       // inside the file ("/curve")
+  std::string child_path(const std::string& name) const;  // of a member: "/curve/name"
   Id id() const { return h_.id(); }
 
   bool has_attribute(const std::string& name) const;
@@ -67,7 +68,6 @@ class Object {
  protected:
   Object() = default;
   Object(Handle h, std::string path) : h_(std::move(h)), path_(std::move(path)) {}
-  std::string child_path(const std::string& name) const;
   Handle h_;
   std::string path_;
 };
