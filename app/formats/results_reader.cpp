@@ -206,8 +206,7 @@ void verify_node(const h5::Node& g) {
     } catch (const h5::Damaged&) {
       throw;
     } catch (const h5::Error& e) {
-      throw h5::Damaged(e.object(),
-                        "damaged (" + std::string(e.what()).substr(e.object().size() + 2) + ")");
+      throw h5::Damaged(e.object(), "damaged (" + e.detail() + ")");
     }
   }
 }

@@ -162,8 +162,7 @@ void ResultsWriter::write_snapshot(const Snapshot& s) {
     for (int w = 0; w < 6; ++w)
       walls[w] = {s.walls[w].axis, s.walls[w].side, s.walls[w].position, s.walls[w].force,
                   s.walls[w].stress};
-    h5::write_rows(g, "walls", walls, 6, results::wall_row(), Mode::Create,
-                   {true, false, 0, 0});  // fixed size: six walls
+    h5::write_rows(g, "walls", walls, 6, results::wall_row(), Mode::Create, h5::kChecksummedFixed);
 
     g.set_attribute("time_s", s.time);
     g.set_attribute("stage", s.test.stage);

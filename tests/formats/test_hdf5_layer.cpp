@@ -146,7 +146,7 @@ TEST_F(Hdf5Layer, CompoundRowsRoundTripByMemberName) {
   {
     h5::File f = h5::File::create(path_);
     h5::write_rows(f, "/rows", rows.data(), rows.size(), row_type(), Mode::Create,
-                   {true, false, 0, 0});
+                   h5::kChecksummedFixed);
   }
   const h5::File f = h5::File::open(path_);
   const std::vector<Row> back = h5::read_rows<Row>(f, "/rows", row_type());
@@ -229,7 +229,7 @@ TEST_F(Hdf5Layer, AppendGrowsAnExtendibleDataset) {
     m2.append(m.data(), 1, h5::Elem::F64);
     // A dataset of fixed size cannot grow.
     h5::Dataset fixed =
-        h5::write(f, "/fixed", std::span<const double>(m), Mode::Create, {true, false, 0, 0});
+        h5::write(f, "/fixed", std::span<const double>(m), Mode::Create, h5::kChecksummedFixed);
     expect_error_naming<h5::Error>([&] { fixed.append(m.data(), 1, h5::Elem::F64); }, "/fixed");
     f.flush();
   }

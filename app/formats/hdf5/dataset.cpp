@@ -109,9 +109,8 @@ Dataset Node::dataset(const std::string& name) const {
   const std::string p = child_path(name);
   // A link table damaged on disk can hide a dataset: that, too, names it.
   if (!has(name)) throw NotFound(p, "missing");
-  return Dataset(check(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), K::Dataset, p,
-                       "cannot be opened (damaged?)"),
-                 p);
+  return Dataset(
+      check(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), K::Dataset, p, "cannot be opened"), p);
 }
 
 Dataset Node::create_dataset(const std::string& name, const Type& t,

@@ -9,12 +9,15 @@ namespace triax::h5 {
 
 class Error : public std::runtime_error {
  public:
-  Error(std::string object, const std::string& what)
-      : std::runtime_error(object + ": " + what), object_(std::move(object)) {}
+  Error(std::string object, std::string detail)
+      : std::runtime_error(object + ": " + detail),
+        object_(std::move(object)),
+        detail_(std::move(detail)) {}
   const std::string& object() const { return object_; }  // the path inside the file
+  const std::string& detail() const { return detail_; }  // what() after "object: "
 
  private:
-  std::string object_;
+  std::string object_, detail_;
 };
 
 // The file, group, dataset or attribute does not exist (or a damaged link table hides it).

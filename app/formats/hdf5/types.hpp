@@ -77,6 +77,8 @@ struct Storage {
 };
 // Chunked, Fletcher-32, extendible: every dataset of results.h5 and checkpoint.h5.
 inline constexpr Storage kChecksummed{};
+// The same, of fixed size (a table that never grows).
+inline constexpr Storage kChecksummedFixed{true, false, 0, 0};
 // One contiguous block, fixed size, no checksum: plain tables for other tools.
 inline constexpr Storage kContiguous{false, false, 0, 0};
 
