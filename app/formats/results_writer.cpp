@@ -20,7 +20,7 @@ using results::guard;
 struct ResultsWriter::Impl {
   std::string path;
   std::optional<h5::File> file;
-  std::optional<h5::Dataset> curve;
+  std::optional<h5::Appender> curve;
   size_t snapshots = 0;
   ShearReference shear_reference;  // for the derived fields (snapshot_fields.hpp)
 };
@@ -46,7 +46,8 @@ ResultsWriter::ResultsWriter(const std::string& path, const TriaxConfig& cfg)
   });
   guard(path, "creating /curve", [&] {
     impl_->curve.emplace(impl_->file->create_dataset("/curve", results::curve_row(), {0},
-                                                     results::kCurveStorage, Mode::Create));
+                                                     results::kCurveStorage, Mode::Create),
+                         results::curve_row());
     impl_->file->create_group("/snapshots");
     impl_->file->create_group("/fabric");
   });
@@ -70,7 +71,7 @@ void ResultsWriter::flush() {
 
 void ResultsWriter::append_curve(const CurvePoint& p) {
   guard(impl_->path, "appending to /curve", [&] {
-    impl_->curve->append(&p, 1, results::curve_row());
+    impl_->curve->append(&p, 1);
     // Flushed per row so that a killed run keeps every recorded point (~µs per row).
     impl_->file->flush();
   });

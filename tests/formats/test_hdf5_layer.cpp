@@ -217,12 +217,15 @@ TEST_F(Hdf5Layer, AppendGrowsAnExtendibleDataset) {
   const std::vector<Row> rows{{1, 0.5, -1, 1}, {2, 1.5, -2, 0}};
   {
     h5::File f = h5::File::create(path_, h5::Format::V18);
-    h5::Dataset d = f.create_dataset("/curve", row_type(), {0}, {true, true, 4, 4}, Mode::Create);
+    h5::Appender curve(
+        f.create_dataset("/curve", row_type(), {0}, {true, true, 4, 4}, Mode::Create), row_type());
     for (int k = 0; k < 10; ++k) {  // crosses chunk borders (4 rows a chunk)
       const Row r{k, 0.25 * k, -0.5 * k, static_cast<uint8_t>(k % 2)};
-      d.append(&r, 1, row_type());
+      curve.append(&r, 1);
     }
-    d.append(rows.data(), rows.size(), row_type());
+    curve.append(rows.data(), rows.size());
+    EXPECT_EQ(curve.rows(), 12u);
+    EXPECT_EQ(curve.dataset().shape(), std::vector<uint64_t>{12});
     std::vector<double> m{1, 2, 3};
     h5::Dataset m2 = f.create_dataset("/m", h5::Elem::F64, {0, 3}, h5::kChecksummed, Mode::Create);
     m2.append(m.data(), 1, h5::Elem::F64);

@@ -83,26 +83,49 @@ void Dataset::write(const void* data, const Type& t) {
   check(H5Dwrite(id(), types.mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), path_, "cannot write");
 }
 
-void Dataset::append(const void* data, uint64_t rows, const Type& t) {
-  std::vector<uint64_t> dims = shape();
-  if (dims.empty()) throw ShapeError(path_, "a scalar cannot grow");
-  const uint64_t start = dims[0];
-  dims[0] += rows;
+namespace {
+// Writes `rows` rows of `mem` after row `start` of `d`, whose new extent is `dims`.
+void write_rows_at(const Dataset& d, const std::vector<uint64_t>& dims, uint64_t start,
+                   uint64_t rows, hid_t mem, const void* data) {
   const std::vector<hsize_t> extent(dims.begin(), dims.end());
-  check(H5Dset_extent(id(), extent.data()), path_, "cannot grow (not extendible?)");
+  check(H5Dset_extent(d.id(), extent.data()), d.path(), "cannot grow (not extendible?)");
   if (rows == 0) return;
-  Handle file_space = check(H5Dget_space(id()), K::Space, path_, "no dataspace");
+  Handle file_space = check(H5Dget_space(d.id()), K::Space, d.path(), "no dataspace");
   std::vector<hsize_t> offset(dims.size(), 0), count(extent);
   offset[0] = start;
   count[0] = rows;
   check(H5Sselect_hyperslab(file_space.id(), H5S_SELECT_SET, offset.data(), nullptr, count.data(),
                             nullptr),
-        path_, "cannot select the new rows");
+        d.path(), "cannot select the new rows");
   Handle mem_space = check(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr),
-                           K::Space, path_, "dataspace");
-  detail::Types types = detail::types_of(t, path_);
-  check(H5Dwrite(id(), types.mem, mem_space.id(), file_space.id(), H5P_DEFAULT, data), path_,
+                           K::Space, d.path(), "dataspace");
+  check(H5Dwrite(d.id(), mem, mem_space.id(), file_space.id(), H5P_DEFAULT, data), d.path(),
         "cannot append");
+}
+}  // namespace
+
+void Dataset::append(const void* data, uint64_t rows, const Type& t) {
+  std::vector<uint64_t> dims = shape();
+  if (dims.empty()) throw ShapeError(path_, "a scalar cannot grow");
+  const uint64_t start = dims[0];
+  dims[0] += rows;
+  detail::Types types = detail::types_of(t, path_);
+  write_rows_at(*this, dims, start, rows, types.mem, data);
+}
+
+Appender::Appender(Dataset d, const Type& t) : d_(std::move(d)), shape_(d_.shape()) {
+  if (shape_.empty()) throw ShapeError(d_.path(), "a scalar cannot grow");
+  rows_ = shape_[0];
+  detail::Types types = detail::types_of(t, d_.path());
+  mem_owned_ = std::move(types.mem_owned.valid() ? types.mem_owned : types.file_owned);
+  mem_ = types.mem;
+}
+
+void Appender::append(const void* rows, uint64_t n) {
+  std::vector<uint64_t> dims = shape_;
+  dims[0] = rows_ + n;
+  write_rows_at(d_, dims, rows_, n, mem_, rows);
+  rows_ += n;
 }
 
 Dataset Node::dataset(const std::string& name) const {

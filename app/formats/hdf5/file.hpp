@@ -101,6 +101,23 @@ class Dataset : public Object {
   using Object::Object;
 };
 
+// Appends rows to an extendible dataset (a curve written as the run goes), the memory type
+// built once rather than per row.
+class Appender {
+ public:
+  Appender(Dataset d, const Type& t);
+  void append(const void* rows, uint64_t n);
+  uint64_t rows() const { return rows_; }  // along the first dimension
+  const Dataset& dataset() const { return d_; }
+
+ private:
+  Dataset d_;
+  Handle mem_owned_;  // a compound or text memory type; numbers use a predefined one
+  Id mem_ = -1;
+  std::vector<uint64_t> shape_;
+  uint64_t rows_ = 0;
+};
+
 // A file's root or a group: holds groups and datasets by name (relative to it, or an
 // absolute path).
 class Node : public Object {
