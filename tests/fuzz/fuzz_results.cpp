@@ -1,13 +1,11 @@
 // The results.h5 reader as a replay uses it: open, verify, then every accessor. HDF5
 // 1.10.8 itself is not instrumented and has known crashes on crafted files: a finding
 // inside libhdf5 is reported as such (the studio opens replays in a child process).
-#include <H5Epublic.h>
-
+// (The HDF5 layer keeps libhdf5 from printing its error stack.)
 #include "app/formats/results_file.hpp"
 #include "tests/fuzz/fuzz_harness.hpp"
 
 TRIAX_FUZZ_FILE(path) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   triax::ResultsReader r(path);
   r.verify();
   (void)r.config_toml();
