@@ -13,6 +13,39 @@ namespace triax::h5::detail {
 
 static_assert(std::is_same_v<hid_t, Id>, "h5::Id must be hid_t");
 
+// Object and link queries, whose signatures changed in libhdf5 1.12.
+#if H5_VERSION_GE(1, 12, 0)
+using ObjectInfo = H5O_info2_t;
+using LinkInfo = H5L_info2_t;
+inline herr_t object_info(hid_t o, ObjectInfo* info, unsigned fields) {
+  return H5Oget_info3(o, info, fields);
+}
+inline herr_t object_info_by_name(hid_t at, const char* name, ObjectInfo* info, unsigned fields) {
+  return H5Oget_info_by_name3(at, name, info, fields, H5P_DEFAULT);
+}
+inline herr_t visit_objects(hid_t o, H5O_iterate2_t op, void* data, unsigned fields) {
+  return H5Ovisit3(o, H5_INDEX_NAME, H5_ITER_INC, op, data, fields);
+}
+inline herr_t iterate_links(hid_t g, H5L_iterate2_t op, void* data) {
+  return H5Literate2(g, H5_INDEX_NAME, H5_ITER_INC, nullptr, op, data);
+}
+#else
+using ObjectInfo = H5O_info_t;
+using LinkInfo = H5L_info_t;
+inline herr_t object_info(hid_t o, ObjectInfo* info, unsigned fields) {
+  return H5Oget_info2(o, info, fields);
+}
+inline herr_t object_info_by_name(hid_t at, const char* name, ObjectInfo* info, unsigned fields) {
+  return H5Oget_info_by_name2(at, name, info, fields, H5P_DEFAULT);
+}
+inline herr_t visit_objects(hid_t o, H5O_iterate_t op, void* data, unsigned fields) {
+  return H5Ovisit2(o, H5_INDEX_NAME, H5_ITER_INC, op, data, fields);
+}
+inline herr_t iterate_links(hid_t g, H5L_iterate_t op, void* data) {
+  return H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, nullptr, op, data);
+}
+#endif
+
 // Silences libhdf5's own printing of its error stack (errors become exceptions instead).
 void quiet();
 // The messages of the current HDF5 error stack, innermost first, "; "-separated (e.g.

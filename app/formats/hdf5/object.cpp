@@ -203,8 +203,8 @@ bool Object::has_attribute(const std::string& name) const {
 }
 
 std::vector<std::string> Object::attribute_names() const {  // by name
-  H5O_info_t info;
-  check(H5Oget_info2(id(), &info, H5O_INFO_NUM_ATTRS), path_, "cannot list its attributes");
+  detail::ObjectInfo info;
+  check(detail::object_info(id(), &info, H5O_INFO_NUM_ATTRS), path_, "cannot list its attributes");
   std::vector<std::string> names;
   for (hsize_t k = 0; k < info.num_attrs; ++k) {
     const ssize_t len =
@@ -377,9 +377,9 @@ bool Node::has(const std::string& name) const {
     if (!prefix.empty() && prefix != "/") {
       const htri_t e = H5Lexists(id(), prefix.c_str(), H5P_DEFAULT);
       if (e <= 0) return false;
-      H5O_info_t info;
+      detail::ObjectInfo info;
       if (next < name.size() &&
-          (H5Oget_info_by_name2(id(), prefix.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0 ||
+          (detail::object_info_by_name(id(), prefix.c_str(), &info, H5O_INFO_BASIC) < 0 ||
            info.type != H5O_TYPE_GROUP))
         return false;
     }
@@ -413,18 +413,11 @@ void Node::remove(const std::string& name) {
 }
 
 namespace {
-#if H5_VERSION_GE(1, 12, 0)
-using LinkInfo = H5L_info2_t;
-#define TRIAX_H5LITERATE H5Literate2
-#else
-using LinkInfo = H5L_info_t;
-#define TRIAX_H5LITERATE H5Literate
-#endif
-herr_t collect_name(hid_t, const char* name, const LinkInfo*, void* data) {
+herr_t collect_name(hid_t, const char* name, const detail::LinkInfo*, void* data) {
   static_cast<std::vector<std::string>*>(data)->push_back(name);
   return 0;
 }
-herr_t collect_dataset(hid_t, const char* name, const H5O_info_t* info, void* data) {
+herr_t collect_dataset(hid_t, const char* name, const detail::ObjectInfo* info, void* data) {
   if (info->type == H5O_TYPE_DATASET) static_cast<std::vector<std::string>*>(data)->push_back(name);
   return 0;
 }
@@ -432,12 +425,12 @@ herr_t collect_dataset(hid_t, const char* name, const H5O_info_t* info, void* da
 
 std::vector<Node::Child> Node::children() const {
   std::vector<std::string> names;
-  if (TRIAX_H5LITERATE(id(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_name, &names) < 0)
+  if (detail::iterate_links(id(), collect_name, &names) < 0)
     fail<Damaged>(path_, "its metadata is damaged");
   std::vector<Child> out;
   for (const std::string& n : names) {
-    H5O_info_t info;
-    if (H5Oget_info_by_name2(id(), n.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0)
+    detail::ObjectInfo info;
+    if (detail::object_info_by_name(id(), n.c_str(), &info, H5O_INFO_BASIC) < 0)
       fail<Damaged>(child_path(n), "its metadata is damaged");
     out.push_back({n, info.type == H5O_TYPE_GROUP     ? Kind::Group
                       : info.type == H5O_TYPE_DATASET ? Kind::Dataset
@@ -448,7 +441,7 @@ std::vector<Node::Child> Node::children() const {
 
 std::vector<std::string> Node::datasets_below() const {
   std::vector<std::string> names;
-  if (H5Ovisit2(id(), H5_INDEX_NAME, H5_ITER_INC, collect_dataset, &names, H5O_INFO_BASIC) < 0)
+  if (detail::visit_objects(id(), collect_dataset, &names, H5O_INFO_BASIC) < 0)
     fail<Damaged>(path_, "cannot list its datasets (damaged?)");
   return names;
 }
