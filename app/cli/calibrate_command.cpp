@@ -1,5 +1,5 @@
 // `triax calibrate`: fit the free micro parameters to a laboratory table, then verify the
-// calibrated set with an independent series (app/studies/calibration.hpp).
+// calibrated set with an independent series (app/studies/calibration/calibration.hpp).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <thread>
@@ -8,36 +8,27 @@
 #include "app/cli/config_options.hpp"
 #include "app/cli/run_session.hpp"
 #include "app/formats/config_file.hpp"
-#include "app/studies/calibration.hpp"
-#include "app/studies/calibration_farm.hpp"
+#include "app/studies/calibration/calibration.hpp"
+#include "app/studies/calibration/farm_evaluator.hpp"
+#include "app/studies/calibration/law_comparison.hpp"
 #include "app/studies/farm.hpp"
-#include "app/studies/law_comparison.hpp"
-#include "app/studies/target_table.hpp"
 #include "engine/packing_io.hpp"
 
 namespace triax {
 
 namespace {
-struct CalibrateOptions {
+// The command's flags: the base config's, then the calibration's own (one struct with the
+// studio's Calibrate panel).
+struct CalibrateArgs {
   ConfigOptions config;
-  std::string target;
-  std::string target_curves;
-  std::string out;
-  std::vector<std::string> free{"kn", "alpha", "mu", "beta", "eta"};
-  std::vector<std::string> bounds;
-  int jobs = 1;
-  double budget_minutes = 60;
-  int64_t screen_count = -1;
-  double elastic_strain = 0.01;
-  int refine_evaluations = 60;
-  bool quiet = false;
+  studies::CalibrationOptions cal;
   bool no_sensitivity = false;
-  std::vector<std::string> laws;  // --laws: calibrate each contact law and compare
 };
 }  // namespace
 
 void add_calibrate_command(CLI::App& app) {
-  auto opt = std::make_shared<CalibrateOptions>();
+  auto args = std::make_shared<CalibrateArgs>();
+  studies::CalibrationOptions* opt = &args->cal;
   CLI::App* cmd = app.add_subcommand(
       "calibrate",
       "Find the micro parameters (kn, alpha, mu, beta, eta, or any numeric config key) that "
@@ -50,17 +41,17 @@ void add_calibrate_command(CLI::App& app) {
       "with the same arguments continues from it). Under `mpirun -n N` the DEM tests go to the MPI "
       "ranks (--jobs is then ignored).\nExit codes: 0 done, 2 bad input, "
       "3 interrupted (best so far written, not verified), 1 other failure.");
-  add_config_options(*cmd, opt->config);
-  cmd->add_option("-t,--target", opt->target,
+  add_config_options(*cmd, args->config);
+  cmd->add_option("-t,--target", opt->target_path,
                   "Laboratory target table (CSV); this and/or --target-curves")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--target-curves", opt->target_curves,
+  cmd->add_option("--target-curves", opt->curves_path,
                   "Measured curves (CSV: sigma3_kPa, axial_strain, deviator_kPa and/or "
                   "volumetric_strain, one row per point): one error term per curve and quantity, "
                   "the RMS misfit over the measured points as a fraction of the curve's scale "
                   "(largest q, range of epsv; tolerance 10 %). With or instead of --target")
       ->check(CLI::ExistingFile);
-  cmd->add_option("-o,--out", opt->out, "Output directory")->required();
+  cmd->add_option("-o,--out", opt->out_dir, "Output directory")->required();
   cmd->add_option(
          "--free", opt->free,
          "Free parameters: kn, alpha, mu, beta, eta (young, poisson under hertz_mindlin), porosity "
@@ -91,7 +82,7 @@ void add_calibrate_command(CLI::App& app) {
                   "Candidates of the derivative-free refinement at most (0: none)")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
-  cmd->add_flag("--no-sensitivity", opt->no_sensitivity,
+  cmd->add_flag("--no-sensitivity", args->no_sensitivity,
                 "Skip the one-at-a-time runs around the result (DIR/figures/sensitivity.csv)");
   cmd->add_option("--laws", opt->laws,
                   "Calibrate each contact law (linear, hertz_mindlin) in DIR/<law>/ with an even "
@@ -100,34 +91,25 @@ void add_calibrate_command(CLI::App& app) {
                   "young and poisson for hertz_mindlin")
       ->delimiter(',');
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
-  cmd->callback([opt]() {
-    const TriaxConfig base = load_config_or_exit(opt->config);
+  cmd->callback([args]() {
+    studies::CalibrationOptions& co = args->cal;
+    const TriaxConfig base = load_config_or_exit(args->config);
     studies::CalibrationTargets targets;
     try {
-      targets = studies::load_calibration_targets(opt->target, opt->target_curves);
+      targets = studies::load_calibration_targets(co.target_path, co.curves_path);
     } catch (const studies::TargetError& e) {
       std::fprintf(stderr, "triax: target error: %s\n", e.what());
       throw CLI::RuntimeError(2);
     }
-    studies::CalibrationOptions co;
-    co.out_dir = opt->out;
-    co.config_origin = opt->config.file;
-    targets.apply_to(co);
-    co.free = opt->free;
-    co.bounds = opt->bounds;
-    co.budget_minutes = opt->budget_minutes;
-    co.screen_count = opt->screen_count;
-    co.elastic_strain = opt->elastic_strain;
-    co.refine_evaluations = opt->refine_evaluations;
-    co.quiet = opt->quiet;
-    co.sensitivity = !opt->no_sensitivity;
+    co.config_origin = args->config.file;
+    co.sensitivity = !args->no_sensitivity;
     // J tests at once share the cores: each gets cores/J engine threads unless -j says.
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     co.threads_per_test =
-        opt->config.threads >= 0 ? opt->config.threads : std::max(1, cores / opt->jobs);
+        args->config.threads >= 0 ? args->config.threads : std::max(1, cores / co.jobs);
     co.stop = &install_interrupt_flag();
     studies::FarmOptions fo;
-    fo.jobs = opt->jobs;
+    fo.jobs = co.jobs;
     fo.stop = co.stop;
     std::unique_ptr<studies::Farm> farm;
     try {
@@ -143,12 +125,12 @@ void add_calibrate_command(CLI::App& app) {
     auto evaluator = studies::make_farm_evaluator(*farm);
     studies::CalibrationOutcome r;
     try {
-      if (!opt->laws.empty()) {
+      if (!co.laws.empty()) {
         std::vector<ContactLaw> laws;
-        for (const std::string& l : opt->laws) laws.push_back(studies::parse_contact_law(l));
-        r = studies::run_law_comparison(base, targets.table, co, laws, *evaluator);
+        for (const std::string& l : co.laws) laws.push_back(studies::parse_contact_law(l));
+        r = studies::run_law_comparison(base, targets, co, laws, *evaluator);
       } else {
-        r = studies::run_calibration(base, targets.table, co, *evaluator);
+        r = studies::run_calibration(base, targets, co, *evaluator);
       }
     } catch (const ConfigError& e) {
       std::fprintf(stderr, "triax: %s\n", e.what());
@@ -163,7 +145,7 @@ void add_calibrate_command(CLI::App& app) {
     std::printf(
         "calibrated set in %s/calibrated.toml (%lld DEM tests run, %lld replayed from "
         "the journal)%s\n",
-        opt->out.c_str(), static_cast<long long>(r.runs), static_cast<long long>(r.replayed),
+        co.out_dir.c_str(), static_cast<long long>(r.runs), static_cast<long long>(r.replayed),
         r.verified ? (r.within_tolerance ? "; verification within tolerance"
                                          : "; verification NOT within tolerance (see report.json)")
                    : "");

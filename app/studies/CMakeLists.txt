@@ -26,8 +26,8 @@ else()
   message(STATUS "triax_studies: MPI not found, sweeps run locally only (--jobs)")
 endif()
 target_compile_features(triax_studies PUBLIC cxx_std_20)
-# `triax calibrate` (issue 12): its files and NLopt.
-include(${CMAKE_CURRENT_SOURCE_DIR}/calibration.cmake)
+# `triax calibrate`: the calibration/ folder and NLopt.
+add_subdirectory(calibration)
 # Checkpoints of a run session (`triax run --checkpoint-every`, `triax resume`), shared by
 # the CLI, the sweep rows (run_job.cpp) and the studio's Save state / Continue.
 target_sources(triax_studies PRIVATE checkpointing.cpp)

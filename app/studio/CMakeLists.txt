@@ -80,5 +80,8 @@ target_sources(triax-studio PRIVATE script_runner.cpp)
 target_link_libraries(triax-studio PRIVATE triax_studio_replay)
 # Save state / Continue from checkpoint (checkpoint.h5 through app/studies/checkpointing).
 target_sources(triax-studio PRIVATE saved_state.cpp probe_process.cpp)
-# The Calibrate panel (issue 12): `triax calibrate` in a background session.
-target_sources(triax-studio PRIVATE calibrate_session.cpp calibrate_panel.cpp)
+# The Calibrate panel: `triax calibrate` in a background session (calibrate_session), the
+# state the panel edits and controls, the curves it shows, what the scripted mode reports,
+# and the panel's drawing.
+target_sources(triax-studio PRIVATE calibrate_session.cpp calibrate_state.cpp calibrate_curves.cpp
+  calibrate_report.cpp calibrate_panel.cpp)

@@ -6,21 +6,15 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <deque>
-#include <filesystem>
-#include <nlohmann/json.hpp>
 
-#include "app/formats/config_file.hpp"
-#include "app/studies/calibration_space.hpp"
+#include "app/studio/calibrate_curves.hpp"
 #include "app/studio/calibrate_session.hpp"
+#include "app/studio/calibrate_state.hpp"
 #include "app/studio/plot.hpp"
-#include "app/studio/reference_data.hpp"
 #include "app/studio/studio_app.hpp"
 
 namespace triax::studio {
@@ -28,69 +22,6 @@ namespace triax::studio {
 namespace {
 
 using studies::Measure;
-using Clock = std::chrono::steady_clock;
-
-// One free parameter (the paper's five, the Hertz-Mindlin grains', the porosity) with its
-// bound fields.
-struct FreeField {
-  const char* name;   // short name (--free)
-  const char* label;  // shown
-  const char* tip;
-  bool on = true;
-  double lo = 0, hi = 0;          // shown (config units: Pa, -, deg)
-  double def_lo = 0, def_hi = 0;  // the CLI's defaults for the current base
-  double start = NAN;             // the base config's value
-  bool log_scale = false;         // as ParameterSpace searches it
-  std::string key = "";           // the config key (resolved once)
-};
-
-}  // namespace
-
-struct CalibratePanelState {
-  std::string target_path;
-  std::string loaded_path;  // the target shown
-  studies::TargetTable target;
-  std::string target_error;
-  std::string curves_path;  // measured curves (optional)
-  std::string loaded_curves;
-  studies::TargetCurves curves;
-  std::string curves_error;
-  std::vector<FreeField> fields{
-      {"kn", "kn (Pa)", "Normal contact stiffness modulus: sets E nearly linearly"},
-      {"alpha", "alpha", "Shear / normal stiffness ratio: sets nu"},
-      {"mu", "mu (deg)", "Inter-particle friction angle: the peak and the dilatancy"},
-      {"beta", "beta", "Rolling stiffness coefficient: the peak (and E)"},
-      {"eta", "eta", "Plastic moment coefficient: the post-peak"},
-      {"young", "E grain", "Hertz-Mindlin: Young's modulus of the grains (Pa): sets E"},
-      {"poisson", "nu grain", "Hertz-Mindlin: Poisson ratio of the grains: Ks/Kn, so nu"},
-      {"porosity", "porosity",
-       "The sample's, not a micro parameter: each candidate grows its own sample\n"
-       "(looser: lower nu, phi, psi and E)",
-       false}};
-  int jobs = 2;
-  double budget_minutes = 60;
-  int64_t screen_count = -1;
-  int refine_evaluations = 60;
-  double elastic_strain = 0.01;
-  bool sensitivity = true;
-  std::string out_dir;  // the field: empty = a new folder per calibration
-
-  std::unique_ptr<CalibrateSession> session;
-  std::shared_ptr<const CalibrationProgress> view;
-  bool window_open = false;
-  bool finished_seen = false;
-  bool apply_when_done = false;
-  double stop_after = -1;
-  Clock::time_point started;
-  int serial = 0;
-  // Apply: what it changed (the report and the tab say it).
-  bool applied = false;
-  std::vector<std::pair<std::string, double>> applied_values;  // key, value
-  std::vector<std::pair<std::string, double>> before_values;   // key, value before
-  size_t shown_rows = 0;  // the table's row count last frame (follow the end)
-};
-
-namespace {
 
 const ImVec4 kRed{1, 0.42f, 0.42f, 1}, kYellow{1, 0.82f, 0.3f, 1}, kGreen{0.45f, 0.9f, 0.5f, 1},
     kBlue{0.5f, 0.8f, 1, 1};
@@ -103,174 +34,19 @@ std::string fmtg(double v, int digits = 4) {
   return b;
 }
 
-// The CLI's default bounds for the edited config (ParameterSpace), refreshed when the base
-// values change; fields the user did not touch follow them.
-void refresh_default_bounds(CalibratePanelState& s, const TriaxConfig& base) {
-  std::vector<std::string> names, keys;
-  for (FreeField& f : s.fields) {
-    if (f.key.empty()) f.key = studies::ParameterSpace::resolve_key(f.name);
-    names.push_back(f.name);
-    keys.push_back(f.key);
-  }
-  const std::vector<double> now = studies::config_numbers(base, keys);
-  bool same = true;
-  for (size_t k = 0; k < s.fields.size(); ++k) same = same && now[k] == s.fields[k].start;
-  if (same) return;
-  try {
-    const studies::ParameterSpace space(base, names, {});
-    for (size_t k = 0; k < s.fields.size(); ++k) {
-      FreeField& f = s.fields[k];
-      const studies::FreeParameter& p = space.params()[k];
-      const bool untouched = f.lo == f.def_lo && f.hi == f.def_hi;
-      f.def_lo = p.lo;
-      f.def_hi = p.hi;
-      f.log_scale = p.log_scale;
-      if (untouched) f.lo = f.def_lo, f.hi = f.def_hi;
-      f.start = now[k];  // unclamped, as the config has it
-    }
-  } catch (const std::exception&) {
-    // An invalid edit in progress: keep the previous defaults.
-  }
-}
-
-CalibratePanelState& state(StudioApp& app) {
-  if (!app.calibrate) {
-    app.calibrate = std::make_shared<CalibratePanelState>();
-    app.calibrate->target_path = app.assets_dir + "/reference/labenne_sand_experiment.csv";
-  }
-  refresh_default_bounds(*app.calibrate, app.edit);
-  return *app.calibrate;
-}
-
-void load_target(CalibratePanelState& s) {
-  s.loaded_path = s.target_path;
-  s.target = {};
-  s.target_error.clear();
-  if (s.target_path.empty()) return;  // curves alone
-  try {
-    s.target = studies::load_target_table(s.target_path);
-  } catch (const std::exception& e) {
-    s.target_error = e.what();
-  }
-}
-
-void load_curves(CalibratePanelState& s) {
-  s.loaded_curves = s.curves_path;
-  s.curves = {};
-  s.curves_error.clear();
-  if (s.curves_path.empty()) return;
-  try {
-    s.curves = studies::load_target_curves(s.curves_path);
-  } catch (const std::exception& e) {
-    s.curves_error = e.what();
-  }
-}
-
-std::string new_out_dir(const StudioApp& app, int serial) {
-  char stamp[32];
-  const std::time_t t = std::time(nullptr);
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
-  return (std::filesystem::path(app.results_dir) /
-          ("calibration-" + std::string(stamp) + "-" + std::to_string(serial)))
-      .string();
-}
-
-bool busy(const CalibratePanelState& s) {
-  return s.session && !s.finished_seen;
-}
-
-// The law's own elastic keys: kn and alpha for the linear law, the grains' E and nu for
-// Hertz-Mindlin (where kn and alpha are unused); mu, beta, eta for both.
-bool shown_for(const FreeField& f, const TriaxConfig& base) {
-  const bool hertz = base.material.contact_law == ContactLaw::HertzMindlin;
-  const std::string n = f.name;
-  if (n == "kn" || n == "alpha") return !hertz;
-  if (n == "young" || n == "poisson") return hertz;
-  return true;
-}
-
-bool launch(StudioApp& app, CalibrationSetup setup) {
-  CalibratePanelState& s = state(app);
-  if (busy(s)) {
-    app.say("a calibration is already running: stop it first", true);
-    return false;
-  }
-  s.session.reset();
-  ++s.serial;
-  if (setup.out_dir.empty()) setup.out_dir = new_out_dir(app, s.serial);
-  try {
-    s.session = std::make_unique<CalibrateSession>(setup);
-  } catch (const std::exception& e) {
-    app.say(std::string("cannot start the calibration: ") + e.what(), true);
-    return false;
-  }
-  s.view = s.session->progress();
-  s.finished_seen = false;
-  s.applied = false;
-  s.applied_values.clear();
-  s.before_values.clear();
-  s.shown_rows = 0;
-  s.started = Clock::now();
-  s.window_open = true;
-  std::string what;
-  for (const std::string& f : setup.free) what += (what.empty() ? "" : ", ") + f;
-  app.say("calibration of " + what + " started (" + std::to_string(setup.jobs) +
-          " tests at once) in " + setup.out_dir);
-  return true;
-}
-
-// The panel's fields as `triax calibrate` arguments: bounds only where they differ from the
-// defaults (so that the same fields give exactly the CLI's run without --bounds).
-CalibrationSetup setup_from_fields(StudioApp& app, CalibratePanelState& s) {
-  CalibrationSetup c;
-  c.base = app.edit;
-  c.config_origin = app.config_path;
-  c.target_path = s.target_path;
-  c.curves_path = s.curves_path;
-  c.free.clear();
-  for (const FreeField& f : s.fields) {
-    if (!f.on || !shown_for(f, app.edit)) continue;
-    c.free.push_back(f.name);
-    if (f.lo != f.def_lo || f.hi != f.def_hi) {
-      char b[128];
-      std::snprintf(b, sizeof b, "%s=%.17g:%.17g", f.name, f.lo, f.hi);
-      c.bounds.push_back(b);
-    }
-  }
-  c.jobs = s.jobs;
-  c.budget_minutes = s.budget_minutes;
-  c.screen_count = s.screen_count;
-  c.refine_evaluations = s.refine_evaluations;
-  c.elastic_strain = s.elastic_strain;
-  c.sensitivity = s.sensitivity;
-  c.out_dir = s.out_dir;
-  return c;
-}
-
-const char* state_text(const CalibrationProgress& v, ImVec4* colour) {
-  switch (v.state) {
+// The state line's colour.
+ImVec4 state_colour(CalibrationState st) {
+  switch (st) {
     case CalibrationState::Running:
-      *colour = kBlue;
-      return "running";
+      return kBlue;
     case CalibrationState::Done:
-      *colour = kGreen;
-      return v.within_tolerance ? "done, verified within tolerance"
-                                : "done, verified (NOT within tolerance)";
+      return kGreen;
     case CalibrationState::Stopped:
-      *colour = kYellow;
-      return "stopped (exit 3): best so far written, not verified";
+      return kYellow;
     case CalibrationState::Failed:
-      *colour = kRed;
-      return "failed";
+      return kRed;
   }
-  return "";
-}
-
-// The values Apply would use: the result when there is one, else the best so far.
-const std::vector<double>* apply_values(const CalibrationProgress& v) {
-  if (!v.calibrated.empty()) return &v.calibrated;
-  if (!v.best_x.empty()) return &v.best_x;
-  return nullptr;
+  return kBlue;
 }
 
 void draw_status(const CalibratePanelState& s) {
@@ -279,9 +55,7 @@ void draw_status(const CalibratePanelState& s) {
     return;
   }
   const CalibrationProgress& v = *s.view;
-  ImVec4 c;
-  const char* st = state_text(v, &c);
-  ImGui::TextColored(c, "%s", st);
+  ImGui::TextColored(state_colour(v.state), "%s", calibration_outcome_text(v));
   ImGui::SameLine();
   ImGui::Text("phase %s%s%s  %zu candidates, %zu tests, %.0f s", v.phase.c_str(),
               v.level.empty() ? "" : " @ ", v.level.c_str(), v.candidates.size(), v.tests.size(),
@@ -304,7 +78,7 @@ void draw_status(const CalibratePanelState& s) {
 }
 
 void draw_buttons(StudioApp& app, CalibratePanelState& s) {
-  if (busy(s)) {
+  if (calibration_busy(s)) {
     ImGui::BeginDisabled(s.session->stop_requested());
     if (ImGui::Button(s.session->stop_requested() ? "Stopping..." : "Stop")) s.session->stop();
     ImGui::EndDisabled();
@@ -315,14 +89,14 @@ void draw_buttons(StudioApp& app, CalibratePanelState& s) {
   } else {
     if (s.session && s.view && s.view->state == CalibrationState::Stopped) {
       // The CLI's rerun with the same arguments: the journal replays what was done.
-      if (ImGui::Button("Continue")) launch(app, s.session->setup());
+      if (ImGui::Button("Continue")) launch_calibration(app, s.session->setup());
       if (ImGui::IsItemHovered())
         ImGui::SetTooltip(
             "Runs the stopped calibration again with the same arguments and folder:\n"
             "the DEM tests in its journal are replayed, the rest run");
       ImGui::SameLine();
     }
-    if (ImGui::Button("Start calibration")) launch(app, setup_from_fields(app, s));
+    if (ImGui::Button("Start calibration")) launch_calibration(app, setup_from_fields(app, s));
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip(
           "Calibrates the edited parameters (Parameters panel) against the target\n"
@@ -365,7 +139,7 @@ void draw_curves_file(CalibratePanelState& s, bool locked) {
                  "Measured curves, one row per point: sigma3_kPa, axial_strain (a fraction) and\n"
                  "deviator_kPa and/or volumetric_strain (contraction +). Each curve is one more\n"
                  "error term: its RMS misfit as a fraction of its scale (tolerance 10 %)",
-                 s.curves_path, s.loaded_curves, locked))
+                 s.options.curves_path, s.loaded_curves, locked))
     load_curves(s);
   ImGui::PushTextWrapPos(0);
   if (!s.curves_error.empty()) ImGui::TextColored(kRed, "%s", s.curves_error.c_str());
@@ -381,7 +155,7 @@ void draw_target(CalibratePanelState& s, bool locked) {
   if (file_field("target", "target table (CSV)",
                  "Laboratory table: sigma3_kPa and any of young_modulus_MPa, poisson_ratio,\n"
                  "peak_friction_angle_deg, dilatancy_angle_deg (weight_* columns optional)",
-                 s.target_path, s.loaded_path, locked))
+                 s.options.target_path, s.loaded_path, locked))
     load_target(s);
   draw_curves_file(s, locked);
   if (!s.target_error.empty()) {
@@ -453,38 +227,38 @@ void draw_free_fields(CalibratePanelState& s, const TriaxConfig& base, bool lock
 void draw_options(CalibratePanelState& s, bool locked) {
   ImGui::BeginDisabled(locked);
   ImGui::SetNextItemWidth(80);
-  ImGui::InputInt("jobs", &s.jobs);
-  s.jobs = std::clamp(s.jobs, 1, 64);
+  ImGui::InputInt("jobs", &s.options.jobs);
+  s.options.jobs = std::clamp(s.options.jobs, 1, 64);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("DEM tests run at once (each with cores/jobs threads)");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(80);
-  ImGui::InputDouble("budget min", &s.budget_minutes, 0, 0, "%.0f");
-  s.budget_minutes = std::max(s.budget_minutes, 0.1);
+  ImGui::InputDouble("budget min", &s.options.budget_minutes, 0, 0, "%.0f");
+  s.options.budget_minutes = std::max(s.options.budget_minutes, 0.1);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Wall time of the search; the verification follows");
   ImGui::SetNextItemWidth(80);
-  ImGui::InputScalar("screen count", ImGuiDataType_S64, &s.screen_count);
-  s.screen_count = std::max<int64_t>(s.screen_count, -1);
+  ImGui::InputScalar("screen count", ImGuiDataType_S64, &s.options.screen_count);
+  s.options.screen_count = std::max<int64_t>(s.options.screen_count, -1);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
         "Spheres of the screening sample: -1 automatic (count/5 when >= 1000),\n"
         "0 none");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(80);
-  ImGui::InputInt("refine evals", &s.refine_evaluations);
-  s.refine_evaluations = std::clamp(s.refine_evaluations, 0, 100000);
+  ImGui::InputInt("refine evals", &s.options.refine_evaluations);
+  s.options.refine_evaluations = std::clamp(s.options.refine_evaluations, 0, 100000);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("NLopt candidates of the refinement at most");
   ImGui::SetNextItemWidth(80);
-  double pct = s.elastic_strain * 100;
+  double pct = s.options.elastic_strain * 100;
   if (ImGui::InputDouble("elastic strain %", &pct, 0, 0, "%.2f"))
-    s.elastic_strain = std::clamp(pct / 100, 0.001, 0.1);
+    s.options.elastic_strain = std::clamp(pct / 100, 0.001, 0.1);
   ImGui::SameLine();
-  ImGui::Checkbox("sensitivity", &s.sensitivity);
+  ImGui::Checkbox("sensitivity", &s.options.sensitivity);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("After the verification: each free key alone around the result (Fig. 11)");
   ImGui::SetNextItemWidth(std::max(120.0f, ImGui::GetContentRegionAvail().x - 70));
-  ImGui::InputTextWithHint("output", "studio-out/calibration-<time>", &s.out_dir);
+  ImGui::InputTextWithHint("output", "studio-out/calibration-<time>", &s.options.out_dir);
   ImGui::EndDisabled();
 }
 
@@ -592,55 +366,13 @@ void draw_tests_table(CalibratePanelState& s, const CalibrationProgress& v, ImVe
   ImGui::EndTable();
 }
 
-// The curves to show: the verification's when there is one, else the best candidate's.
-struct ShownCurve {
-  double sigma3 = 0;
-  SharedCurve curve;
-  MacroParameters macro;
-};
-
-std::vector<ShownCurve> best_curves(const CalibrationProgress& v, std::string* what) {
-  std::vector<ShownCurve> out;
-  if (!v.verification.empty()) {
-    *what = "verification series of the calibrated set";
-    for (const CalibrationVerifyRow& r : v.verification)
-      out.push_back({r.sigma3, r.curve, r.macro});
-  } else {
-    // The calibration's choice; before there is one (only the elastic phase has run while
-    // phi/psi are targeted), the lowest error at any level.
-    int64_t id = v.best_candidate;
-    *what = "best candidate " + std::to_string(id);
-    if (id < 0) {
-      double best = CalibrationProgress::inf;
-      for (const CalibrationCandidatePoint& c : v.candidates)
-        if (c.ok && c.objective < best) best = c.objective, id = c.id;
-      *what = "no candidate yet";
-      for (const CalibrationCandidatePoint& c : v.candidates)
-        if (c.id == id)
-          *what = "lowest error so far: candidate " + std::to_string(id) + " (" + c.level + ")";
-    }
-    for (const CalibrationTestRow& r : v.tests)
-      if (id >= 0 && r.candidate == id) {
-        bool dup = false;
-        for (const ShownCurve& c : out) dup = dup || c.sigma3 == r.sigma3;
-        if (!dup) out.push_back({r.sigma3, r.curve, r.macro});
-      }
-  }
-  std::sort(out.begin(), out.end(),
-            [](const auto& a, const auto& b) { return a.sigma3 < b.sigma3; });
-  return out;
-}
-
 void draw_curves(const CalibrationProgress& v, const studies::TargetTable& target,
                  const studies::TargetCurves& measured, ImVec2 size) {
   std::string what = "no candidate yet";
   const std::vector<ShownCurve> shown = best_curves(v, &what);
   Columns cols;
   std::vector<PlotSeries> q, ev;
-  double x_end = 0.005;
-  for (const ShownCurve& c : shown)
-    if (c.curve)
-      for (const CurvePoint& p : *c.curve) x_end = std::max(x_end, p.eps1);
+  const double x_end = curves_end(shown);
   auto pressure_colour = [&](double sigma3) {
     for (size_t k = 0; k < target.rows.size(); ++k)
       if (target.rows[k].sigma3 == sigma3) return palette_color(static_cast<int>(k) + 1);
@@ -673,42 +405,28 @@ void draw_curves(const CalibrationProgress& v, const studies::TargetTable& targe
       ev.push_back({"", cols.add(std::move(xv)), cols.add(std::move(yv)), col, SeriesStyle::Markers,
                     MarkerShape::Diamond, 1.5f, 4.0f});
   }
-  // The lab values of the target table: initial modulus and peak deviator on q, 1 - 2 nu
-  // and the dilatancy slope (through the curve's minimum volume) on epsv.
+  // The lab values of the target table (lab_lines): initial modulus and peak deviator on q,
+  // 1 - 2 nu and the dilatancy slope on epsv.
   bool first = true;
   for (const studies::TargetRow& r : target.rows) {
     const plots::Color c = pressure_colour(r.sigma3);
     const char* lab = first ? "lab values" : "";
-    const double qpk =
-        r.has(Measure::Phi) ? peak_deviator_from_phi(r.get(Measure::Phi), r.sigma3) : NAN;
-    if (r.has(Measure::E)) {
-      const double E = r.get(Measure::E);
-      const double e_lin =
-          std::isfinite(qpk) ? std::min(0.6 * qpk / E, x_end) : std::min(0.005, x_end);
-      q.push_back({lab, cols.add({0.0, e_lin}), cols.add({0.0, E * e_lin}), kLabColor,
-                   SeriesStyle::LineMarkers, MarkerShape::Diamond, 1.5f, 4.5f});
-      q.back().color = c;
-    }
-    if (std::isfinite(qpk)) {
-      q.push_back({"", cols.add({0.0, x_end}), cols.add({qpk, qpk}), c, SeriesStyle::DashedLine,
-                   MarkerShape::Diamond, 1.2f});
-      q.push_back({"", cols.add({x_end * 0.5}), cols.add({qpk}), c, SeriesStyle::Markers,
+    const LabLines l = lab_lines(r, shown, x_end);
+    if (!l.modulus_x.empty())
+      q.push_back({lab, cols.add(l.modulus_x), cols.add(l.modulus_q), c, SeriesStyle::LineMarkers,
+                   MarkerShape::Diamond, 1.5f, 4.5f});
+    if (std::isfinite(l.peak_q)) {
+      q.push_back({"", cols.add({0.0, x_end}), cols.add({l.peak_q, l.peak_q}), c,
+                   SeriesStyle::DashedLine, MarkerShape::Diamond, 1.2f});
+      q.push_back({"", cols.add({x_end * 0.5}), cols.add({l.peak_q}), c, SeriesStyle::Markers,
                    MarkerShape::Diamond, 1.5f, 5.0f});
     }
-    if (r.has(Measure::Nu)) {
-      const double e1 = std::min(0.01, x_end);
-      ev.push_back({lab, cols.add({0.0, e1}), cols.add({0.0, (1 - 2 * r.get(Measure::Nu)) * e1}), c,
-                    SeriesStyle::LineMarkers, MarkerShape::Diamond, 1.5f, 4.5f});
-    }
-    if (r.has(Measure::Psi))
-      for (const ShownCurve& s : shown)
-        if (s.sigma3 == r.sigma3 && std::isfinite(s.macro.characteristic_strain) &&
-            x_end > s.macro.characteristic_strain) {
-          const double d = dilatant_slope_from_psi(r.get(Measure::Psi));
-          const double x0 = s.macro.characteristic_strain, y0 = s.macro.characteristic_epsv;
-          ev.push_back({"", cols.add({x0, x_end}), cols.add({y0, y0 + d * (x_end - x0)}), c,
-                        SeriesStyle::DashedLine, MarkerShape::Diamond, 1.2f});
-        }
+    if (!l.nu_x.empty())
+      ev.push_back({lab, cols.add(l.nu_x), cols.add(l.nu_epsv), c, SeriesStyle::LineMarkers,
+                    MarkerShape::Diamond, 1.5f, 4.5f});
+    if (!l.psi_x.empty())
+      ev.push_back({"", cols.add(l.psi_x), cols.add(l.psi_epsv), c, SeriesStyle::DashedLine,
+                    MarkerShape::Diamond, 1.2f});
     first = false;
   }
   // Wrapped to the group's width: a wider line would push the plots beside it.
@@ -783,196 +501,8 @@ void draw_macro_plots(const CalibrationProgress& v, const studies::TargetTable& 
 
 }  // namespace
 
-void add_calibrate_options(CLI::App& cli, CalibrateRequest& r) {
-  cli.add_option("--calibrate", r.target,
-                 "Start a calibration of the config against this lab table (Calibrate panel; "
-                 "with --quit-when-done: until it has ended)")
-      ->check(CLI::ExistingFile);
-  cli.add_option("--calibrate-curves", r.curves,
-                 "Measured curves as targets (as triax calibrate --target-curves); with or "
-                 "without --calibrate")
-      ->check(CLI::ExistingFile);
-  cli.add_option("--calibrate-free", r.free, "Free parameters (kn,alpha,mu,beta,eta or keys)")
-      ->delimiter(',');
-  cli.add_option("--calibrate-bounds", r.bounds, "KEY=LO:HI bounds (as triax calibrate --bounds)")
-      ->delimiter(',');
-  cli.add_option("--calibrate-out", r.out, "Output directory of the calibration");
-  cli.add_option("--calibrate-jobs", r.jobs, "DEM tests at once")->check(CLI::Range(1, 256));
-  cli.add_option("--calibrate-budget-minutes", r.budget_minutes, "Search wall time")
-      ->check(CLI::PositiveNumber);
-  cli.add_option("--calibrate-screen-count", r.screen_count, "Screening sample (0: none)")
-      ->check(CLI::Range(int64_t(0), int64_t(100000000)));
-  cli.add_option("--calibrate-refine-evaluations", r.refine_evaluations, "NLopt candidates at most")
-      ->check(CLI::Range(0, 100000));
-  cli.add_option("--calibrate-elastic-strain", r.elastic_strain, "Strain of the elastic tests")
-      ->check(CLI::Range(0.001, 0.1));
-  cli.add_flag("--calibrate-no-sensitivity", r.no_sensitivity, "Skip the sensitivity runs");
-  cli.add_flag("--calibrate-apply", r.apply,
-               "Apply the calibrated set to the parameters when the calibration has ended");
-  cli.add_option("--calibrate-stop-after", r.stop_after,
-                 "Press Stop this many seconds after the start (as Ctrl-C in the CLI)")
-      ->check(CLI::NonNegativeNumber);
-}
-
-bool start_calibration(StudioApp& app, const CalibrateRequest& r) {
-  CalibratePanelState& s = state(app);
-  // The panel's fields show what was asked.
-  s.target_path = r.target;
-  load_target(s);
-  s.curves_path = r.curves;
-  load_curves(s);
-  for (FreeField& f : s.fields)
-    f.on = std::find(r.free.begin(), r.free.end(), f.name) != r.free.end();
-  try {  // and the bounds asked (a bad one is refused, with its message, by launch below)
-    const studies::ParameterSpace space(app.edit, r.free, r.bounds);
-    for (const studies::FreeParameter& p : space.params())
-      for (FreeField& f : s.fields)
-        if (f.key == p.key) f.lo = p.lo, f.hi = p.hi;
-  } catch (const std::exception&) {
-  }
-  s.jobs = r.jobs;
-  s.budget_minutes = r.budget_minutes;
-  s.screen_count = r.screen_count;
-  s.refine_evaluations = r.refine_evaluations;
-  s.elastic_strain = r.elastic_strain;
-  s.sensitivity = !r.no_sensitivity;
-  s.out_dir = r.out;
-  CalibrationSetup c;
-  c.base = app.edit;
-  c.config_origin = app.config_path;
-  c.target_path = r.target;
-  c.curves_path = r.curves;
-  c.free = r.free;
-  c.bounds = r.bounds;
-  c.jobs = r.jobs;
-  c.budget_minutes = r.budget_minutes;
-  c.screen_count = r.screen_count;
-  c.refine_evaluations = r.refine_evaluations;
-  c.elastic_strain = r.elastic_strain;
-  c.sensitivity = !r.no_sensitivity;
-  c.out_dir = r.out;
-  app.select_calibrate_tab = true;
-  if (!launch(app, c)) return false;
-  s.apply_when_done = r.apply;
-  s.stop_after = r.stop_after;
-  return true;
-}
-
-void poll_calibration(StudioApp& app) {
-  if (!app.calibrate || !app.calibrate->session) return;
-  CalibratePanelState& s = *app.calibrate;
-  const bool finished = s.session->finished();  // first: the progress then holds the end
-  s.view = s.session->progress();
-  if (!finished && s.stop_after >= 0 && !s.session->stop_requested() &&
-      std::chrono::duration<double>(Clock::now() - s.started).count() >= s.stop_after) {
-    s.session->stop();
-    app.say("calibration: stop requested");
-  }
-  if (finished && !s.finished_seen) {
-    s.finished_seen = true;
-    const CalibrationProgress& v = *s.view;
-    ImVec4 c;
-    const std::string st = state_text(v, &c);
-    std::string m = "calibration " + st + ": " + std::to_string(v.tests.size()) + " DEM tests, " +
-                    std::to_string(v.candidates.size()) + " candidates; " +
-                    s.session->setup().out_dir;
-    if (!v.calibrated.empty()) m += "/calibrated.toml";
-    if (!v.error.empty()) m += ": " + v.error;
-    app.say(m, v.state == CalibrationState::Failed);
-    if (s.apply_when_done && apply_values(v)) apply_calibration(app);
-  }
-}
-
-bool apply_calibration(StudioApp& app) {
-  if (!app.calibrate || !app.calibrate->view) return false;
-  CalibratePanelState& s = *app.calibrate;
-  const CalibrationProgress& v = *s.view;
-  const std::vector<double>* vals = apply_values(v);
-  if (!vals || vals->size() != v.params.size()) {
-    app.say("nothing to apply: no candidate has completed yet", true);
-    return false;
-  }
-  std::vector<std::string> sets;
-  std::vector<std::pair<std::string, double>> before, after;
-  for (size_t p = 0; p < v.params.size(); ++p) {
-    char b[160];
-    std::snprintf(b, sizeof b, "%s=%.17g", v.params[p].key.c_str(), (*vals)[p]);
-    sets.push_back(b);
-    after.push_back({v.params[p].key, (*vals)[p]});
-    before.push_back({v.params[p].key, studies::config_number(app.edit, v.params[p].key)});
-  }
-  try {
-    TriaxConfig c = parse_config(to_toml(app.edit), "calibrated set", sets);
-    c.test.threads = app.edit.test.threads;
-    app.edit = c;
-  } catch (const std::exception& e) {
-    app.say(std::string("cannot apply: ") + e.what(), true);
-    return false;
-  }
-  s.applied = true;
-  s.applied_values = after;
-  s.before_values = before;
-  std::string a;
-  for (const auto& [k, val] : after) a += (a.empty() ? "" : ", ") + k + " = " + fmtg(val, 6);
-  const char* which = v.state == CalibrationState::Done ? "the calibrated set"
-                      : v.calibrated.empty()            ? "the best so far"
-                                                        : "the best so far (not verified)";
-  app.say("applied " + std::string(which) + " to the parameters: " + a + " (Run uses it)");
-  return true;
-}
-
-bool calibration_finished(const StudioApp& app) {
-  return app.calibrate && app.calibrate->session && app.calibrate->finished_seen;
-}
-
-std::string calibration_summary(const StudioApp& app) {
-  if (!app.calibrate || !app.calibrate->view) return "calibration none";
-  const CalibratePanelState& s = *app.calibrate;
-  const CalibrationProgress& v = *s.view;
-  char b[96];
-  std::snprintf(b, sizeof b, "%.6g", v.best_objective);
-  return std::string("calibration state=") + calibration_state_name(v.state) +
-         " exit=" + std::to_string(v.exit_code) +
-         " candidates=" + std::to_string(v.candidates.size()) +
-         " tests=" + std::to_string(v.tests.size()) + " best=" + b +
-         " applied=" + (s.applied ? "1" : "0") + " dir=" + s.session->setup().out_dir;
-}
-
-std::string calibration_report_json(const StudioApp& app) {
-  if (!app.calibrate || !app.calibrate->view) return "";
-  const CalibratePanelState& s = *app.calibrate;
-  const CalibrationProgress& v = *s.view;
-  using json = nlohmann::json;
-  auto num = [](double x) { return std::isfinite(x) ? json(x) : json(nullptr); };
-  json j;
-  j["state"] = calibration_state_name(v.state);
-  j["exit_code"] = v.exit_code;
-  j["out_dir"] = s.session->setup().out_dir;
-  j["candidates"] = v.candidates.size();
-  j["tests"] = v.tests.size();
-  j["best_candidate"] = v.best_candidate;
-  j["best_objective"] = num(v.best_objective);
-  j["verified"] = v.verified;
-  j["within_tolerance"] = v.within_tolerance;
-  json cal = json::object(), before = json::object(), edit = json::object();
-  for (size_t p = 0; p < v.params.size(); ++p) {
-    if (p < v.calibrated.size()) cal[v.params[p].key] = v.calibrated[p];
-    try {
-      edit[v.params[p].key] = studies::config_number(app.edit, v.params[p].key);
-    } catch (const std::exception&) {
-    }
-  }
-  for (const auto& [k, val] : s.before_values) before[k] = val;
-  j["calibrated"] = cal;
-  j["applied"] = s.applied;
-  j["before_apply"] = before;
-  j["edit"] = edit;  // the Parameters panel's values now
-  j["error"] = v.error;
-  return ", \"calibration\": " + j.dump();
-}
-
 void draw_calibrate_tab(StudioApp& app) {
-  CalibratePanelState& s = state(app);
+  CalibratePanelState& s = calibrate_state(app);
   ImGui::TextWrapped(
       "Find the micro parameters that make the numerical sand match a laboratory table "
       "(triax calibrate, the paper's section 6) from the edited parameters.");
@@ -985,7 +515,7 @@ void draw_calibrate_tab(StudioApp& app) {
 }
 
 void draw_calibrate_window(StudioApp& app, ImVec2 pos, ImVec2 size) {
-  CalibratePanelState& s = state(app);
+  CalibratePanelState& s = calibrate_state(app);
   if (!s.window_open) return;
   place_window(pos, size);
   if (!ImGui::Begin("Calibrate: fit the micro parameters to a lab table", &s.window_open,
@@ -993,7 +523,7 @@ void draw_calibrate_window(StudioApp& app, ImVec2 pos, ImVec2 size) {
     ImGui::End();
     return;
   }
-  const bool locked = busy(s);
+  const bool locked = calibration_busy(s);
   const ImGuiStyle& st = ImGui::GetStyle();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const float top_h = std::floor(std::max(220.0f, avail.y * 0.40f));

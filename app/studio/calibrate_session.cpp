@@ -5,7 +5,7 @@
 #include <map>
 
 #include "app/formats/config_file.hpp"
-#include "app/studies/calibration_farm.hpp"
+#include "app/studies/calibration/farm_evaluator.hpp"
 #include "app/studies/farm.hpp"
 #include "engine/packing_io.hpp"
 
@@ -130,17 +130,7 @@ void CalibrateSession::run() {
     publish();
   };
 
-  CalibrationOptions co;
-  co.out_dir = setup_.out_dir;
-  co.config_origin = setup_.config_origin;
-  targets_.apply_to(co);
-  co.free = setup_.free;
-  co.bounds = setup_.bounds;
-  co.budget_minutes = setup_.budget_minutes;
-  co.screen_count = setup_.screen_count;
-  co.elastic_strain = setup_.elastic_strain;
-  co.refine_evaluations = setup_.refine_evaluations;
-  co.sensitivity = setup_.sensitivity;
+  CalibrationOptions co = setup_;
   co.quiet = true;  // the log lines come through on_message
   // As the CLI: J tests at once share the cores (cores / J engine threads each) unless the
   // config names a thread count. The thread count does not change the results.
@@ -156,7 +146,7 @@ void CalibrateSession::run() {
     fo.stop = &stop_;
     auto farm = make_local_farm(fo);
     auto evaluator = make_farm_evaluator(*farm);
-    const CalibrationOutcome out = run_calibration(setup_.base, targets_.table, co, *evaluator);
+    const CalibrationOutcome out = run_calibration(setup_.base, targets_, co, *evaluator);
     work_.exit_code = out.exit_code;
     work_.calibrated = out.calibrated;
     work_.runs = out.runs;

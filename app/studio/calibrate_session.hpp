@@ -16,27 +16,16 @@
 #include <thread>
 #include <vector>
 
-#include "app/studies/calibration.hpp"
-#include "app/studies/calibration_space.hpp"
+#include "app/studies/calibration/calibration.hpp"
+#include "app/studies/calibration/parameter_space.hpp"
 #include "engine/triaxial_config.hpp"
 
 namespace triax::studio {
 
-// What the panel's Start collects: the arguments of `triax calibrate`.
-struct CalibrationSetup {
-  TriaxConfig base;           // the studio's edited config
-  std::string config_origin;  // its file, for the report ("" when none)
-  std::string target_path;    // the table ("" when only curves)
-  std::string curves_path;    // measured curves (--target-curves), or ""
-  std::vector<std::string> free{"kn", "alpha", "mu", "beta", "eta"};
-  std::vector<std::string> bounds;  // "key=lo:hi"
-  int jobs = 2;
-  double budget_minutes = 60;
-  int64_t screen_count = -1;  // -1 automatic, 0 none
-  int refine_evaluations = 60;
-  double elastic_strain = 0.01;
-  bool sensitivity = true;
-  std::string out_dir;
+// What the panel's Start collects: the edited config and `triax calibrate`'s options (the
+// same struct the CLI fills; quiet, stop, events and the thread count are the session's).
+struct CalibrationSetup : studies::CalibrationOptions {
+  TriaxConfig base;  // the studio's edited config (config_origin: its file, "" when none)
 };
 
 enum class CalibrationState { Running, Done, Stopped, Failed };

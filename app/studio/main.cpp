@@ -26,6 +26,7 @@
 #include "app/formats/config_file.hpp"
 #include "app/studio/asset_paths.hpp"
 #include "app/studio/calibrate_panel.hpp"
+#include "app/studio/calibrate_report.hpp"
 #include "app/studio/probe_process.hpp"
 #include "app/studio/replay_source.hpp"
 #include "app/studio/screenshot.hpp"

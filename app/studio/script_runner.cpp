@@ -8,7 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <CLI/CLI.hpp>
+
 #include "app/formats/config_file.hpp"
+#include "app/studio/calibrate_state.hpp"
 #include "app/studio/studio_app.hpp"
 
 namespace triax::studio {
@@ -392,6 +395,67 @@ bool ScriptRunner::run(StudioApp& app, const ScriptCommand& c) {
   } else if (op == "quit") {
     ended_ = true;
   }
+  return true;
+}
+
+// -- The scripted calibration --------------------------------------------------------------
+
+void add_calibrate_options(CLI::App& cli, CalibrateRequest& r) {
+  studies::CalibrationOptions& o = r.options;
+  cli.add_option("--calibrate", o.target_path,
+                 "Start a calibration of the config against this lab table (Calibrate panel; "
+                 "with --quit-when-done: until it has ended)")
+      ->check(CLI::ExistingFile);
+  cli.add_option("--calibrate-curves", o.curves_path,
+                 "Measured curves as targets (as triax calibrate --target-curves); with or "
+                 "without --calibrate")
+      ->check(CLI::ExistingFile);
+  cli.add_option("--calibrate-free", o.free, "Free parameters (kn,alpha,mu,beta,eta or keys)")
+      ->delimiter(',');
+  cli.add_option("--calibrate-bounds", o.bounds, "KEY=LO:HI bounds (as triax calibrate --bounds)")
+      ->delimiter(',');
+  cli.add_option("--calibrate-out", o.out_dir, "Output directory of the calibration");
+  cli.add_option("--calibrate-jobs", o.jobs, "DEM tests at once")->check(CLI::Range(1, 256));
+  cli.add_option("--calibrate-budget-minutes", o.budget_minutes, "Search wall time")
+      ->check(CLI::PositiveNumber);
+  cli.add_option("--calibrate-screen-count", o.screen_count, "Screening sample (0: none)")
+      ->check(CLI::Range(int64_t(0), int64_t(100000000)));
+  cli.add_option("--calibrate-refine-evaluations", o.refine_evaluations, "NLopt candidates at most")
+      ->check(CLI::Range(0, 100000));
+  cli.add_option("--calibrate-elastic-strain", o.elastic_strain, "Strain of the elastic tests")
+      ->check(CLI::Range(0.001, 0.1));
+  cli.add_flag("--calibrate-no-sensitivity", r.no_sensitivity, "Skip the sensitivity runs");
+  cli.add_flag("--calibrate-apply", r.apply,
+               "Apply the calibrated set to the parameters when the calibration has ended");
+  cli.add_option("--calibrate-stop-after", r.stop_after,
+                 "Press Stop this many seconds after the start (as Ctrl-C in the CLI)")
+      ->check(CLI::NonNegativeNumber);
+}
+
+bool start_calibration(StudioApp& app, const CalibrateRequest& r) {
+  CalibratePanelState& s = calibrate_state(app);
+  // The panel's fields show what was asked.
+  s.options = r.options;
+  s.options.sensitivity = !r.no_sensitivity;
+  load_target(s);
+  load_curves(s);
+  set_free_fields(s, app.edit, r.options.free, r.options.bounds);
+  CalibrationSetup c;
+  static_cast<studies::CalibrationOptions&>(c) = s.options;
+  c.base = app.edit;
+  c.config_origin = app.config_path;
+  app.select_calibrate_tab = true;
+  if (!launch_calibration(app, c)) return false;
+  s.on_poll = [apply = r.apply, stop_after = r.stop_after](StudioApp& a, bool ended) {
+    CalibratePanelState& st = *a.calibrate;
+    if (!st.session->finished() && stop_after >= 0 && !st.session->stop_requested() &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - st.started).count() >=
+            stop_after) {
+      st.session->stop();
+      a.say("calibration: stop requested");
+    }
+    if (ended && apply && st.view && apply_values(*st.view)) apply_calibration(a);
+  };
   return true;
 }
 

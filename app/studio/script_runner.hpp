@@ -30,6 +30,12 @@
 #include <string>
 #include <vector>
 
+#include "app/studies/calibration/options.hpp"
+
+namespace CLI {
+class App;
+}
+
 namespace triax::studio {
 
 class StudioApp;
@@ -90,5 +96,22 @@ class ScriptRunner {
   std::string wait_state_;
   std::chrono::steady_clock::time_point deadline_{};
 };
+
+// -- The scripted calibration: `--calibrate TARGET.csv` and its --calibrate-* flags start
+// the Calibrate panel's calibration at launch (with --quit-when-done: until it has ended).
+struct CalibrateRequest {
+  CalibrateRequest() { options.jobs = 2; }  // the panel's default
+  // As `triax calibrate`: target_path (--calibrate), curves_path (--calibrate-curves; either,
+  // or both), free, bounds, out_dir (empty: studio-out/calibration-<time>), jobs, ...
+  studies::CalibrationOptions options;
+  bool no_sensitivity = false;
+  bool apply = false;      // Apply when it has ended (done or stopped with a result)
+  double stop_after = -1;  // press Stop this many seconds after the start
+  bool requested() const { return !options.target_path.empty() || !options.curves_path.empty(); }
+};
+void add_calibrate_options(CLI::App& cli, CalibrateRequest& r);
+// Shows the request in the panel's fields and starts it; false + app.message on bad input
+// (target file line/column, free key, bound).
+bool start_calibration(StudioApp& app, const CalibrateRequest& r);
 
 }  // namespace triax::studio

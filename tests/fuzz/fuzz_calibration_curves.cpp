@@ -5,7 +5,7 @@
 #include <cmath>
 #include <set>
 
-#include "app/studies/target_curves.hpp"
+#include "app/studies/calibration/target_curves.hpp"
 #include "tests/fuzz/fuzz_harness.hpp"
 
 using namespace triax::studies;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <set>
 
-#include "app/studies/target_table.hpp"
+#include "app/studies/calibration/target_table.hpp"
 #include "tests/fuzz/fuzz_harness.hpp"
 
 using triax::studies::Measure;

@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "app/formats/config_file.hpp"
-#include "app/studies/calibration_space.hpp"
-#include "app/studies/target_curves.hpp"
-#include "app/studies/target_table.hpp"
+#include "app/studies/calibration/parameter_space.hpp"
+#include "app/studies/calibration/target_curves.hpp"
+#include "app/studies/calibration/target_table.hpp"
 
 using namespace triax;
 using namespace triax::studies;

@@ -12,7 +12,7 @@
 #include <thread>
 
 #include "app/formats/config_file.hpp"
-#include "app/studies/target_table.hpp"
+#include "app/studies/calibration/target_table.hpp"
 #include "app/studio/calibrate_session.hpp"
 
 namespace fs = std::filesystem;

@@ -1,6 +1,6 @@
 // What the calibration needs from an evaluation back end: "run this batch of complete test
 // configs, give me each one's summary (and curve)". The sweep farm (farm.hpp: local J tests
-// at once, or MPI ranks) plugs in through calibration_farm.hpp; tests or other back ends can
+// at once, or MPI ranks) plugs in through farm_evaluator.hpp; tests or other back ends can
 // implement it directly.
 #pragma once
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "app/studies/target_curves.hpp"
+#include "app/studies/calibration/target_curves.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "app/studies/csv_fields.hpp"
+#include "app/studies/calibration/csv_fields.hpp"
 
 namespace triax::studies {
 

@@ -1,11 +1,11 @@
-#include "app/studies/target_table.hpp"
+#include "app/studies/calibration/target_table.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
 
-#include "app/studies/csv_fields.hpp"
+#include "app/studies/calibration/csv_fields.hpp"
 
 namespace triax::studies {
 

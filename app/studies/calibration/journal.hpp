@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "app/studies/calibration_evaluator.hpp"
+#include "app/studies/calibration/evaluator.hpp"
 
 namespace triax::studies {
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "app/studies/target_curves.hpp"
-#include "app/studies/target_table.hpp"
+#include "app/studies/calibration/target_curves.hpp"
+#include "app/studies/calibration/target_table.hpp"
 #include "engine/curve.hpp"
 #include "engine/triaxial_test.hpp"
 

@@ -1,4 +1,4 @@
-#include "app/studies/calibration_journal.hpp"
+#include "app/studies/calibration/journal.hpp"
 
 #include <unistd.h>
 

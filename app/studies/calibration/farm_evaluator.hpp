@@ -4,7 +4,7 @@
 #pragma once
 #include <memory>
 
-#include "app/studies/calibration_evaluator.hpp"
+#include "app/studies/calibration/evaluator.hpp"
 #include "app/studies/farm.hpp"
 
 namespace triax::studies {

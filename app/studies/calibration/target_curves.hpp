@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "app/studies/target_table.hpp"
+#include "app/studies/calibration/target_table.hpp"
 #include "engine/curve.hpp"
 
 namespace triax::studies {

@@ -1,4 +1,4 @@
-#include "app/studies/calibration_space.hpp"
+#include "app/studies/calibration/parameter_space.hpp"
 
 #include <algorithm>
 #include <cerrno>

@@ -1,4 +1,4 @@
-#include "app/studies/calibration_farm.hpp"
+#include "app/studies/calibration/farm_evaluator.hpp"
 
 namespace triax::studies {
 

@@ -1,4 +1,4 @@
-#include "app/studies/law_comparison.hpp"
+#include "app/studies/calibration/law_comparison.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -111,7 +111,7 @@ LawResult read_law_result(const std::string& dir, const Tolerances& tol) {
   return r;
 }
 
-CalibrationOutcome run_law_comparison(const TriaxConfig& base, const TargetTable& target,
+CalibrationOutcome run_law_comparison(const TriaxConfig& base, const CalibrationTargets& target,
                                       const CalibrationOptions& opt,
                                       const std::vector<ContactLaw>& laws, Evaluator& evaluator) {
   if (laws.empty()) throw ConfigError("--laws: no contact law given");
@@ -190,7 +190,7 @@ CalibrationOutcome run_law_comparison(const TriaxConfig& base, const TargetTable
   const LawResult& b = results[best];
   if (!fs::exists(fs::path(b.dir) / "calibrated.toml"))
     throw std::runtime_error("no contact law gave a calibrated set (see " + opt.out_dir + "/*/)");
-  json cmp = {{"target", opt.target_origin},
+  json cmp = {{"target", target.origin()},
               {"base_config", opt.config_origin},
               {"laws", laws_json},
               {"better_law", contact_law_name(b.law)},

@@ -1,16 +1,15 @@
 // `triax calibrate --laws linear,hertz_mindlin`: the same calibration once per contact law,
 // each in DIR/<law>/ with its share of the budget, then a comparison of their verification
-// series against the same target (issue 12: "the report says which law fits the lab
-// better, by how much"). The free parameters are named once for both laws: the elastic
-// pair maps onto each law's own (kn <-> young, alpha <-> poisson); mu, beta, eta are
-// shared. DIR/calibrated.toml is the better law's, DIR/laws.json and DIR/laws.csv hold the
-// comparison.
+// series against the same target (which law fits the lab better, and by how much). The
+// free parameters are named once for both laws: the elastic pair maps onto each law's own
+// (kn <-> young, alpha <-> poisson); mu, beta, eta are shared. DIR/calibrated.toml is the better
+// law's, DIR/laws.json and DIR/laws.csv hold the comparison.
 #pragma once
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "app/studies/calibration.hpp"
+#include "app/studies/calibration/calibration.hpp"
 #include "engine/material.hpp"
 
 namespace triax::studies {
@@ -42,7 +41,7 @@ LawResult read_law_result(const std::string& dir, const Tolerances& tol = {});
 
 // Runs run_calibration per law (budget split evenly, each in opt.out_dir/<law>), then writes
 // the comparison. The outcome is the better law's, with runs summed over the laws.
-CalibrationOutcome run_law_comparison(const TriaxConfig& base, const TargetTable& target,
+CalibrationOutcome run_law_comparison(const TriaxConfig& base, const CalibrationTargets& target,
                                       const CalibrationOptions& opt,
                                       const std::vector<ContactLaw>& laws, Evaluator& evaluator);
 

@@ -1,0 +1,34 @@
+// The calibration's result files: DIR/calibrated.toml (the base config with the calibrated
+// values, runnable by `triax series` as is) and DIR/report.json (targets, tolerances, free
+// parameters, runs by level, the best candidate on the calibration's own sample and the
+// verification), and the verification table printed on stdout.
+#pragma once
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "app/studies/calibration/evaluation.hpp"
+
+namespace triax::studies::calibration {
+
+// What the report names beside the evaluation's records.
+struct ReportContext {
+  std::filesystem::path dir;
+  const TriaxConfig* base = nullptr;
+  std::string config_origin, target_origin, curves_origin;  // curves: "" when none
+  bool screening = false;
+  int64_t screen_count = 0;
+  std::string evaluator;       // its describe()
+  double search_elapsed = -1;  // the calibration clock when the search ended (-1: now)
+};
+
+void write_calibrated_toml(const ReportContext& ctx, const ParameterSpace& space,
+                           const Candidate& best);
+// `verification`: verify()'s report (empty: not run); `verified`: it completed.
+void write_report_json(const ReportContext& ctx, const Evaluation& ev, const Candidate& best,
+                       const nlohmann::json& verification, bool verified,
+                       const std::string& stopped_by);
+// The verification series against the targets, one line per pressure (stdout).
+void print_verification(const nlohmann::json& verification, bool curves);
+
+}  // namespace triax::studies::calibration

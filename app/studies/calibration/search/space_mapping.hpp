@@ -1,0 +1,32 @@
+// Output space mapping between the screen and the full level. The screen sample misses the
+// full one by an offset that changes slowly over the parameters (Labenne, 2,129 against
+// 10,648 spheres at one point: E +40..50 %, phi +2 deg, psi +4.5 deg on the screen), too
+// large for the screen optimum to be the full one. Each round runs the screen point on the
+// full sample, takes the offset of every residual there (full - screen), and moves by
+// Gauss-Newton on the screen level with that offset added: the search runs on cheap screen
+// tests, the full sample only measures where it went. Ends when the full point is within
+// every tolerance, when the corrected screen problem has no better point, after two rounds
+// without gain on the full sample, or after max_rounds.
+#pragma once
+#include <Eigen/Dense>
+#include <vector>
+
+#include "app/studies/calibration/search/problem.hpp"
+
+namespace triax::studies::calibration {
+
+struct SpaceMapping {
+  const Level* screen = nullptr;
+  const Level* full = nullptr;
+  std::vector<int> params;
+  std::vector<Measure> measures;
+  Eigen::MatrixXd* jacobian = nullptr;  // the screen level's (in/out), as gauss_newton's
+  int max_rounds = 8;
+  int steps_per_round = 5;  // Gauss-Newton iterations on the corrected screen level
+};
+
+// From a candidate evaluated at the screen level. Returns the best full-level candidate met
+// (id -1 when the first full test failed).
+Candidate space_mapping(SearchProblem& problem, const SpaceMapping& m, Candidate at_screen);
+
+}  // namespace triax::studies::calibration

@@ -1,0 +1,151 @@
+// The calibration's evaluation and journal (app/studies/calibration/evaluation.hpp,
+// journal.hpp) over the analytic evaluator on a fixed packing (no engine run): a batch runs
+// each distinct test once; a second session on the same journal replays every test with
+// zero new evaluations and gives the same candidates; the journal's lines keep their format.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "analytic_evaluator.hpp"
+#include "app/studies/calibration/evaluation.hpp"
+
+using namespace triax;
+using namespace triax::studies;
+using namespace triax::studies::calibration;
+using namespace triax::studies::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+// One calibration session's evaluation: its journal, levels and objective.
+struct Session {
+  Session(const fs::path& dir, AnalyticEvaluator& ev)
+      : base(packing_config()),
+        space(base, {"kn", "alpha"}, {}),
+        objective(analytic_target(), nullptr, 0.01, base.test.axial_strain_max),
+        journal((dir / "journal.jsonl").string(), "test arguments"),
+        levels(base, settings(), dir, journal.resumed(), log),
+        evaluation(space, objective, levels, ev, journal, opt, log) {
+    levels.prepare();
+  }
+  static LevelSettings settings() {
+    LevelSettings s;
+    s.need_strength = false;
+    return s;
+  }
+  TriaxConfig base;
+  ParameterSpace space;
+  Objective objective;
+  CalibrationOptions opt;
+  Log log{true, nullptr};
+  Journal journal;
+  Levels levels;
+  Evaluation evaluation;
+};
+
+const std::vector<std::vector<double>> kPoints{{0.2, 0.3}, {0.6, 0.5}, {0.2, 0.3}, {0.7, 0.9}};
+
+}  // namespace
+
+TEST(CalibrationEvaluation, ABatchRunsEachDistinctTestOnce) {
+  const fs::path dir = scratch_dir("batch");
+  AnalyticEvaluator ev;
+  Session s(dir, ev);
+  int batches = 0;
+  s.evaluation.after_batch = [&] { ++batches; };
+  const Level& L = s.levels.full();
+  EXPECT_EQ(L.name, "full_elastic");  // only E and nu targeted
+  const std::vector<Candidate> cs = s.evaluation.evaluate("joint", L, kPoints);
+  ASSERT_EQ(cs.size(), 4u);
+  EXPECT_EQ(batches, 1);
+  // Four candidates at two pressures, one point asked twice: six DEM tests.
+  EXPECT_EQ(ev.tests(), 6);
+  EXPECT_EQ(s.evaluation.runs(), 6);
+  EXPECT_EQ(s.evaluation.tests().size(), 6u);
+  for (const Candidate& c : cs) {
+    EXPECT_TRUE(c.ok);
+    EXPECT_TRUE(c.elastic);
+    EXPECT_TRUE(c.full);
+  }
+  EXPECT_EQ(cs[0].objective, cs[2].objective);
+  EXPECT_NE(cs[0].id, cs[2].id);
+  // The elastic levels shear to the elastic strain only, on the packing.
+  for (const EvalJob& j : ev.seen) {
+    EXPECT_NEAR(j.config.test.axial_strain_max, 0.01, 1e-12);
+    EXPECT_EQ(j.config.sample.packing_file, s.base.sample.packing_file);
+    EXPECT_EQ(j.config.test.snapshot_interval, 0);
+  }
+  // The same points in a later batch: reused from this session's journal, not run.
+  const std::vector<Candidate> again = s.evaluation.evaluate("refine", L, {kPoints[1]});
+  EXPECT_EQ(ev.tests(), 6);
+  EXPECT_EQ(s.evaluation.reused(), 2);
+  EXPECT_EQ(again[0].objective, cs[1].objective);
+  EXPECT_EQ(s.evaluation.tests().back().source, "reused");
+  // The best: the lowest objective of the decisive kind.
+  double best = cs[0].objective;
+  for (const Candidate& c : cs) best = std::min(best, c.objective);
+  EXPECT_EQ(s.evaluation.best().objective, best);
+  fs::remove_all(dir);
+}
+
+TEST(CalibrationEvaluation, JournalReplayGivesTheSameResultsWithNoNewTests) {
+  const fs::path dir = scratch_dir("replay");
+  std::vector<Candidate> first;
+  {
+    AnalyticEvaluator ev;
+    Session s(dir, ev);
+    first = s.evaluation.evaluate("joint", s.levels.full(), kPoints);
+    EXPECT_FALSE(s.journal.resumed());
+    EXPECT_EQ(ev.tests(), 6);
+  }
+  AnalyticEvaluator ev;
+  Session s(dir, ev);
+  EXPECT_TRUE(s.journal.resumed());
+  EXPECT_TRUE(s.journal.header_matches());
+  EXPECT_EQ(s.journal.size(), 6u);
+  const std::vector<Candidate> second = s.evaluation.evaluate("joint", s.levels.full(), kPoints);
+  EXPECT_EQ(ev.tests(), 0) << "a journaled test ran again";
+  EXPECT_EQ(s.evaluation.runs(), 0);
+  EXPECT_EQ(s.evaluation.replayed(), 8);  // every candidate's two tests
+  ASSERT_EQ(second.size(), first.size());
+  for (size_t k = 0; k < first.size(); ++k) {
+    EXPECT_EQ(second[k].objective, first[k].objective);
+    EXPECT_EQ(second[k].x, first[k].x);
+    for (Eigen::Index t = 0; t < first[k].r.size(); ++t) EXPECT_EQ(second[k].r[t], first[k].r[t]);
+  }
+  for (const TestRecord& r : s.evaluation.tests()) {
+    EXPECT_EQ(r.source, "journal");
+    EXPECT_TRUE(r.counted);
+  }
+  fs::remove_all(dir);
+}
+
+TEST(CalibrationEvaluation, TheJournalKeepsItsFormat) {
+  const fs::path dir = scratch_dir("format");
+  {
+    AnalyticEvaluator ev;
+    Session s(dir, ev);
+    s.evaluation.evaluate("joint", s.levels.full(), {kPoints[0]});
+  }
+  std::istringstream in(read_all(dir / "journal.jsonl"));
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  const auto header = nlohmann::json::parse(line);
+  EXPECT_EQ(header["calibration_journal"], 1);
+  EXPECT_EQ(header["arguments"], "test arguments");
+  int entries = 0;
+  while (std::getline(in, line)) {
+    const auto e = nlohmann::json::parse(line);
+    for (const char* k : {"key", "level", "sigma3_pa", "ok", "error", "young_modulus_pa",
+                          "poisson_ratio", "peak_friction_deg", "dilatancy_deg", "particles",
+                          "steps", "status", "wall_seconds", "elapsed_s"})
+      EXPECT_TRUE(e.contains(k)) << k;
+    EXPECT_EQ(e["level"], "full_elastic");
+    EXPECT_EQ(e["key"].get<std::string>().size(), 16u);  // FNV-1a 64, hex
+    ++entries;
+  }
+  EXPECT_EQ(entries, 2);
+  fs::remove_all(dir);
+}
