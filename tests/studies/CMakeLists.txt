@@ -1,6 +1,7 @@
-# Studies (issue 11): sweep tables, the farm's API as `triax calibrate` will use it
-# (in-memory batches, failures, stop), shared samples; the calibration's inputs and its
-# mapping between fidelity levels (analytic evaluator). One executable per test_*.cpp.
+# Studies: sweep tables, the farm's API (in-memory batches, failures, stop), shared samples;
+# the calibration's parts (inputs, objective, levels, evaluation and journal, search
+# strategies, report) and its whole procedure against the analytic evaluator
+# (analytic_evaluator.hpp). One executable per test_*.cpp.
 find_package(nlohmann_json 3.11 REQUIRED)
 file(GLOB STUDIES_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${STUDIES_TESTS})

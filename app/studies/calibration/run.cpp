@@ -7,6 +7,7 @@
 //   verify       `triax series` of the calibrated set on a freshly prepared full sample
 //   sensitivity  each free key alone around the result (paper Fig. 11), screen level
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
 #include "app/formats/config_file.hpp"
@@ -59,190 +60,259 @@ std::string journal_header(const TriaxConfig& base, const CalibrationTargets& t,
   return args.str();
 }
 
-CalibrationOutcome calibrate(const TriaxConfig& base, const CalibrationTargets& targets,
-                             const CalibrationOptions& opt, Evaluator& evaluator) {
-  const Log log(opt.quiet, opt.events);
-  const ParameterSpace space(base, opt.free, opt.bounds);
-  const TargetCurves* curves = targets.has_curves() ? &targets.curves : nullptr;
-  TargetTable table = targets.table;
-  if (curves) add_curve_pressures(table, *curves);
-  const double elastic_end = std::max(opt.elastic_strain, base.test.small_strain);
-  const Objective objective(table, curves, elastic_end, base.test.axial_strain_max);
-  LevelSettings ls;
-  ls.screen_count = opt.screen_count;
-  ls.elastic_strain = opt.elastic_strain;
-  ls.threads_per_test = opt.threads_per_test;
-  ls.need_strength = objective.need_strength();
-  for (const FreeParameter& p : space.params())
-    if (p.key.rfind("sample.", 0) == 0) ls.sample_keys.push_back(p.key);
-  if (!ls.sample_keys.empty() && !base.sample.packing_file.empty())
-    throw ConfigError("--free " + ls.sample_keys[0] + ": the sample is read from " +
-                      base.sample.packing_file +
-                      ", so its generation keys change nothing; drop sample.packing_file");
+// One calibration: its parts, and the procedure in run().
+class Procedure {
+ public:
+  // Checks the free parameters, bounds and targets before anything is written (throws
+  // ConfigError).
+  Procedure(const TriaxConfig& base, const CalibrationTargets& targets,
+            const CalibrationOptions& opt, Evaluator& evaluator);
+  CalibrationOutcome run();
 
-  const fs::path dir = opt.out_dir;
+ private:
+  void open();  // the output folder, the journal (resume), the levels' samples
+  Candidate elastic(Candidate cur);
+  Candidate strength(Candidate cur);
+  Candidate joint(Candidate cur);
+  Candidate map_to_full(Candidate cur);
+  void refine_on_full(const Candidate& cur);
+  CalibrationOutcome finish();  // verification, sensitivity, calibrated.toml, report.json
+
+  const TriaxConfig& base_;
+  const CalibrationTargets& targets_;
+  const CalibrationOptions& opt_;
+  Evaluator& evaluator_;
+  const Log log_;
+  const ParameterSpace space_;
+  const TargetCurves* curves_;
+  TargetTable table_;  // the target rows, the curves' pressures added
+  Objective objective_;
+  LevelSettings level_settings_;
+  std::filesystem::path dir_;
+  std::unique_ptr<Journal> journal_;
+  std::unique_ptr<Levels> levels_;
+  std::unique_ptr<Evaluation> ev_;
+  // Which free parameters and measures each phase moves and matches.
+  std::vector<int> elastic_p_, strength_p_, all_p_;
+  std::vector<Measure> elastic_m_, strength_m_, all_m_;
+  Eigen::MatrixXd jac_;  // the screen level's Jacobian, from the joint phase on
+};
+
+TargetTable with_curve_pressures(const CalibrationTargets& t) {
+  TargetTable table = t.table;
+  if (t.has_curves()) add_curve_pressures(table, t.curves);
+  return table;
+}
+
+Procedure::Procedure(const TriaxConfig& base, const CalibrationTargets& targets,
+                     const CalibrationOptions& opt, Evaluator& evaluator)
+    : base_(base),
+      targets_(targets),
+      opt_(opt),
+      evaluator_(evaluator),
+      log_(opt.quiet, opt.events),
+      space_(base, opt.free, opt.bounds),
+      curves_(targets.has_curves() ? &targets.curves : nullptr),
+      table_(with_curve_pressures(targets)),
+      objective_(table_, curves_, std::max(opt.elastic_strain, base.test.small_strain),
+                 base.test.axial_strain_max),
+      dir_(opt.out_dir) {
+  level_settings_.screen_count = opt.screen_count;
+  level_settings_.elastic_strain = opt.elastic_strain;
+  level_settings_.threads_per_test = opt.threads_per_test;
+  level_settings_.need_strength = objective_.need_strength();
+  for (const FreeParameter& p : space_.params())
+    if (p.key.rfind("sample.", 0) == 0) level_settings_.sample_keys.push_back(p.key);
+  const std::vector<std::string>& sk = level_settings_.sample_keys;
+  if (!sk.empty() && !base.sample.packing_file.empty())
+    throw ConfigError("--free " + sk[0] + ": the sample is read from " + base.sample.packing_file +
+                      ", so its generation keys change nothing; drop sample.packing_file");
+  for (size_t p = 0; p < space_.size(); ++p) {
+    all_p_.push_back(int(p));
+    if (is_elastic_key(space_.params()[p].key)) elastic_p_.push_back(int(p));
+    if (is_strength_key(space_.params()[p].key)) strength_p_.push_back(int(p));
+  }
+  for (Measure m : {Measure::E, Measure::Nu})
+    if (table_.has(m)) elastic_m_.push_back(m);
+  for (Measure m : {Measure::Phi, Measure::Psi})
+    if (table_.has(m)) strength_m_.push_back(m);
+}
+
+void Procedure::open() {
   std::error_code ec;
-  fs::create_directories(dir, ec);
+  fs::create_directories(dir_, ec);
   if (ec)
-    throw std::runtime_error("cannot create output directory '" + dir.string() +
+    throw std::runtime_error("cannot create output directory '" + dir_.string() +
                              "': " + ec.message());
-  Journal journal((dir / "journal.jsonl").string(), journal_header(base, targets, opt));
-  if (journal.resumed())
-    log("resuming from %s: %zu tests journaled (%.0f s of calibration time)%s",
-        (dir / "journal.jsonl").c_str(), journal.size(), journal.last_elapsed(),
-        journal.header_matches() ? "" : "; the arguments differ: only identical tests replay");
-  Levels levels(base, ls, dir, journal.resumed(), log);
-  Evaluation ev(space, objective, levels, evaluator, journal, opt, log);
-  const std::string origin = targets.origin();
-  ev.after_batch = [&] {
+  const fs::path jpath = dir_ / "journal.jsonl";
+  journal_ = std::make_unique<Journal>(jpath.string(), journal_header(base_, targets_, opt_));
+  if (journal_->resumed())
+    log_("resuming from %s: %zu tests journaled (%.0f s of calibration time)%s", jpath.c_str(),
+         journal_->size(), journal_->last_elapsed(),
+         journal_->header_matches() ? "" : "; the arguments differ: only identical tests replay");
+  levels_ = std::make_unique<Levels>(base_, level_settings_, dir_, journal_->resumed(), log_);
+  ev_ =
+      std::make_unique<Evaluation>(space_, objective_, *levels_, evaluator_, *journal_, opt_, log_);
+  ev_->after_batch = [this] {
     try {
-      write_tables(dir, ev, base, origin);
+      write_tables(dir_, *ev_, base_, targets_.origin());
     } catch (const std::exception& e) {
-      log("warning: %s", e.what());
+      log_("warning: %s", e.what());
     }
   };
-  log("%zu free parameters, %zu error terms at %zu pressures; evaluator: %s", space.size(),
-      objective.size(), table.rows.size(), evaluator.describe().c_str());
-  for (const FreeParameter& p : space.params())
-    log("  %-18s start %-10s bounds [%s, %s]%s", p.key.c_str(), fmtg(p.start).c_str(),
-        fmtg(p.lo).c_str(), fmtg(p.hi).c_str(), p.log_scale ? " (log)" : "");
-  if (curves)
-    for (const TargetCurve& tc : curves->curves)
-      log("target curve at %g kPa: %d q points, %d epsv points, to eps1 = %g%s", tc.sigma3 / 1e3,
-          tc.count(CurveQuantity::Deviator), tc.count(CurveQuantity::Volumetric), tc.eps1.back(),
-          tc.eps1.back() > base.test.axial_strain_max * 1.001
-              ? " (past test.axial_strain_max: the points beyond it are not compared)"
-              : "");
-  levels.prepare();
-  if (!levels.screening()) log("no screening level (packing file, or the sample is already small)");
-  const Level &screen_elastic = levels.screen_elastic(), &screen = levels.screen(),
-              &full = levels.full();
+  log_("%zu free parameters, %zu error terms at %zu pressures; evaluator: %s", space_.size(),
+       objective_.size(), table_.rows.size(), evaluator_.describe().c_str());
+  for (const FreeParameter& p : space_.params())
+    log_("  %-18s start %-10s bounds [%s, %s]%s", p.key.c_str(), fmtg(p.start).c_str(),
+         fmtg(p.lo).c_str(), fmtg(p.hi).c_str(), p.log_scale ? " (log)" : "");
+  if (curves_)
+    for (const TargetCurve& tc : curves_->curves)
+      log_("target curve at %g kPa: %d q points, %d epsv points, to eps1 = %g%s", tc.sigma3 / 1e3,
+           tc.count(CurveQuantity::Deviator), tc.count(CurveQuantity::Volumetric), tc.eps1.back(),
+           tc.eps1.back() > base_.test.axial_strain_max * 1.001
+               ? " (past test.axial_strain_max: the points beyond it are not compared)"
+               : "");
+  levels_->prepare();
+  all_m_ = measures_at(levels_->full().elastic);
+  if (!levels_->screening())
+    log_("no screening level (packing file, or the sample is already small)");
+}
 
-  std::vector<int> elastic_p, strength_p, all_p;
-  for (size_t p = 0; p < space.size(); ++p) {
-    all_p.push_back(int(p));
-    if (is_elastic_key(space.params()[p].key)) elastic_p.push_back(int(p));
-    if (is_strength_key(space.params()[p].key)) strength_p.push_back(int(p));
+// 1 elastic: kn sets E nearly linearly, alpha sets nu (paper §6 step 1), at small strain.
+Candidate Procedure::elastic(Candidate cur) {
+  if (elastic_p_.empty() || elastic_m_.empty()) return cur;
+  const Level& L = levels_->screen_elastic();
+  log_("phase elastic: %zu parameters against E/nu at the %s level", elastic_p_.size(),
+       L.name.c_str());
+  ev_->enter_phase("elastic", L.name);
+  Candidate c = gauss_newton(*ev_, {"elastic", &L, elastic_p_, elastic_m_, 6, nullptr}, cur);
+  return c.ok ? c : cur;
+}
+
+// 2 strength: mu and beta the peak and the dilatancy, eta the post-peak (steps 2-3).
+Candidate Procedure::strength(Candidate cur) {
+  if (!objective_.need_strength() || strength_p_.empty() || strength_m_.empty() ||
+      ev_->out_of_time())
+    return cur;
+  const Level& L = levels_->screen();
+  log_("phase strength: %zu parameters against phi/psi at the %s level", strength_p_.size(),
+       L.name.c_str());
+  ev_->enter_phase("strength", L.name);
+  Candidate start = cur;
+  start.id = -1;  // not yet evaluated at this level
+  Candidate c = gauss_newton(*ev_, {"strength", &L, strength_p_, strength_m_, 4, nullptr}, start);
+  return c.ok ? c : cur;
+}
+
+// 3 joint: every free parameter against every measure (the couplings: beta raises E, ...).
+Candidate Procedure::joint(Candidate cur) {
+  const bool joint = objective_.need_strength() || elastic_p_.size() < space_.size();
+  if (!joint || ev_->out_of_time()) return cur;
+  const Level& L = levels_->screen();
+  log_("phase joint: %zu parameters at the %s level", space_.size(), L.name.c_str());
+  ev_->enter_phase("joint", L.name);
+  Candidate start = cur;
+  if (start.level != L.name) start.id = -1;
+  Candidate c = gauss_newton(*ev_, {"joint", &L, all_p_, all_m_, 3, &jac_}, start);
+  return c.ok ? c : cur;
+}
+
+// 4 full: the screen optimum on the full sample, then output space mapping.
+Candidate Procedure::map_to_full(Candidate cur) {
+  if (!levels_->screening() || ev_->out_of_time()) return cur;
+  const Level &screen = levels_->screen(), &full = levels_->full();
+  log_(
+      "phase full: the screen optimum on the full sample (%s level), corrected screen "
+      "steps between",
+      full.name.c_str());
+  Candidate start = cur;
+  if (start.level != screen.name || start.id < 0) {
+    start.id = -1;
+    start = ev_->evaluate("joint", screen, {start.u}).front();
   }
-  std::vector<Measure> elastic_m, strength_m;
-  for (Measure m : {Measure::E, Measure::Nu})
-    if (table.has(m)) elastic_m.push_back(m);
-  for (Measure m : {Measure::Phi, Measure::Psi})
-    if (table.has(m)) strength_m.push_back(m);
-  const std::vector<Measure> all_m = measures_at(full.elastic);
-  const bool need_strength = objective.need_strength();
+  if (!start.ok) return cur;
+  Candidate c = space_mapping(*ev_, {&screen, &full, all_p_, all_m_, &jac_}, start);
+  return c.ok ? c : cur;
+}
 
+// 5 refine: derivative-free joint refinement on the full level, to the budget.
+void Procedure::refine_on_full(const Candidate& cur) {
+  if (ev_->out_of_time()) return;
+  const Level& full = levels_->full();
+  Candidate start = ev_->best_full().id >= 0 ? ev_->best_full() : cur;
+  if (start.level != full.name) {
+    start.id = -1;
+    start = ev_->evaluate("full", full, {start.u}).front();
+  }
+  if (!start.ok || ev_->out_of_time()) return;
+  log_("phase refine: NLopt %s from candidate %lld (error %.4g), at most %d candidates",
+       space_.size() >= 2 ? "BOBYQA" : "Sbplx", (long long)start.id, start.objective,
+       opt_.refine_evaluations);
+  ev_->enter_phase("refine", full.name);
+  refine(*ev_, full, start, opt_.refine_evaluations);
+}
+
+CalibrationOutcome Procedure::run() {
+  open();
   Candidate cur;
-  cur.u = space.to_unit(space.start());
-  Eigen::MatrixXd jac;
-  // 1 elastic: kn sets E nearly linearly, alpha sets nu (paper §6 step 1)
-  if (!elastic_p.empty() && !elastic_m.empty()) {
-    log("phase elastic: %zu parameters against E/nu at the %s level", elastic_p.size(),
-        screen_elastic.name.c_str());
-    ev.enter_phase("elastic", screen_elastic.name);
-    Candidate c =
-        gauss_newton(ev, {"elastic", &screen_elastic, elastic_p, elastic_m, 6, nullptr}, cur);
-    if (c.ok) cur = c;
-  }
-  // 2 strength: mu and beta the peak and the dilatancy, eta the post-peak (steps 2-3)
-  if (need_strength && !strength_p.empty() && !strength_m.empty() && !ev.out_of_time()) {
-    log("phase strength: %zu parameters against phi/psi at the %s level", strength_p.size(),
-        screen.name.c_str());
-    ev.enter_phase("strength", screen.name);
-    Candidate start = cur;
-    start.id = -1;  // not yet evaluated at this level
-    Candidate c =
-        gauss_newton(ev, {"strength", &screen, strength_p, strength_m, 4, nullptr}, start);
-    if (c.ok) cur = c;
-  }
-  // 3 joint: every free parameter against every measure (the couplings: beta raises E, ...)
-  const bool joint = need_strength || elastic_p.size() < space.size();
-  if (joint && !ev.out_of_time()) {
-    log("phase joint: %zu parameters at the %s level", space.size(), screen.name.c_str());
-    ev.enter_phase("joint", screen.name);
-    Candidate start = cur;
-    if (start.level != screen.name) start.id = -1;
-    Candidate c = gauss_newton(ev, {"joint", &screen, all_p, all_m, 3, &jac}, start);
-    if (c.ok) cur = c;
-  }
-  // 4 full: the screen optimum on the full sample, then output space mapping
-  if (levels.screening() && !ev.out_of_time()) {
-    log("phase full: the screen optimum on the full sample (%s level), corrected screen "
-        "steps between",
-        full.name.c_str());
-    Candidate start = cur;
-    if (start.level != screen.name || start.id < 0) {
-      start.id = -1;
-      start = ev.evaluate("joint", screen, {start.u}).front();
-    }
-    if (start.ok) {
-      Candidate c = space_mapping(ev, {&screen, &full, all_p, all_m, &jac}, start);
-      if (c.ok) cur = c;
-    }
-  }
-  // 5 refine: derivative-free joint refinement on the full level
-  if (!ev.out_of_time()) {
-    Candidate start = ev.best_full().id >= 0 ? ev.best_full() : cur;
-    if (start.level != full.name) {
-      start.id = -1;
-      start = ev.evaluate("full", full, {start.u}).front();
-    }
-    if (start.ok && !ev.out_of_time()) {
-      log("phase refine: NLopt %s from candidate %lld (error %.4g), at most %d candidates",
-          space.size() >= 2 ? "BOBYQA" : "Sbplx", (long long)start.id, start.objective,
-          opt.refine_evaluations);
-      ev.enter_phase("refine", full.name);
-      refine(ev, full, start, opt.refine_evaluations);
-    }
-  }
+  cur.u = space_.to_unit(space_.start());
+  cur = elastic(cur);      // kn, alpha against E, nu at small strain
+  cur = strength(cur);     // mu, beta, eta against phi, psi on the same assembly
+  cur = joint(cur);        // every key against every measure
+  cur = map_to_full(cur);  // the screen optimum carried to the full sample
+  refine_on_full(cur);     // derivative-free, until the budget
+  return finish();         // the best verified by an independent series
+}
 
-  const bool interrupted = opt.stop && opt.stop->load();
+CalibrationOutcome Procedure::finish() {
+  const bool interrupted = opt_.stop && opt_.stop->load();
   std::string stopped_by = "converged";
   if (interrupted)
     stopped_by = "interrupted";
-  else if (ev.elapsed() > opt.budget_minutes * 60)
+  else if (ev_->elapsed() > opt_.budget_minutes * 60)
     stopped_by = "budget";
-  const Candidate best = ev.best();
+  const Candidate best = ev_->best();
   CalibrationOutcome out;
   if (best.id < 0) {
-    log("no candidate completed every test; nothing calibrated");
-    write_tables(dir, ev, base, origin);
+    log_("no candidate completed every test; nothing calibrated");
+    write_tables(dir_, *ev_, base_, targets_.origin());
     out.exit_code = interrupted ? 3 : 1;
-    out.runs = ev.runs();
-    out.replayed = ev.replayed();
+    out.runs = ev_->runs();
+    out.replayed = ev_->replayed();
     return out;
   }
-  ReportContext rc{dir,
-                   &base,
-                   opt.config_origin,
-                   origin,
-                   targets.has_curves() ? targets.curves_path : "",
-                   levels.screening(),
-                   levels.screen_count(),
-                   evaluator.describe(),
-                   ev.elapsed()};
-  log("best: candidate %lld (%s level), error %.4g; search %.0f s, %lld tests run, %lld replayed",
-      (long long)best.id, best.level.c_str(), best.objective, ev.elapsed(), (long long)ev.runs(),
-      (long long)ev.replayed());
+  const ReportContext rc{dir_,
+                         &base_,
+                         opt_.config_origin,
+                         targets_.origin(),
+                         targets_.has_curves() ? targets_.curves_path : "",
+                         levels_->screening(),
+                         levels_->screen_count(),
+                         evaluator_.describe(),
+                         ev_->elapsed()};
+  log_("best: candidate %lld (%s level), error %.4g; search %.0f s, %lld tests run, %lld replayed",
+       (long long)best.id, best.level.c_str(), best.objective, ev_->elapsed(),
+       (long long)ev_->runs(), (long long)ev_->replayed());
   Verification check;
   if (!interrupted) {
     // Something usable before the check.
-    write_calibrated_toml(rc, space, best);
-    write_report_json(rc, ev, best, check.report, false, stopped_by);
-    check = verify(space.apply(best.x), best.x, objective, dir, opt, evaluator.workers(), log);
-    ev.add_runs(check.tests);
-    if (opt.sensitivity && !(opt.stop && opt.stop->load()))
-      write_sensitivity(ev, screen, best, dir);
+    write_calibrated_toml(rc, space_, best);
+    write_report_json(rc, *ev_, best, check.report, false, stopped_by);
+    check =
+        verify(space_.apply(best.x), best.x, objective_, dir_, opt_, evaluator_.workers(), log_);
+    ev_->add_runs(check.tests);
+    if (opt_.sensitivity && !(opt_.stop && opt_.stop->load()))
+      write_sensitivity(*ev_, levels_->screen(), best, dir_);
   }
-  write_tables(dir, ev, base, origin);
-  write_calibrated_toml(rc, space, best);
-  write_report_json(rc, ev, best, check.report, check.completed, stopped_by);
+  write_tables(dir_, *ev_, base_, targets_.origin());
+  write_calibrated_toml(rc, space_, best);
+  write_report_json(rc, *ev_, best, check.report, check.completed, stopped_by);
   out.calibrated = best.x;
-  out.runs = ev.runs();
-  out.replayed = ev.replayed();
+  out.runs = ev_->runs();
+  out.replayed = ev_->replayed();
   out.verified = check.completed;
   out.within_tolerance = check.completed && check.report.value("within_tolerance", false);
-  if (check.completed && !opt.quiet) print_verification(check.report, curves != nullptr);
+  if (check.completed && !opt_.quiet) print_verification(check.report, curves_ != nullptr);
   out.exit_code = interrupted ? 3 : (check.completed ? 0 : 1);
   return out;
 }
@@ -269,7 +339,7 @@ CalibrationTargets load_calibration_targets(const std::string& table_path,
 
 CalibrationOutcome run_calibration(const TriaxConfig& base, const CalibrationTargets& targets,
                                    const CalibrationOptions& opt, Evaluator& evaluator) {
-  return calibrate(base, targets, opt, evaluator);
+  return Procedure(base, targets, opt, evaluator).run();
 }
 
 CalibrationOutcome run_calibration(const TriaxConfig& base, const TargetTable& target,
@@ -277,7 +347,7 @@ CalibrationOutcome run_calibration(const TriaxConfig& base, const TargetTable& t
   CalibrationTargets t;
   t.table = target;
   t.table_path = target.origin;
-  return calibrate(base, t, opt, evaluator);
+  return Procedure(base, t, opt, evaluator).run();
 }
 
 }  // namespace triax::studies
