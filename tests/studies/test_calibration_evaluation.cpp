@@ -1,9 +1,11 @@
 // The calibration's evaluation and journal (app/studies/calibration/evaluation.hpp,
 // journal.hpp) over the analytic evaluator on a fixed packing (no engine run): a batch runs
 // each distinct test once; a second session on the same journal replays every test with
-// zero new evaluations and gives the same candidates; the journal's lines keep their format.
+// zero new evaluations and gives the same candidates; the journal's lines keep their format
+// and a committed journal of the first format still loads.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -147,5 +149,57 @@ TEST(CalibrationEvaluation, TheJournalKeepsItsFormat) {
     ++entries;
   }
   EXPECT_EQ(entries, 2);
+  fs::remove_all(dir);
+}
+
+// A journal written by the first calibration format (committed: data/journal_v1.jsonl, with
+// a torn last line as a kill leaves it): it still loads, entry for entry, and appends.
+TEST(CalibrationEvaluation, ACommittedJournalStillLoads) {
+  const fs::path dir = scratch_dir("old_journal");
+  const fs::path path = dir / "journal.jsonl";
+  fs::copy_file(fs::path(TRIAX_SOURCE_DIR) / "tests/studies/data/journal_v1.jsonl", path);
+  const std::string header =
+      "[material]\nkn_pa = 960000000.0\ntarget=labenne.csv\nfree=kn,alpha,\nbounds=\n"
+      "screen_count=-1\nelastic_strain=0.01";
+  {
+    Journal j(path.string(), header);
+    EXPECT_TRUE(j.resumed());
+    EXPECT_TRUE(j.header_matches());
+    EXPECT_EQ(j.size(), 3u);  // the torn line is not an entry
+    EXPECT_DOUBLE_EQ(j.last_elapsed(), 51.5);
+    const JournalEntry* e = j.find("5b1e0a3c9d2f4e61");
+    ASSERT_TRUE(e);
+    EXPECT_TRUE(e->previous);
+    EXPECT_EQ(e->level, "screen_elastic");
+    EXPECT_DOUBLE_EQ(e->sigma3, 100e3);
+    EXPECT_TRUE(e->result.ok);
+    EXPECT_DOUBLE_EQ(e->result.summary.macro.young_modulus, 96.4e6);
+    EXPECT_DOUBLE_EQ(e->result.summary.macro.poisson_ratio, 0.291);
+    EXPECT_TRUE(std::isnan(e->result.summary.macro.peak_friction_deg));
+    EXPECT_EQ(e->result.summary.particles, 2129);
+    const JournalEntry* f = j.find("0f3a77c2e8b19d05");
+    ASSERT_TRUE(f);
+    ASSERT_EQ(f->result.curve.size(), 3u);
+    EXPECT_DOUBLE_EQ(f->result.curve[1].q, 180e3);
+    EXPECT_TRUE(std::isnan(f->result.curve[2].epsv));
+    EXPECT_DOUBLE_EQ(f->result.summary.macro.dilatancy_deg, 14.2);
+    const JournalEntry* g = j.find("c4d2e6f8a0b1c3d5");
+    ASSERT_TRUE(g);
+    EXPECT_FALSE(g->result.ok);
+    EXPECT_EQ(g->result.error, "the sample could not be confined");
+    EXPECT_FALSE(j.find("7777777777777777"));
+    JournalEntry n;
+    n.key = "0123456789abcdef";
+    n.level = "full";
+    n.sigma3 = 200e3;
+    n.result.ok = true;
+    n.elapsed = 60;
+    j.append(n);
+  }
+  Journal again(path.string(), header);
+  EXPECT_EQ(again.size(), 4u);  // the appended entry on a line of its own, after the torn one
+  EXPECT_TRUE(again.find("0123456789abcdef"));
+  EXPECT_DOUBLE_EQ(again.last_elapsed(), 60);
+  EXPECT_FALSE(Journal((dir / "other.jsonl").string(), header).resumed());
   fs::remove_all(dir);
 }
