@@ -44,6 +44,7 @@ if(TRIAX_FUZZ)
   add_link_options(-fsanitize=address,undefined)
   add_subdirectory(engine)
   add_subdirectory(app/formats)
+  add_subdirectory(app/session)  # below the studies
   # The studies' tables (sweep rows, calibration targets); the MPI farm is not fuzzed.
   set(CMAKE_DISABLE_FIND_PACKAGE_MPI ON)
   add_subdirectory(app/studies)

@@ -1,4 +1,5 @@
 add_subdirectory(formats)
+add_subdirectory(session)
 add_subdirectory(studies)
 add_subdirectory(plots)
 add_subdirectory(cli)

@@ -4,6 +4,7 @@ add_executable(triax
   main.cpp
   config_options.cpp
   progress_line.cpp
+  interrupt_flag.cpp
   run_session.cpp
   run_command.cpp
   series_command.cpp
@@ -15,7 +16,7 @@ add_executable(triax
   render_panels.cpp
   child_probe.cpp
   resume_command.cpp)
-target_link_libraries(triax PRIVATE triax_engine triax_formats triax_render CLI11::CLI11)
+target_link_libraries(triax PRIVATE triax_engine triax_formats triax_session triax_render CLI11::CLI11)
 # `triax calibrate` (app/studies).
 target_sources(triax PRIVATE calibrate_command.cpp)
 target_link_libraries(triax PRIVATE triax_studies)

@@ -6,7 +6,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/config_options.hpp"
-#include "app/cli/run_session.hpp"
+#include "app/cli/interrupt_flag.hpp"
 #include "app/formats/config_file.hpp"
 #include "app/studies/calibration.hpp"
 #include "app/studies/calibration_farm.hpp"

@@ -11,7 +11,7 @@
 #include <optional>
 #include <sstream>
 
-#include "app/cli/run_session.hpp"
+#include "app/cli/interrupt_flag.hpp"
 #include "app/formats/config_file.hpp"
 #include "app/formats/lesson_files.hpp"
 #include "engine/error.hpp"

@@ -7,6 +7,7 @@
 #include "app/cli/checkpoint_options.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/config_options.hpp"
+#include "app/cli/interrupt_flag.hpp"
 #include "app/cli/run_session.hpp"
 #include "app/formats/results_file.hpp"
 #include "engine/packing_io.hpp"
@@ -61,7 +62,8 @@ int run_one(const TriaxConfig& cfg, const SessionOptions& so) {
   }
   print_summary(r.summary);
   std::printf("state hash %016llx\n", static_cast<unsigned long long>(r.state_hash));
-  std::printf("results in %s (results.h5, curve.csv, summary.json)\n", so.out_dir.c_str());
+  std::printf("results in %s (results.h5, results.xdmf, curve.csv, summary.json)\n",
+              so.out_dir.c_str());
   if (!r.completed) {
     std::fprintf(stderr, "triax: the test did not complete: %s (what was recorded is saved)\n",
                  r.error.c_str());

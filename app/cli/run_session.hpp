@@ -1,13 +1,14 @@
-// One triaxial test run to completion with its outputs: results.h5 (curve appended as it
-// goes, snapshots, fabric, summary), curve.csv, summary.json, optional movie frames, and
-// progress on stderr. Shared by `triax run` and `triax series`.
+// `triax run`, `series` and `resume`: one test in its folder through app/session
+// (RunDirectory, run_test), with what the command line adds: the progress line on stderr
+// and the movie of --movie.
 #pragma once
 #include <atomic>
 #include <string>
 
-#include "app/studies/checkpointing.hpp"
+#include "app/cli/interrupt_flag.hpp"  // SessionOptions::interrupted
+#include "app/session/checkpointing.hpp"
+#include "app/session/run_loop.hpp"
 #include "engine/triaxial_config.hpp"
-#include "engine/triaxial_test.hpp"
 
 namespace triax {
 
@@ -25,24 +26,11 @@ struct SessionOptions {
   std::string resume_from;
 };
 
-struct SessionResult {
-  TestSummary summary;
-  bool completed = false;
-  std::string error;        // why it did not complete
-  uint64_t state_hash = 0;  // of the final state (engine/state_hash.hpp)
-  int checkpoints = 0;      // checkpoints written
-};
+using SessionResult = RunResult;
 
-// Runs a test built from cfg (or from a prepared world when `prepared` is set).
+// Runs a test built from cfg (or from a prepared world when `prepared` is set) in
+// opt.out_dir. Throws std::runtime_error (directory, movie), CheckpointError, ResultsError.
 SessionResult run_session(const TriaxConfig& cfg, const SessionOptions& opt,
                           const World* prepared = nullptr);
-
-// Creates the directory (and parents) and checks that it is writable; throws
-// std::runtime_error with a clear message.
-void ensure_output_dir(const std::string& dir);
-
-// Installs a SIGINT/SIGTERM handler that sets the returned flag (first signal), so runs
-// stop at a step boundary and still write what they recorded.
-const std::atomic<bool>& install_interrupt_flag();
 
 }  // namespace triax

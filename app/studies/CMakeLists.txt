@@ -28,6 +28,5 @@ endif()
 target_compile_features(triax_studies PUBLIC cxx_std_20)
 # `triax calibrate` (issue 12): its files and NLopt.
 include(${CMAKE_CURRENT_SOURCE_DIR}/calibration.cmake)
-# Checkpoints of a run session (`triax run --checkpoint-every`, `triax resume`), shared by
-# the CLI, the sweep rows (run_job.cpp) and the studio's Save state / Continue.
-target_sources(triax_studies PRIVATE checkpointing.cpp)
+# A row's run and its folder (run_job.cpp): app/session.
+target_link_libraries(triax_studies PUBLIC triax_session)

@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include "app/studies/checkpointing.hpp"
+#include "app/session/checkpointing.hpp"
 #include "engine/curve.hpp"
 #include "engine/triaxial_config.hpp"
 #include "engine/triaxial_test.hpp"

@@ -1,6 +1,6 @@
 // One job on this worker: the test (from a shared prepared sample where possible, or
-// continued from the checkpoint a killed run left), its outputs as `triax run` writes them
-// (checkpoints too, when asked), and the completion record last.
+// continued from the checkpoint a killed run left), run in its folder through app/session
+// as `triax run` runs (checkpoints too, when asked), and the completion record last.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -8,8 +8,8 @@
 #include <optional>
 
 #include "app/formats/checkpoint_file.hpp"
-#include "app/formats/config_file.hpp"
-#include "app/formats/results_file.hpp"
+#include "app/session/run_directory.hpp"
+#include "app/session/run_loop.hpp"
 #include "app/studies/farm.hpp"
 #include "app/studies/job_record.hpp"
 #include "app/studies/sample_cache.hpp"
@@ -37,8 +37,6 @@ const char* job_status_name(JobStatus s) {
 }
 
 namespace {
-constexpr int64_t kChunk = 200;  // steps between stop checks, as `triax run`
-
 // The checkpoint a killed run of this job left in its directory (the last one, else the
 // one before), checked whole and against the job's config; none: the row starts again
 // (why is said on stderr: a damaged or foreign checkpoint is never continued).
@@ -60,8 +58,8 @@ ResumePoint row_resume_point(const FarmJob& job) {
   return {};
 }
 
-void run_test(const FarmJob& job, SampleCache* cache, const std::atomic<bool>* stop,
-              const std::function<void(const CurvePoint&)>& on_point, FarmResult& r) {
+void run_row(const FarmJob& job, SampleCache* cache, const std::atomic<bool>* stop,
+             const std::function<void(const CurvePoint&)>& on_point, FarmResult& r) {
   const TriaxConfig& cfg = job.config;
   const bool files = !job.out_dir.empty();
   ResumePoint resumed = files && job.resume ? row_resume_point(job) : ResumePoint{};
@@ -72,73 +70,29 @@ void run_test(const FarmJob& job, SampleCache* cache, const std::atomic<bool>* s
     r.error = "stopped before it started";
     return;
   }
-  const fs::path out(job.out_dir);
-  std::unique_ptr<ResultsWriter> writer;
-  std::optional<Checkpointer> checkpointer;
+  std::optional<RunDirectory> dir;
   if (files) {
+    ensure_output_dir(job.out_dir);
     std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec) throw std::runtime_error("cannot create '" + job.out_dir + "': " + ec.message());
-    fs::remove(out / "row.json", ec);  // a rerun: the old record goes first
+    fs::remove(fs::path(job.out_dir) / "row.json", ec);  // a rerun: the old record goes first
     // Resumed: results.h5 rebuilt as it was at the checkpoint (as `triax resume` does).
-    const std::string old_results = resumed.test ? set_aside_results(job.out_dir) : "";
-    writer = std::make_unique<ResultsWriter>((out / "results.h5").string(), cfg);
-    if (resumed.test) restore_results(*writer, old_results, *resumed.test, resumed.snapshots, true);
-    checkpointer.emplace(job.checkpoint, job.out_dir, cfg, !resumed.test);
+    dir.emplace(resumed.test
+                    ? RunDirectory::resume(job.out_dir, cfg, *resumed.test, resumed.snapshots, true)
+                    : RunDirectory::create(job.out_dir, cfg));
   }
   if (resumed.test) r.resumed_from_step = resumed.test->world().step_count();
   auto test = resumed.test ? std::move(resumed.test)
               : prepared   ? std::make_unique<TriaxialTest>(cfg, *prepared)
                            : std::make_unique<TriaxialTest>(cfg);
-  TestEvents ev;
-  ev.on_record = [&](const CurvePoint& p) {
-    if (writer) writer->append_curve(p);
-    if (on_point) on_point(p);
-  };
-  if (writer) {
-    ev.on_snapshot_due = [&]() { writer->write_snapshot(test->snapshot()); };
-    ev.on_stage = [&](Stage from, Stage to) {
-      if (from == Stage::Isotropic && to == Stage::Shear)
-        writer->write_fabric("isotropic", test->fabric());
-    };
-  }
-  test->set_events(ev);
-  std::string sim_error;
-  try {
-    while (test->advance(kChunk)) {
-      if (checkpointer) checkpointer->after_chunk(*test, *writer);
-      if (stop && stop->load()) {
-        if (checkpointer) checkpointer->save(*test, *writer);  // a rerun continues here
-        test->request_stop("interrupted by signal");
-      }
-    }
-  } catch (const SimulationError& e) {
-    sim_error = e.what();
-  }
-  if (checkpointer) r.checkpoints = checkpointer->written();
-  r.summary = test->summary();
+  RunHooks hooks;
+  if (on_point) hooks.on_point = [&](const TriaxialTest&, const CurvePoint& p) { on_point(p); };
+  // A stopped row leaves a checkpoint (when asked for): a rerun continues it.
+  const RunResult run = run_test(*test, dir ? &*dir : nullptr, {job.checkpoint, stop}, hooks);
+  r.checkpoints = run.checkpoints;
+  r.summary = run.summary;
   if (job.keep_curve) r.curve = test->curve();
-  if (test->stage() == Stage::Done) {
-    r.status = JobStatus::Done;
-  } else if (!sim_error.empty()) {
-    r.status = JobStatus::Failed;
-    r.error = sim_error;
-  } else if (stop && stop->load()) {
-    r.status = JobStatus::Stopped;
-    r.error = test->progress().message;
-  } else {
-    r.status = JobStatus::Failed;
-    r.error = test->progress().message;
-  }
-  if (writer) {
-    // Whatever happened, write what was recorded (as `triax run`).
-    writer->write_fabric("final", test->fabric());
-    writer->write_summary(r.summary);
-    writer->flush();
-    writer.reset();
-    write_curve_csv((out / "curve.csv").string(), test->curve());
-    write_text_file((out / "summary.json").string(), summary_json(r.summary));
-  }
+  r.status = run.completed ? JobStatus::Done : run.stopped ? JobStatus::Stopped : JobStatus::Failed;
+  r.error = run.error;
 }
 }  // namespace
 
@@ -150,7 +104,7 @@ FarmResult run_job(const FarmJob& job, SampleCache* cache, const std::atomic<boo
   r.worker = worker;
   r.summary.sigma3 = job.config.test.sigma3;
   try {
-    run_test(job, cache, stop, on_point, r);
+    run_row(job, cache, stop, on_point, r);
   } catch (const SimulationError& e) {  // sample generation
     r.status = JobStatus::Failed;
     r.error = std::string("sample preparation failed: ") + e.what();

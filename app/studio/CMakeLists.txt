@@ -78,7 +78,8 @@ target_include_directories(triax_studio_replay PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(triax_studio_replay PUBLIC triax_engine triax_formats Threads::Threads)
 target_sources(triax-studio PRIVATE script_runner.cpp)
 target_link_libraries(triax-studio PRIVATE triax_studio_replay)
-# Save state / Continue from checkpoint (checkpoint.h5 through app/studies/checkpointing).
+# Save state / Continue from checkpoint (checkpoint.h5 and the run folder: app/session).
 target_sources(triax-studio PRIVATE saved_state.cpp probe_process.cpp)
+target_link_libraries(triax-studio PRIVATE triax_session)
 # The Calibrate panel (issue 12): `triax calibrate` in a background session.
 target_sources(triax-studio PRIVATE calibrate_session.cpp calibrate_panel.cpp)

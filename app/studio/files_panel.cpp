@@ -1,4 +1,4 @@
-// Save results (results.h5 + curve.csv + summary.json via app/formats), screenshots,
+// Save results (the run folder, saved_state.hpp), screenshots,
 // movies of the 3D view, and replay of a results.h5 (scrub through its snapshots; the
 // plots follow the cursor).
 #include <imgui.h>
@@ -6,48 +6,10 @@
 
 #include <filesystem>
 
-#include "app/formats/results_file.hpp"
+#include "app/studio/saved_state.hpp"
 #include "app/studio/studio_app.hpp"
 
 namespace triax::studio {
-
-namespace {
-
-// Runs on a worker thread: everything it touches is an immutable copy.
-std::string save_results(const std::string& dir, RunRecord rec, SimulationStatus st) {
-  try {
-    std::filesystem::create_directories(dir);
-    TestSummary summary;
-    if (rec.summary) {
-      summary = *rec.summary;
-    } else {
-      // Still running: summarise what has been recorded so far.
-      summary.sigma3 = rec.config.test.sigma3;
-      summary.macro = extract_macro(rec.curve, rec.config.test.small_strain);
-      summary.particles = rec.config.sample.count;
-      summary.steps = st.progress.step;
-      summary.status = "in progress (saved from the studio)";
-    }
-    {
-      ResultsWriter w(dir + "/results.h5", rec.config);
-      for (const auto& p : rec.curve) w.append_curve(p);
-      for (const auto& s : rec.snapshots) w.write_snapshot(*s);
-      if (rec.fabric_isotropic) w.write_fabric("isotropic", *rec.fabric_isotropic);
-      if (rec.fabric_final) w.write_fabric("final", *rec.fabric_final);
-      w.write_summary(summary);
-      w.flush();
-    }
-    write_curve_csv(dir + "/curve.csv", rec.curve);
-    write_text_file(dir + "/summary.json", summary_json(summary));
-    return "saved " + dir + "/results.h5, curve.csv, summary.json (" +
-           std::to_string(rec.curve.size()) + " points, " + std::to_string(rec.snapshots.size()) +
-           " snapshots)";
-  } catch (const std::exception& e) {
-    return std::string("save failed: ") + e.what();
-  }
-}
-
-}  // namespace
 
 void draw_files_panel(StudioApp& app) {
   const bool busy = app.saving.valid();
@@ -58,14 +20,14 @@ void draw_files_panel(StudioApp& app) {
   ImGui::SameLine();
   ImGui::BeginDisabled(busy || app.live.curve.empty() || app.replay.has_value());
   if (ImGui::Button(busy ? "Saving..." : "Save results")) {
-    app.saving = std::async(std::launch::async, save_results, app.results_dir, app.sim.record(),
-                            app.live.status);
+    request_save_results(app);
   }
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip(
         "Write DIR/results.h5 (config, curve, snapshots, fabric, summary),\n"
-        "DIR/curve.csv and DIR/summary.json for the current run");
+        "DIR/results.xdmf (ParaView), DIR/curve.csv and DIR/summary.json\n"
+        "for the current run");
 
   ImGui::SetNextItemWidth(path_w);
   ImGui::InputText("##shot", &app.screenshot_path);

@@ -9,9 +9,11 @@
 #include "app/formats/checkpoint_file.hpp"
 #include "app/formats/config_file.hpp"
 #include "app/formats/results_file.hpp"
-#include "app/studies/checkpointing.hpp"
+#include "app/session/checkpointing.hpp"
+#include "app/session/run_directory.hpp"
 #include "app/studio/probe_process.hpp"
 #include "app/studio/studio_app.hpp"
+#include "engine/macro.hpp"
 
 namespace triax::studio {
 
@@ -34,42 +36,59 @@ std::string default_state_dir() {
   return (fs::path("runs") / b).string();
 }
 
+namespace {
+RecordedRun recorded(const RunRecord& rec, const TestSummary& summary) {
+  return {.config = rec.config,
+          .curve = rec.curve,
+          .snapshots = rec.snapshots,
+          .fabric_isotropic = rec.fabric_isotropic.get(),
+          .fabric_final = rec.fabric_final.get(),
+          .summary = summary};
+}
+}  // namespace
+
+std::string write_saved_results(const std::string& dir, const RunRecord& rec,
+                                const SimulationStatus& st) {
+  try {
+    TestSummary summary;
+    if (rec.summary) {
+      summary = *rec.summary;
+    } else {
+      // Still running: summarise what has been recorded so far.
+      summary.sigma3 = rec.config.test.sigma3;
+      summary.macro = extract_macro(rec.curve, rec.config.test.small_strain);
+      summary.particles = rec.config.sample.count;
+      summary.steps = st.progress.step;
+      summary.status = "in progress (saved from the studio)";
+    }
+    write_run_directory(dir, recorded(rec, summary));
+    return "saved " + dir + "/results.h5, results.xdmf, curve.csv, summary.json (" +
+           std::to_string(rec.curve.size()) + " points, " + std::to_string(rec.snapshots.size()) +
+           " snapshots)";
+  } catch (const std::exception& e) {
+    return std::string("save failed: ") + e.what();
+  }
+}
+
 std::string write_saved_state(const std::string& dir, const SavedState& s) {
   try {
     if (!s.state) throw std::runtime_error(s.error);
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) throw std::runtime_error("cannot create '" + dir + "': " + ec.message());
-    const RunRecord& rec = s.record;
-    const fs::path out(dir);
-    // results.h5 first, as `triax run` has it when its checkpoint is written: the curve,
-    // the snapshots due so far and the isotropic fabric (and, for a reader of the stopped
-    // run, the fabric and summary now). The checkpoint records how many snapshots it holds.
+    // The folder as `triax run` has it when its checkpoint is written: the curve, the
+    // snapshots due so far and the isotropic fabric (and, for a reader of the stopped run,
+    // the fabric and summary now), then the checkpoint, which records how many snapshots
+    // results.h5 holds.
     TestSummary summary = s.summary;
     summary.status =
         "in progress (state saved from the studio at step " + std::to_string(s.progress.step) + ")";
-    {
-      ResultsWriter w((out / "results.h5").string(), rec.config);
-      for (const CurvePoint& p : rec.curve) w.append_curve(p);
-      for (const auto& snap : rec.snapshots) w.write_snapshot(*snap);
-      if (rec.fabric_isotropic) w.write_fabric("isotropic", *rec.fabric_isotropic);
-      if (rec.fabric_final) w.write_fabric("final", *rec.fabric_final);
-      w.write_summary(summary);
-      w.flush();
-    }
-    write_curve_csv((out / "curve.csv").string(), rec.curve);
-    write_text_file((out / "summary.json").string(), summary_json(summary));
     const MemoryArchive& state = *s.state;
-    write_session_checkpoint(
-        checkpoint_path(dir), rec.config,
-        [&](StateWriter& w) {
-          for (const auto& [name, a] : state.arrays())
-            w.put(name, a.type, a.bytes.empty() ? nullptr : a.bytes.data(), a.count);
-        },
-        rec.snapshots.size());
+    write_run_directory(dir, recorded(s.record, summary), [&](StateWriter& w) {
+      for (const auto& [name, a] : state.arrays())
+        w.put(name, a.type, a.bytes.empty() ? nullptr : a.bytes.data(), a.count);
+    });
     return "saved state at step " + std::to_string(s.progress.step) + " (" +
            stage_name(s.progress.stage) + ", eps1 " + strain_text(s.progress.axial_strain) +
-           ") in " + dir + ": checkpoint.h5, results.h5, curve.csv, summary.json; `triax resume " +
+           ") in " + dir +
+           ": checkpoint.h5, results.h5, results.xdmf, curve.csv, summary.json; `triax resume " +
            dir + "` or Continue from checkpoint goes on from there";
   } catch (const std::exception& e) {
     return std::string("save state failed: ") + e.what();
@@ -129,6 +148,11 @@ std::shared_ptr<ContinuedRun> load_checkpoint(const std::string& where, int thre
     if (!missing.empty()) *note += "; earlier snapshots not carried over: " + missing;
   }
   return run;
+}
+
+void request_save_results(StudioApp& app) {
+  app.saving = std::async(std::launch::async, write_saved_results, app.results_dir,
+                          app.sim.record(), app.live.status);
 }
 
 void request_save_state(StudioApp& app, double at_strain) {

@@ -1,11 +1,12 @@
-// The studio's Save state and Continue from checkpoint. Save state copies the running
-// test's whole state at the next step boundary (SimulationThread::save_state) and writes,
-// off the GUI and simulation threads, what `triax run --checkpoint-every` leaves in its
-// directory: DIR/checkpoint.h5 (the same writer, app/studies/checkpointing.hpp, so that
-// `triax resume DIR` continues it bitwise), DIR/results.h5, curve.csv and summary.json of
-// the run so far. Continue loads a checkpoint.h5 (every dataset checked, its config and
-// engine version too), puts its config into the parameters panel and hands the restored
-// test to the simulation thread, which runs it on from there.
+// The studio's run folders: Save results, Save state and Continue from checkpoint. Both
+// saves write, off the GUI and simulation threads, the folder `triax run` leaves, through
+// the same writer (app/session/run_directory.hpp): DIR/results.h5, results.xdmf, curve.csv
+// and summary.json of the run so far. Save state copies the running test's whole state at
+// the next step boundary (SimulationThread::save_state) and adds DIR/checkpoint.h5 (app/
+// session/checkpointing.hpp), so that `triax resume DIR` continues it bitwise. Continue
+// loads a checkpoint.h5 (every dataset checked, its config and engine version too), puts
+// its config into the parameters panel and hands the restored test to the simulation
+// thread, which runs it on from there.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -31,6 +32,9 @@ struct SavedStateUi {
   uint64_t auto_dir_run = 0;
 };
 
+// Save results: writes app.results_dir from the current run's record in the background
+// (StudioApp::saving).
+void request_save_results(StudioApp& app);
 // Asks the simulation thread for its state (written to app.saved_states.dir when it comes):
 // at the next step boundary, or (at_strain > 0, scripted mode) at the first one of the
 // shear past eps1 = at_strain.
@@ -43,8 +47,12 @@ void poll_saved_state(StudioApp& app);
 bool continue_from_checkpoint(StudioApp& app, const std::string& where);
 
 // --- the files (no GUI) -------------------------------------------------------------------
-// Writes DIR/checkpoint.h5, results.h5, curve.csv and summary.json; returns the message
-// ("saved state ..." or "save state failed: ...").
+// Writes the run folder of `rec` (a run still going is summarised as it is); returns the
+// message ("saved ..." or "save failed: ...").
+std::string write_saved_results(const std::string& dir, const RunRecord& rec,
+                                const SimulationStatus& st);
+// Writes the run folder and DIR/checkpoint.h5; returns the message ("saved state ..." or
+// "save state failed: ...").
 std::string write_saved_state(const std::string& dir, const SavedState& s);
 // The test of a checkpoint (DIR or its checkpoint.h5) restored with `threads` threads,
 // and what DIR/results.h5 kept before it (snapshots, isotropic fabric). Throws

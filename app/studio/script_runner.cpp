@@ -143,7 +143,8 @@ ScriptRunner ScriptRunner::parse(const std::string& text, const std::string& ori
     };
     const std::string& op = c.op;
     if (op == "start" || op == "pause" || op == "resume" || op == "stop" || op == "reset" ||
-        op == "keep-run" || op == "close-replay" || op == "close-dialog" || op == "quit") {
+        op == "keep-run" || op == "close-replay" || op == "close-dialog" || op == "quit" ||
+        op == "wait-saved") {
       need(0, 0);
     } else if (op == "preset") {
       need(1, 1);
@@ -156,7 +157,8 @@ ScriptRunner ScriptRunner::parse(const std::string& text, const std::string& ori
       if (w[1].find('=') == std::string::npos)
         throw std::runtime_error(where + ": set KEY=VALUE, not '" + w[1] + "'");
       c.args = {w[1]};
-    } else if (op == "replay" || op == "keep-file" || op == "screenshot" || op == "echo") {
+    } else if (op == "replay" || op == "keep-file" || op == "screenshot" || op == "echo" ||
+               op == "save-results" || op == "save-state") {
       if (op != "echo") need(1, 1000);
       c.args = {rest_of(line, op)};
     } else if (op == "scrub" || op == "wait-frames" || op == "expect-kept") {
@@ -254,6 +256,14 @@ bool ScriptRunner::waiting(StudioApp& app) {
         fail(c, "the snapshot did not arrive in time");
       }
       break;
+    case Wait::Saved:  // the state asked for, then its writer (StudioApp::frame says how)
+      if (app.saved_states.waiting || app.saving.valid()) {
+        if (!late) return true;
+        fail(c, "the save was not written in time");
+      } else if (app.message_is_error) {
+        fail(c, app.message);
+      }
+      break;
   }
   wait_ = Wait::None;
   return false;
@@ -339,6 +349,20 @@ bool ScriptRunner::run(StudioApp& app, const ScriptCommand& c) {
     if (refuse(!app.saving.valid())) return true;
     app.keep_results_file(c.args[0]);
     return until(Wait::Kept, kActionTimeoutS);
+  } else if (op == "wait-saved") {
+    return until(Wait::Saved, kActionTimeoutS);
+  } else if (op == "save-results") {
+    if (refuse(!app.saving.valid() && !app.live.curve.empty() && !app.replay)) return true;
+    app.results_dir = c.args[0];
+    request_save_results(app);
+    return until(Wait::Saved, kActionTimeoutS);
+  } else if (op == "save-state") {
+    if (refuse(!app.saving.valid() && !app.saved_states.waiting &&
+               (s == RunState::Running || s == RunState::Paused)))
+      return true;
+    app.saved_states.dir = c.args[0];
+    request_save_state(app);
+    return until(Wait::Saved, kActionTimeoutS);
   } else if (op == "open-dialog") {
     if (c.args[0] == "kept") {
       if (app.kept.empty()) {

@@ -21,6 +21,11 @@
 //   expect-kept N                             fail the script unless N runs are kept
 //   rss [LABEL]                               print "triax-studio: rss ..." (VmRSS, fds, threads)
 //   screenshot PATH                           save the window as PNG after this frame
+//   save-results DIR | save-state DIR         the Files tab's Save results / the Run panel's
+//                                             Save state into DIR; waits until it is written
+//                                             (fails the script if the save failed)
+//   wait-saved                                until no save is asked for or being written
+//                                             (e.g. --save-state-at-strain's)
 //   echo TEXT | quit
 //   repeat N ... end                          (nested repeats allowed)
 #pragma once
@@ -71,7 +76,7 @@ class ScriptRunner {
     size_t next = 0;
     int64_t left = 1;  // passes still to run through `list`
   };
-  enum class Wait { None, Frames, Until, State, Replay, Kept, Snapshot };
+  enum class Wait { None, Frames, Until, State, Replay, Kept, Snapshot, Saved };
 
   // Runs one command; false when it made the script wait.
   bool run(StudioApp& app, const ScriptCommand& c);

@@ -1,8 +1,8 @@
 // Checkpoints of a running session (`triax run --checkpoint-every`) and continuing one
 // (`triax resume`, `series --resume`): when to write DIR/checkpoint.h5, what goes in it
-// besides the engine's state (the results.h5 snapshots written so far), and how a resumed
-// session rebuilds results.h5 as it was at the checkpoint, so that the finished files are
-// those of the uninterrupted run.
+// besides the engine's state (the results.h5 snapshots written so far), and reading one
+// back. A resumed session's results.h5 is rebuilt by RunDirectory::resume
+// (run_directory.hpp), so that the finished files are those of the uninterrupted run.
 #pragma once
 #include <chrono>
 #include <functional>
@@ -14,8 +14,6 @@
 #include "engine/triaxial_test.hpp"
 
 namespace triax {
-
-class ResultsWriter;
 
 struct CheckpointPolicy {
   // Wall seconds between checkpoints. The default (60 s) also keeps a checkpoint's cost
@@ -30,16 +28,16 @@ struct CheckpointPolicy {
 // with a message naming the value.
 CheckpointPolicy parse_checkpoint_every(const std::string& text);
 
+// DIR/checkpoint.h5 of the test running in DIR (RunDirectory::create removed an older
+// run's); `snapshots`: how many results.h5 holds now.
 class Checkpointer {
  public:
-  // `fresh`: a new run in dir, whose old checkpoints (of another run) are removed.
-  Checkpointer(const CheckpointPolicy& policy, const std::string& dir, const TriaxConfig& cfg,
-               bool fresh);
+  Checkpointer(const CheckpointPolicy& policy, const std::string& dir, const TriaxConfig& cfg);
   // Between chunks: writes DIR/checkpoint.h5 if the policy says it is time.
-  void after_chunk(const TriaxialTest& test, const ResultsWriter& results);
+  void after_chunk(const TriaxialTest& test, size_t snapshots);
   // Writes one now (on SIGINT/SIGTERM), unless checkpoints are off. A failed write is
   // reported on stderr and the run goes on.
-  void save(const TriaxialTest& test, const ResultsWriter& results);
+  void save(const TriaxialTest& test, size_t snapshots);
   int written() const { return written_; }
 
  private:
@@ -81,15 +79,5 @@ struct ResumePoint {
 // Opens the checkpoint (every dataset checked), checks its engine version and config
 // against cfg, and restores the test with cfg's thread count. Throws CheckpointError.
 ResumePoint load_resume_point(const std::string& path, const TriaxConfig& cfg);
-
-// Moves DIR/results.h5 aside (DIR/results_before_resume.h5, unless a resume already
-// did) and returns that path: the resumed session writes a new results.h5.
-std::string set_aside_results(const std::string& dir);
-// Writes into `writer` (a new results.h5) what the old file held at the checkpoint: the
-// checkpoint's curve, the first `snapshots` snapshots and the isotropic fabric. Whatever
-// the old file cannot give is said on stderr (the curve is always complete); the old
-// file is removed once copied.
-void restore_results(ResultsWriter& writer, const std::string& old_results,
-                     const TriaxialTest& test, size_t snapshots, bool quiet);
 
 }  // namespace triax

@@ -1,4 +1,4 @@
-#include "app/studies/checkpointing.hpp"
+#include "app/session/checkpointing.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -8,7 +8,6 @@
 
 #include "app/formats/checkpoint_file.hpp"
 #include "app/formats/config_file.hpp"
-#include "app/formats/results_file.hpp"
 #include "engine/world.hpp"
 
 namespace triax {
@@ -78,17 +77,12 @@ std::string config_text(TriaxConfig cfg) {
 }  // namespace
 
 Checkpointer::Checkpointer(const CheckpointPolicy& policy, const std::string& dir,
-                           const TriaxConfig& cfg, bool fresh)
+                           const TriaxConfig& cfg)
     : policy_(policy), path_(checkpoint_path(dir)), cfg_(cfg), last_(Clock::now()) {
-  if (fresh) {
-    std::error_code ec;
-    fs::remove(path_, ec);
-    fs::remove(previous_checkpoint_path(path_), ec);
-  }
   if (policy_.every_strain > 0) next_strain_ = policy_.every_strain;
 }
 
-void Checkpointer::after_chunk(const TriaxialTest& test, const ResultsWriter& results) {
+void Checkpointer::after_chunk(const TriaxialTest& test, size_t snapshots) {
   if (policy_.off) return;
   if (policy_.every_strain > 0) {
     if (test.stage() != Stage::Shear) return;
@@ -97,21 +91,21 @@ void Checkpointer::after_chunk(const TriaxialTest& test, const ResultsWriter& re
     if (shear_seen_ && eps < next_strain_) return;
     shear_seen_ = true;
     while (next_strain_ <= eps) next_strain_ += policy_.every_strain;
-    save(test, results);
+    save(test, snapshots);
     return;
   }
   const double since = std::chrono::duration<double>(Clock::now() - last_).count();
   const double interval =
       policy_.adaptive ? std::max(policy_.every_seconds, 50 * last_cost_) : policy_.every_seconds;
-  if (since >= interval) save(test, results);
+  if (since >= interval) save(test, snapshots);
 }
 
-void Checkpointer::save(const TriaxialTest& test, const ResultsWriter& results) {
+void Checkpointer::save(const TriaxialTest& test, size_t snapshots) {
   if (policy_.off) return;
   const auto t0 = Clock::now();
   try {
     write_session_checkpoint(
-        path_, cfg_, [&](StateWriter& w) { test.save_state(w); }, results.snapshot_count());
+        path_, cfg_, [&](StateWriter& w) { test.save_state(w); }, snapshots);
     ++written_;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "triax: warning: checkpoint not written (the run goes on): %s\n",
@@ -174,54 +168,6 @@ ResumePoint load_resume_point(const std::string& path, const TriaxConfig& cfg) {
     throw CheckpointError(path + ": " + e.what());
   }
   return rp;
-}
-
-std::string set_aside_results(const std::string& dir) {
-  const fs::path results = fs::path(dir) / "results.h5";
-  const fs::path aside = fs::path(dir) / "results_before_resume.h5";
-  std::error_code ec;
-  // A resume that was itself stopped left the original aside: keep that one.
-  if (!fs::exists(aside, ec) && fs::exists(results, ec)) fs::rename(results, aside, ec);
-  if (ec) throw std::runtime_error(results.string() + ": cannot move aside: " + ec.message());
-  return aside.string();
-}
-
-void restore_results(ResultsWriter& writer, const std::string& old_results,
-                     const TriaxialTest& test, size_t snapshots, bool quiet) {
-  for (const CurvePoint& p : test.curve()) writer.append_curve(p);
-  std::string problem;
-  size_t copied = 0;
-  std::error_code ec;
-  if (snapshots > 0 || !test.curve().empty()) {
-    if (!fs::exists(old_results, ec)) {
-      problem = "no results.h5 from before the checkpoint";
-    } else {
-      try {
-        const ResultsReader old(old_results);
-        const size_t have = old.snapshot_count();
-        for (; copied < snapshots && copied < have; ++copied)
-          writer.write_snapshot(old.snapshot(copied));
-        if (copied < snapshots)
-          problem = "results.h5 held " + std::to_string(have) + " of the " +
-                    std::to_string(snapshots) + " snapshots written before the checkpoint";
-        if (!test.curve().empty())
-          if (const std::optional<Fabric> f = old.fabric("isotropic"))
-            writer.write_fabric("isotropic", *f);
-      } catch (const ResultsError& e) {
-        problem = e.what();
-      }
-    }
-  }
-  if (!problem.empty())
-    std::fprintf(stderr,
-                 "triax: warning: %s; results.h5 has the whole curve but only %zu of the %zu "
-                 "snapshots before the checkpoint\n",
-                 problem.c_str(), copied, snapshots);
-  else if (!quiet)
-    std::fprintf(stderr, "resume: step %lld, %zu curve rows and %zu snapshots carried over\n",
-                 static_cast<long long>(test.world().step_count()), test.curve().size(), copied);
-  writer.flush();
-  if (problem.empty()) fs::remove(old_results, ec);
 }
 
 }  // namespace triax
