@@ -34,3 +34,13 @@ add_test(NAME cli_sweep_checkpoint
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_checkpoint.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/sweep_checkpoint)
 set_tests_properties(cli_sweep_checkpoint PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+# Every run folder holds the same files, each results.xdmf opens in ParaView (issue 22):
+# run, sweep (local and mpirun), series, the studio's Save results / Save state, resume.
+set(_studio "")
+if(TARGET triax-studio)
+  set(_studio $<TARGET_FILE:triax-studio>)
+endif()
+add_test(NAME cli_run_folders
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_folders.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/run_folders ${_studio})
+set_tests_properties(cli_run_folders PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
