@@ -20,12 +20,15 @@ namespace {
 std::string results_path(const std::string& dir) {
   return (fs::path(dir) / "results.h5").string();
 }
+std::string aside_path(const std::string& dir) {
+  return (fs::path(dir) / "results_before_resume.h5").string();
+}
 
 // Moves DIR/results.h5 aside (DIR/results_before_resume.h5, unless a resume already did)
 // and returns that path: the resumed run writes a new results.h5.
 std::string set_aside_results(const std::string& dir) {
   const fs::path results = results_path(dir);
-  const fs::path aside = fs::path(dir) / "results_before_resume.h5";
+  const fs::path aside = aside_path(dir);
   std::error_code ec;
   // A resume that was itself stopped left the original aside: keep that one.
   if (!fs::exists(aside, ec) && fs::exists(results, ec)) fs::rename(results, aside, ec);
@@ -57,10 +60,12 @@ RunDirectory::~RunDirectory() = default;
 
 RunDirectory RunDirectory::create(const std::string& dir, const TriaxConfig& cfg) {
   ensure_output_dir(dir);
-  // Another run's checkpoints would continue that run into this folder.
+  // Another run's checkpoints would continue that run into this folder, and the results.h5
+  // a stopped resume of it set aside would be taken for this run's.
   std::error_code ec;
   fs::remove(checkpoint_path(dir), ec);
   fs::remove(checkpoint_path(dir, true), ec);
+  fs::remove(aside_path(dir), ec);
   return RunDirectory(dir, cfg);
 }
 

@@ -28,7 +28,8 @@ class ResultsWriter;
 class RunDirectory {
  public:
   // A new run in dir: creates it (and parents), checks that it is writable, removes the
-  // checkpoints an older run left there and starts results.h5 and results.xdmf. Throws
+  // checkpoints (and results_before_resume.h5) an older run left there and starts
+  // results.h5 and results.xdmf. Throws
   // std::runtime_error (the directory) or ResultsError.
   static RunDirectory create(const std::string& dir, const TriaxConfig& cfg);
   // Continues the run in dir at `test`, restored from a checkpoint taken when results.h5

@@ -101,12 +101,14 @@ void expect_same_folder_as_reference(const std::string& dir) {
 TEST(RunDirectory, NewFolderReplacesAnOlderRunsCheckpointsAndIndex) {
   const std::string d = fresh_dir("new");
   fs::create_directories(d);
-  for (const char* f : {"checkpoint.h5", "checkpoint_prev.h5", "results.xdmf"})
+  for (const char* f :
+       {"checkpoint.h5", "checkpoint_prev.h5", "results_before_resume.h5", "results.xdmf"})
     std::ofstream(fs::path(d) / f) << "an older run's spheres 000000";
   const TriaxConfig cfg = tiny();
   RunDirectory dir = RunDirectory::create(d, cfg);
   EXPECT_FALSE(fs::exists(fs::path(d) / "checkpoint.h5"));
   EXPECT_FALSE(fs::exists(fs::path(d) / "checkpoint_prev.h5"));
+  EXPECT_FALSE(fs::exists(fs::path(d) / "results_before_resume.h5"));
   EXPECT_EQ(xdmf_grids(d), 0u);
   EXPECT_NE(read(fs::path(d) / "results.xdmf").find("<Xdmf"), std::string::npos);
   dir.finish(TestSummary{}, {}, nullptr);
