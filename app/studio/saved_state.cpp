@@ -153,6 +153,7 @@ std::shared_ptr<ContinuedRun> load_checkpoint(const std::string& where, int thre
 void request_save_results(StudioApp& app) {
   app.saving = std::async(std::launch::async, write_saved_results, app.results_dir,
                           app.sim.record(), app.live.status);
+  app.say("saving the results to " + app.results_dir + " ...");
 }
 
 void request_save_state(StudioApp& app, double at_strain) {

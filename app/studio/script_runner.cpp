@@ -260,8 +260,9 @@ bool ScriptRunner::waiting(StudioApp& app) {
       if (app.saved_states.waiting || app.saving.valid()) {
         if (!late) return true;
         fail(c, "the save was not written in time");
-      } else if (app.message_is_error) {
-        fail(c, app.message);
+      } else if (app.message_is_error &&
+                 (app.message.rfind("save", 0) == 0 || app.message.rfind("cannot save", 0) == 0)) {
+        fail(c, app.message);  // "save failed: ...", "save state failed: ...", ...
       }
       break;
   }
