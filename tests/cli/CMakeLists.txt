@@ -44,3 +44,6 @@ add_test(NAME cli_run_folders
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_folders.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/run_folders ${_studio})
 set_tests_properties(cli_run_folders PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+if(TRIAX_ASAN)  # OpenMPI's plug-ins reach LeakSanitizer (Makefile): mpirun in Release only
+  set_tests_properties(cli_run_folders PROPERTIES ENVIRONMENT TRIAX_TEST_NO_MPIRUN=1)
+endif()

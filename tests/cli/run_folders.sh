@@ -33,7 +33,9 @@ CSV
 "$triax" sweep "${tiny[@]}" --table "$work/table.csv" --out "$work/sweep" --jobs 2 \
   >"$work/sweep.out" 2>"$work/sweep.err" || fail "sweep exit $?: $(cat "$work/sweep.err")"
 for k in 0 1; do has_files "$work/sweep/row_000$k" row.json; folders+=("$work/sweep/row_000$k"); done
-if command -v mpirun >/dev/null; then
+if [ -n "${TRIAX_TEST_NO_MPIRUN:-}" ]; then
+  echo "SKIP: the MPI sweep (a sanitizer build: mpirun is tested in the Release build)"
+elif command -v mpirun >/dev/null; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
   timeout 300 mpirun -n 2 --oversubscribe "$triax" sweep "${tiny[@]}" --table "$work/table.csv" \
     --out "$work/sweep_mpi" >"$work/mpi.out" 2>"$work/mpi.err" \
