@@ -27,6 +27,5 @@ endif()
 target_compile_features(triax_studies PUBLIC cxx_std_20)
 # `triax calibrate`: the calibration/ folder and NLopt.
 add_subdirectory(calibration)
-# Checkpoints of a run session (`triax run --checkpoint-every`, `triax resume`), shared by
-# the CLI, the sweep rows (run_job.cpp) and the studio's Save state / Continue.
-target_sources(triax_studies PRIVATE checkpointing.cpp)
+# A row's run and its folder (run_job.cpp): app/session.
+target_link_libraries(triax_studies PUBLIC triax_session)
