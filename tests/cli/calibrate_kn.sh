@@ -42,6 +42,11 @@ v = json.load(open(sys.argv[1]))["verification"]["per_target"][0]
 s = json.load(open(sys.argv[2]))["tests"][0]
 assert abs(s["young_modulus_mpa"] - v["young_modulus_MPa"]) < 1e-9 * abs(v["young_modulus_MPa"]), (s, v)
 PY
+# The verification's pressure folder is a run folder like the series' (one writer: app/session).
+[ "$(ls "$work/cal/verification/sigma3_150kPa")" = "$(ls "$work/series/sigma3_150kPa")" ] \
+  || fail "verification folder $(ls "$work/cal/verification/sigma3_150kPa" | tr '\n' ' ')against series $(ls "$work/series/sigma3_150kPa" | tr '\n' ' ')"
+cmp -s "$work/cal/verification/sigma3_150kPa/curve.csv" "$work/series/sigma3_150kPa/curve.csv" \
+  || fail "the verification's curve.csv differs from triax series'"
 # the evaluation table: one row per DEM test with its fidelity level and errors
 head -1 "$work/cal/calibration.csv" | grep -q "phase,level,evaluation,candidate,source,material.kn_pa,sigma3_kPa" \
   || fail "calibration.csv header: $(head -1 "$work/cal/calibration.csv")"

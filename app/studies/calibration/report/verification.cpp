@@ -9,6 +9,8 @@
 #include <thread>
 
 #include "app/formats/results_file.hpp"
+#include "app/session/run_directory.hpp"
+#include "app/session/run_loop.hpp"
 #include "engine/macro.hpp"
 #include "engine/triaxial_test.hpp"
 
@@ -20,6 +22,13 @@ using json = nlohmann::json;
 namespace {
 json jnum(double v) {
   return std::isfinite(v) ? json(v) : json(nullptr);
+}
+
+// verification/sigma3_<P>kPa, as `triax series` names its folders.
+std::string pressure_dir(double sigma3) {
+  char name[64];
+  std::snprintf(name, sizeof name, "sigma3_%gkPa", sigma3 / 1e3);
+  return name;
 }
 }  // namespace
 
@@ -61,13 +70,19 @@ Verification verify(const TriaxConfig& cfg, const std::vector<double>& x,
       c.test.sigma3 = target.rows[k].sigma3;
       if (opt.threads_per_test > 0) c.test.threads = opt.threads_per_test;
       try {
+        // A folder like every run's (app/session), so a verified pressure opens in
+        // `triax plot`, the studio and ParaView as a `triax series` one does.
         TriaxialTest t(c, prep->world());
-        while (t.advance(500))
-          if (opt.stop && opt.stop->load()) t.request_stop("interrupted");
-        sums[k] = t.summary();
+        RunDirectory folder =
+            RunDirectory::create((vdir / pressure_dir(c.test.sigma3)).string(), c);
+        RunLoopOptions loop;
+        loop.stop = opt.stop;
+        loop.chunk = 500;
+        const RunResult r = run_test(t, &folder, loop);
+        sums[k] = r.summary;
         dem[k] = t.curve();
-        done[k] = t.stage() == Stage::Done;
-        if (!done[k]) errors[k] = t.progress().message;
+        done[k] = r.completed;
+        if (!done[k]) errors[k] = r.error;
       } catch (const std::exception& e) {
         errors[k] = e.what();
       }
@@ -94,13 +109,10 @@ Verification verify(const TriaxConfig& cfg, const std::vector<double>& x,
   bool all_done = true, within = true;
   for (size_t k = 0; k < n; ++k) {
     const TargetRow& row = target.rows[k];
-    char name[64];
-    std::snprintf(name, sizeof name, "sigma3_%gkPa", row.sigma3 / 1e3);
-    fs::create_directories(vdir / name);
-    write_curve_csv((vdir / name / "curve.csv").string(), dem[k]);
+    const std::string name = pressure_dir(row.sigma3);
+    fs::create_directories(vdir / name);  // also where the test could not start
     const TargetCurve* tc = curves ? curves->at(row.sigma3) : nullptr;
     if (tc) write_target_curve((vdir / name / "target_curve.csv").string(), *tc);
-    write_text_file((vdir / name / "summary.json").string(), summary_json(sums[k]));
     const MacroParameters& mm = sums[k].macro;
     if (std::isfinite(mm.peak_friction_deg)) {
       const double s = std::sin(mm.peak_friction_deg * M_PI / 180);

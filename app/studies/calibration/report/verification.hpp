@@ -1,8 +1,8 @@
 // The independent check of a calibrated set: what `triax series --config DIR/calibrated.toml
 // --pressures ...` does (the sample generated once from the calibrated config, one test per
 // target pressure from copies of it), the tests run `workers` at once. Writes
-// DIR/verification/ (per pressure: curve.csv, summary.json, target_curve.csv with curves;
-// envelope.json) and tells the observer (on_verified).
+// DIR/verification/ (per pressure a run folder through app/session: results.h5, results.xdmf,
+// curve.csv, summary.json; target_curve.csv with curves; envelope.json) and tells the observer (on_verified).
 #pragma once
 #include <cstdint>
 #include <filesystem>
