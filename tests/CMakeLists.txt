@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One folder of tests per library; each adds its own executables.
-foreach(area engine formats render cli studio plots)
+foreach(area engine lessons formats render cli studio plots)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

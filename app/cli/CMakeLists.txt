@@ -20,5 +20,6 @@ target_link_libraries(triax PRIVATE triax_engine triax_formats triax_render CLI1
 target_sources(triax PRIVATE calibrate_command.cpp)
 target_link_libraries(triax PRIVATE triax_studies)
 target_link_libraries(triax PRIVATE triax_plots)
-# `triax lesson` (the teaching scenes, engine/lesson*.cpp).
+# `triax lesson` (the teaching scenes, engine/lessons/).
 target_sources(triax PRIVATE lesson_command.cpp)
+target_link_libraries(triax PRIVATE triax_lessons triax_lesson_files)

@@ -15,7 +15,7 @@
 #include "app/formats/config_file.hpp"
 #include "app/formats/lesson_files.hpp"
 #include "engine/error.hpp"
-#include "engine/lesson.hpp"
+#include "engine/lessons/lesson.hpp"
 #include "render/frame_recorder.hpp"
 
 namespace triax {

@@ -12,8 +12,15 @@ target_link_libraries(triax_formats
   PUBLIC triax_engine
   PRIVATE hdf5::hdf5_cpp hdf5::hdf5 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_features(triax_formats PUBLIC cxx_std_20)
-# Lesson presets (assets/lessons/*.toml) and outputs (lesson.json, curve.csv).
-target_sources(triax_formats PRIVATE lesson_files.cpp)
-target_compile_definitions(triax_formats PRIVATE TRIAX_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+# Lesson presets (assets/lessons/*.toml) and outputs (lesson.json, curve.csv): apart, so
+# that only the lessons' users link the lessons library.
+if(TARGET triax_lessons)
+  add_library(triax_lesson_files STATIC lesson_files.cpp)
+  target_link_libraries(triax_lesson_files
+    PUBLIC triax_lessons triax_formats
+    PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  target_compile_definitions(triax_lesson_files PRIVATE
+    TRIAX_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+endif()
 # The calibration evaluation table (CSV + HDF5).
 target_sources(triax_formats PRIVATE table_file.cpp)

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/lesson.hpp"
+#include "engine/lessons/lesson.hpp"
 
 namespace triax {
 

@@ -70,7 +70,9 @@ target_compile_definitions(triax-studio PRIVATE
   TRIAX_STUDIO_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 # The lessons: their thread (no GL) in the core library, their panel in the studio.
 target_sources(triax_studio_core PRIVATE lesson_thread.cpp)
+target_link_libraries(triax_studio_core PUBLIC triax_lessons)
 target_sources(triax-studio PRIVATE lessons_panel.cpp)
+target_link_libraries(triax-studio PRIVATE triax_lesson_files)
 # Replays and kept files read in a helper process (the studio itself, --replay-helper), and
 # the scripted mode (--script): the source library is also linked by tests/studio.
 add_library(triax_studio_replay STATIC replay_source.cpp helper_process.cpp)

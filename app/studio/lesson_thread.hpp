@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-#include "engine/lesson.hpp"
+#include "engine/lessons/lesson.hpp"
 #include "engine/snapshot.hpp"
 
 namespace triax::studio {

@@ -10,7 +10,7 @@
 
 #include "app/formats/lesson_files.hpp"
 #include "app/studio/lesson_thread.hpp"
-#include "engine/lesson.hpp"
+#include "engine/lessons/lesson.hpp"
 
 namespace triax::studio {
 

@@ -69,8 +69,9 @@ endif()
 # (4) The lesson thread (lessons_panel.cpp's engine side) under ThreadSanitizer, and a
 # lesson in the scripted mode: `triax-studio --lesson NAME` reports how far it got.
 if(NOT TRIAX_TSAN AND NOT TRIAX_ASAN)  # uses triax_engine_tsan (above)
+  file(GLOB _lessons_tsan_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/lessons/*.cpp)
   add_executable(studio_test_lesson_thread_tsan test_lesson_thread.cpp
-    ${PROJECT_SOURCE_DIR}/app/studio/lesson_thread.cpp)
+    ${PROJECT_SOURCE_DIR}/app/studio/lesson_thread.cpp ${_lessons_tsan_sources})
   target_link_libraries(studio_test_lesson_thread_tsan PRIVATE triax_engine_tsan GTest::gtest_main)
   add_test(NAME studio_lesson_thread_tsan COMMAND studio_test_lesson_thread_tsan)
   set_tests_properties(studio_lesson_thread_tsan PROPERTIES TIMEOUT 300

@@ -1,13 +1,12 @@
-// The lessons against their closed forms (engine/lesson*.cpp), and the World feature they
-// added (kinematic particles).
+// The lessons against their closed forms (engine/lessons/); the World feature they added
+// (kinematic particles) is tested with the engine (tests/engine/test_kinematic.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "engine/lesson.hpp"
-#include "engine/lesson_closed_forms.hpp"
-#include "engine/world.hpp"
+#include "engine/lessons/lesson.hpp"
+#include "engine/lessons/lesson_closed_forms.hpp"
 
 namespace triax {
 namespace {
@@ -40,33 +39,6 @@ void expect_all_pass(const Lesson& l) {
   for (const LessonCheck& c : l.checks())
     EXPECT_TRUE(c.pass()) << l.name() << ": " << c.name << ": measured " << c.measured
                           << ", expected " << c.expected << " (" << c.tolerance << ")";
-}
-
-TEST(Kinematic, KeepsItsImposedMotionUnderContactAndGravity) {
-  Material m;
-  m.damping = 0;
-  World w(m);
-  const uint32_t a = w.add_particle(Vec3(0, 0, 0), 0.1);
-  const uint32_t b = w.add_particle(Vec3(0.195, 0, 0), 0.1);  // overlapping: pushed apart
-  w.set_gravity(Vec3(0, -9.81, 0));
-  w.set_kinematic(a, Vec3(0.01, 0, 0), Vec3(0, 0, 2.0));
-  w.set_dt(0.1 * w.critical_time_step());
-  w.steps(200);
-  EXPECT_TRUE(w.is_kinematic(a));
-  EXPECT_FALSE(w.is_kinematic(b));
-  EXPECT_EQ(w.velocity(a), Vec3(0.01, 0, 0));
-  EXPECT_EQ(w.angular_velocity(a), Vec3(0, 0, 2.0));
-  EXPECT_NEAR(w.position(a).x(), 200 * w.dt() * 0.01, 1e-12);
-  EXPECT_GT(w.velocity(b).x(), 0.01);  // the contact acts on the free one
-  EXPECT_LT(w.velocity(b).y(), 0.0);   // and gravity
-  EXPECT_TRUE(std::isfinite(w.kinetic_energy()));
-  EXPECT_TRUE(std::isfinite(w.observables().unbalanced_ratio));
-  // A change of density keeps it kinematic.
-  Material heavy = m;
-  heavy.density = 5000;
-  w.set_material(heavy);
-  w.step();
-  EXPECT_EQ(w.velocity(a), Vec3(0.01, 0, 0));
 }
 
 TEST(LessonParameters, NamesKeyValueAndRange) {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "engine/lesson.hpp"
+#include "engine/lessons/lesson.hpp"
 #include "engine/triaxial_test.hpp"
 #include "engine/world.hpp"
 

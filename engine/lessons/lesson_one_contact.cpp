@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "engine/contact_law.hpp"
-#include "engine/lesson.hpp"
-#include "engine/lesson_closed_forms.hpp"
+#include "engine/lessons/lesson.hpp"
+#include "engine/lessons/lesson_closed_forms.hpp"
 #include "engine/world.hpp"
 
 namespace triax {

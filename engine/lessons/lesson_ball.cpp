@@ -1,4 +1,4 @@
-#include "engine/lesson_ball.hpp"
+#include "engine/lessons/lesson_ball.hpp"
 
 #include <algorithm>
 #include <cmath>

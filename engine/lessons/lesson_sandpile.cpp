@@ -10,7 +10,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "engine/lesson.hpp"
+#include "engine/lessons/lesson.hpp"
 #include "engine/sample_generation.hpp"
 #include "engine/world.hpp"
 

@@ -12,9 +12,9 @@
 #include <numbers>
 #include <sstream>
 
-#include "engine/lesson.hpp"
-#include "engine/lesson_ball.hpp"
-#include "engine/lesson_closed_forms.hpp"
+#include "engine/lessons/lesson.hpp"
+#include "engine/lessons/lesson_ball.hpp"
+#include "engine/lessons/lesson_closed_forms.hpp"
 
 namespace triax {
 

@@ -1,4 +1,4 @@
-#include "engine/lesson.hpp"
+#include "engine/lessons/lesson.hpp"
 
 #include <algorithm>
 #include <cmath>
