@@ -2,7 +2,8 @@
 # concept. The teaching scenes built on it are a library of their own (lessons/).
 add_library(triax_engine STATIC)
 target_sources(triax_engine PRIVATE
-  # State: particles as arrays, the world and its step, the state archive and hash.
+  # State: particles as arrays, the world and its step, the state archive and hash, and
+  # the versions a saved state is continued under (physics_version.hpp, state_layout.hpp).
   particles.cpp
   world.cpp
   world_state.cpp
@@ -41,20 +42,6 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
                               "-march=x86-64-v4;-mprefer-vector-width=512;-fno-math-errno;-fno-trapping-math")
   target_compile_definitions(triax_engine PRIVATE TRIAX_X86_LEVELS)
 endif()
-# The engine version a checkpoint records (state_archive.hpp): a digest of these sources,
-# regenerated whenever one of them changes.
-file(GLOB TRIAX_ENGINE_ALL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/*.inc)
-set(TRIAX_DIGEST_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
-add_custom_command(
-  OUTPUT ${TRIAX_DIGEST_DIR}/engine_source_digest.h
-  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}
-          -DOUT=${TRIAX_DIGEST_DIR}/engine_source_digest.h
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/source_digest.cmake
-  DEPENDS ${TRIAX_ENGINE_ALL_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/source_digest.cmake
-  COMMENT "Engine source digest (checkpoint engine version)")
-target_sources(triax_engine PRIVATE ${TRIAX_DIGEST_DIR}/engine_source_digest.h)
-target_include_directories(triax_engine PRIVATE ${TRIAX_DIGEST_DIR})
 target_include_directories(triax_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(triax_engine PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_features(triax_engine PUBLIC cxx_std_20)

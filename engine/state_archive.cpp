@@ -1,18 +1,6 @@
 #include "engine/state_archive.hpp"
 
-// Generated at build time from the engine's sources (engine/source_digest.cmake).
-#if __has_include("engine_source_digest.h")
-#include "engine_source_digest.h"
-#endif
-#ifndef TRIAX_ENGINE_SOURCE_DIGEST
-#define TRIAX_ENGINE_SOURCE_DIGEST "unknown"
-#endif
-
 namespace triax {
-
-const char* engine_version() {
-  return "triax-engine " TRIAX_ENGINE_SOURCE_DIGEST;
-}
 
 const char* elem_type_name(ElemType t) {
   switch (t) {

@@ -16,16 +16,10 @@
 #include <type_traits>
 #include <vector>
 
+#include "engine/state_layout.hpp"
 #include "engine/vec.hpp"
 
 namespace triax {
-
-// Bumped whenever the set, names or meaning of the arrays change (2: contact law, Hertz
-// moduli, kinematic; 3: test.compaction_mu_deg).
-constexpr int64_t kStateLayoutVersion = 3;
-// A digest of the engine's sources at build time: a state continues bitwise only in the
-// engine that wrote it (the same step, the same bits). "unknown" in builds without it.
-const char* engine_version();
 
 class StateError : public std::runtime_error {
  public:

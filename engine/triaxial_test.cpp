@@ -411,7 +411,12 @@ TestSummary TriaxialTest::summary() const {
       stage_ == Stage::Done
           ? "completed"
           : (message_.empty() ? std::string("stopped during ") + stage_name(stage_) : message_);
+  s.notes = notes_;
   return s;
+}
+
+void TriaxialTest::add_note(const std::string& note) {
+  notes_ += (notes_.empty() ? "" : " ") + note;
 }
 
 void TriaxialTest::set_friction_deg(double mu_deg) {

@@ -41,6 +41,10 @@ struct TestSummary {
   int64_t steps = 0;
   double wall_seconds = 0;
   std::string status;  // "completed", or why it stopped
+  // What a reader of the results must know that the numbers do not say (e.g. the run was
+  // continued from another engine's checkpoint, so it is not bitwise the uninterrupted
+  // run's); empty for a plain run.
+  std::string notes;
 };
 
 // Events the driver raises inside advance(), at step boundaries.
@@ -92,6 +96,8 @@ class TriaxialTest {
   void set_strain_rate(double rate);  // 1/s; shear stage
   double strain_rate() const { return strain_rate_; }
   void request_stop(const std::string& why);
+  // Adds a sentence to summary().notes (not part of the state: a checkpoint does not keep it).
+  void add_note(const std::string& note);
 
   // -- checkpoints (triaxial_test_state.cpp): the driver's state (stage, servo integrals,
   // generation counters, shear reference and marks, the curve so far, the live material)
@@ -125,6 +131,7 @@ class TriaxialTest {
   std::vector<CurvePoint> curve_;
   TestEvents events_;
   std::string message_;
+  std::string notes_;  // summary().notes
   double strain_rate_ = 0;
   int64_t step0_ = 0;
   // generation state

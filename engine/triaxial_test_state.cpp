@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "engine/material_state.hpp"
+#include "engine/state_layout.hpp"
 #include "engine/triaxial_test.hpp"
 #include "engine/world.hpp"
 
@@ -9,7 +10,7 @@ namespace triax {
 
 namespace {
 
-constexpr int kCurveDoubles = 13;  // CurvePoint's doubles after the step, in order
+constexpr int kCurveDoubles = kCurvePointDoubles;  // CurvePoint's doubles after the step, in order
 
 void curve_values(const CurvePoint& c, double* v) {
   const double all[kCurveDoubles] = {
@@ -39,7 +40,7 @@ CurvePoint curve_point(int64_t step, const double* v) {
 
 // The test parameters the driver reads, as bits: a config that went through text (kPa,
 // decimal) could come back an ulp away.
-constexpr int kTestDoubles = 13;
+constexpr int kTestDoubles = kTestConfigDoubles;
 std::vector<double> test_values(const TestConfig& t) {
   return {t.sigma3,
           t.axial_strain_max,

@@ -62,6 +62,7 @@ struct ResumeOptions {
   ConfigOptions config;  // optional: must then be the checkpoint's config
   bool previous = false;
   bool quiet = false;
+  bool allow_other_engine = false;
   std::string checkpoint_every;
 };
 
@@ -78,15 +79,20 @@ void add_resume_command(CLI::App& app) {
       "Continue the run in DIR from DIR/checkpoint.h5 (written by `triax run` every minute, "
       "at --checkpoint-every, and on Ctrl-C). The finished DIR (results.h5, curve.csv, "
       "summary.json) is bitwise the uninterrupted run's, whatever the thread counts before "
-      "and after. A checkpoint of another format or engine version, a damaged or truncated "
-      "one, or one whose config differs from DIR/results.h5's (or from --config/--set, if "
-      "given) is refused with exit code 2.\nExit codes: 0 done, 2 bad input, 3 stopped early "
+      "and after. A checkpoint of another format, state layout or physics version (unless "
+      "--allow-other-engine), a damaged or truncated one, or one whose config differs from "
+      "DIR/results.h5's (or from --config/--set, if given) is refused with exit code 2.\nExit "
+      "codes: 0 done, 2 bad input, 3 stopped early "
       "(results so far written), 1 other failure.");
   cmd->add_option("dir", opt->dir, "The run's output directory")->required();
   add_config_options(*cmd, opt->config);
   cmd->add_flag("--previous", opt->previous,
                 "Continue from DIR/checkpoint_prev.h5 (the one before the last)");
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
+  cmd->add_flag("--allow-other-engine", opt->allow_other_engine,
+                "Continue a checkpoint written by a triax of another physics version: the "
+                "run goes on, but is no longer bitwise the uninterrupted one (said on stderr "
+                "and in the notes of summary.json and results.h5's /summary)");
   add_checkpoint_option(*cmd, opt->checkpoint_every);
   cmd->callback([opt]() {
     const std::string path = checkpoint_path(opt->dir, opt->previous);
@@ -127,6 +133,7 @@ void add_resume_command(CLI::App& app) {
     so.interrupted = &install_interrupt_flag();
     so.checkpoint = checkpoint_policy_or_exit(opt->checkpoint_every);
     so.resume_from = path;
+    so.allow_other_engine = opt->allow_other_engine;
     const int code = run_one(cfg, so);
     if (code != 0) throw CLI::RuntimeError(code);
   });

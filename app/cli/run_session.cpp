@@ -51,8 +51,9 @@ SessionResult run_session(const TriaxConfig& cfg, const SessionOptions& opt,
   const fs::path out(opt.out_dir);
   SessionResult result;
   // A checkpoint is checked whole before results.h5 is touched (a bad one changes nothing).
-  ResumePoint resumed =
-      opt.resume_from.empty() ? ResumePoint{} : load_resume_point(opt.resume_from, cfg);
+  ResumePoint resumed = opt.resume_from.empty()
+                            ? ResumePoint{}
+                            : load_resume_point(opt.resume_from, cfg, opt.allow_other_engine);
   const std::string old_results = opt.resume_from.empty() ? "" : set_aside_results(opt.out_dir);
   ResultsWriter writer((out / "results.h5").string(), cfg);
   if (resumed.test)

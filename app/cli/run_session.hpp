@@ -23,6 +23,7 @@ struct SessionOptions {
   // A checkpoint to continue (triax resume): cfg must be its config (the thread count may
   // differ); results.h5 is rebuilt as it was then and the run goes on, bitwise.
   std::string resume_from;
+  bool allow_other_engine = false;  // continue a checkpoint of another physics version
 };
 
 struct SessionResult {

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -103,6 +104,12 @@ void put_root_attr(hid_t file, const char* name, const std::string& text) {
   if (a.id >= 0) H5Awrite(a, t, text.c_str());
 }
 
+std::string hex(uint64_t v) {
+  char s[17];
+  std::snprintf(s, sizeof s, "%016llx", static_cast<unsigned long long>(v));
+  return s;
+}
+
 void fsync_path(const std::string& p, bool directory) {
   const int fd = ::open(p.c_str(), directory ? O_RDONLY | O_DIRECTORY : O_RDONLY);
   if (fd < 0) throw CheckpointError(p + ": cannot open to sync: " + std::strerror(errno));
@@ -120,7 +127,8 @@ std::string previous_checkpoint_path(const std::string& path) {
 }
 
 size_t write_checkpoint(const std::string& path, const std::string& config_toml,
-                        const std::function<void(StateWriter&)>& fill) {
+                        const std::function<void(StateWriter&)>& fill,
+                        const EngineVersion& engine) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const std::string tmp = path + ".tmp";
   size_t bytes = 0;
@@ -130,11 +138,13 @@ size_t write_checkpoint(const std::string& path, const std::string& config_toml,
     Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose);
     if (file.id < 0) throw CheckpointError(tmp + ": cannot create: " + hdf5_detail());
     write_i64(file, "/format_version", kCheckpointFormatVersion, tmp);
-    write_i64(file, "/state_layout", kStateLayoutVersion, tmp);
-    write_text(file, "/engine_version", triax::engine_version(), tmp);
+    write_i64(file, "/state_layout", engine.state_layout, tmp);
+    write_i64(file, "/layout_fingerprint", static_cast<int64_t>(engine.layout_fingerprint), tmp);
+    write_i64(file, "/physics_version", engine.physics, tmp);
+    write_text(file, "/engine_version", engine_version_text(engine), tmp);
     write_text(file, "/config_toml", config_toml, tmp);
     put_root_attr(file, "format", "triax checkpoint " + std::to_string(kCheckpointFormatVersion));
-    put_root_attr(file, "engine_version", triax::engine_version());
+    put_root_attr(file, "engine_version", engine_version_text(engine));
     FileWriter w(file, tmp);
     fill(w);
     bytes = w.bytes();
@@ -172,6 +182,7 @@ struct CheckpointReader::Impl {
   std::string path;
   hid_t file = -1;
   std::string engine, config;
+  EngineVersion versions;
   struct Info {
     ElemType type;
     size_t count;
@@ -253,7 +264,19 @@ CheckpointReader::CheckpointReader(const std::string& path, bool verify)
   const int64_t layout = m.i64("/state_layout");
   if (layout != kStateLayoutVersion)
     m.fail("engine state layout " + std::to_string(layout) + ", this engine has layout " +
-           std::to_string(kStateLayoutVersion));
+           std::to_string(kStateLayoutVersion) + ": its state cannot be read here");
+  m.versions.state_layout = layout;
+  // Files written before the fingerprint and the physics version: the layout number alone,
+  // and physics version 0 (another engine).
+  if (H5Lexists(m.file, "/layout_fingerprint", H5P_DEFAULT) > 0) {
+    const auto print = static_cast<uint64_t>(m.i64("/layout_fingerprint"));
+    if (print != state_layout_fingerprint())
+      m.fail("state layout fingerprint " + hex(print) + ", this engine's is " +
+             hex(state_layout_fingerprint()) + " (both layout " + std::to_string(layout) +
+             "): its state cannot be read here");
+  }
+  m.versions.physics =
+      H5Lexists(m.file, "/physics_version", H5P_DEFAULT) > 0 ? m.i64("/physics_version") : 0;
   m.engine = m.text("/engine_version");
   m.config = m.text("/config_toml");
   if (!verify) return;
@@ -286,6 +309,9 @@ const std::string& CheckpointReader::path() const {
 }
 const std::string& CheckpointReader::engine_version() const {
   return impl_->engine;
+}
+const EngineVersion& CheckpointReader::engine() const {
+  return impl_->versions;
 }
 const std::string& CheckpointReader::config_toml() const {
   return impl_->config;

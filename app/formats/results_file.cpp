@@ -606,6 +606,7 @@ void ResultsWriter::write_summary(const TestSummary& s) {
     put(g, "steps", s.steps);
     put(g, "wall_seconds", s.wall_seconds);
     put(g, "status", s.status);
+    if (!s.notes.empty()) put(g, "notes", s.notes);
     put_digest(g);
     impl_->file->flush(H5F_SCOPE_GLOBAL);
   });
@@ -932,6 +933,7 @@ nlohmann::ordered_json summary_object(const TestSummary& s) {
   j["steps"] = s.steps;
   j["wall_seconds"] = number_or_null(s.wall_seconds);
   j["status"] = s.status;
+  if (!s.notes.empty()) j["notes"] = s.notes;
   return j;
 }
 }  // namespace

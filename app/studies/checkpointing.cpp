@@ -150,13 +150,27 @@ void check_same_config(const TriaxConfig& cfg, const TriaxConfig& checkpoint_cfg
                           diff + "); a checkpoint continues only the run that wrote it");
 }
 
-ResumePoint load_resume_point(const std::string& path, const TriaxConfig& cfg) {
+ResumePoint load_resume_point(const std::string& path, const TriaxConfig& cfg,
+                              bool allow_other_engine) {
+  // The reader has refused another state layout (naming both); the physics version
+  // decides whether the run continues bitwise.
   const CheckpointReader r(path);
-  if (r.engine_version() != engine_version())
-    throw CheckpointError(path + ": written by " + r.engine_version() + ", this is " +
-                          engine_version() +
-                          ": another engine would not continue it bitwise; resume it with the "
-                          "triax that wrote it, or start the run again");
+  std::string not_bitwise;
+  if (r.engine().physics != kPhysicsVersion) {
+    const std::string theirs =
+        r.engine().physics > 0 ? "physics version " + std::to_string(r.engine().physics)
+                               : "an engine before physics versions (" + r.engine_version() + ")";
+    const std::string what = "written by " + theirs + ", this triax has physics version " +
+                             std::to_string(kPhysicsVersion);
+    if (!allow_other_engine)
+      throw CheckpointError(path + ": " + what +
+                            ": it would not continue bitwise; resume it with the triax that "
+                            "wrote it, start the run again, or continue it anyway with "
+                            "--allow-other-engine");
+    not_bitwise = "Resumed from " + path + ", " + what +
+                  " (--allow-other-engine): not bitwise the uninterrupted run.";
+    std::fprintf(stderr, "triax: warning: %s\n", not_bitwise.c_str());
+  }
   TriaxConfig saved;
   try {
     saved = parse_config(r.config_toml(), path + ":/config_toml");
@@ -167,6 +181,8 @@ ResumePoint load_resume_point(const std::string& path, const TriaxConfig& cfg) {
   ResumePoint rp;
   try {
     rp.test = TriaxialTest::restore(cfg, r);
+    if (!not_bitwise.empty()) rp.test->add_note(not_bitwise);
+    rp.not_bitwise = not_bitwise;
     const int64_t snapshots = get_value<int64_t>(r, "session/snapshots");
     if (snapshots < 0) throw StateError("session/snapshots is negative");
     rp.snapshots = static_cast<size_t>(snapshots);

@@ -76,11 +76,16 @@ void check_same_config(const TriaxConfig& cfg, const TriaxConfig& checkpoint_cfg
 
 struct ResumePoint {
   std::unique_ptr<TriaxialTest> test;
-  size_t snapshots = 0;  // results.h5 snapshots written before the checkpoint
+  size_t snapshots = 0;     // results.h5 snapshots written before the checkpoint
+  std::string not_bitwise;  // why the continuation is not bitwise ("" when it is)
 };
 // Opens the checkpoint (every dataset checked), checks its engine version and config
 // against cfg, and restores the test with cfg's thread count. Throws CheckpointError.
-ResumePoint load_resume_point(const std::string& path, const TriaxConfig& cfg);
+// Another state layout is always refused; another physics version too unless
+// allow_other_engine, which continues it, says so on stderr and in the test's notes
+// (summary.json, results.h5's /summary).
+ResumePoint load_resume_point(const std::string& path, const TriaxConfig& cfg,
+                              bool allow_other_engine = false);
 
 // Moves DIR/results.h5 aside (DIR/results_before_resume.h5, unless a resume already
 // did) and returns that path: the resumed session writes a new results.h5.

@@ -34,3 +34,14 @@ add_test(NAME cli_sweep_checkpoint
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_checkpoint.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/sweep_checkpoint)
 set_tests_properties(cli_sweep_checkpoint PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+# Checkpoints across engine versions: physics version (refused, or --allow-other-engine),
+# state layout and its fingerprint (always refused). A small tool edits their headers.
+find_package(HDF5 REQUIRED COMPONENTS C)
+add_executable(checkpoint_header checkpoint_header.cpp)
+target_link_libraries(checkpoint_header PRIVATE hdf5::hdf5)
+add_test(NAME cli_checkpoint_versions
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_versions.sh ${TRIAX_BIN}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_versions
+                 $<TARGET_FILE:checkpoint_header>)
+set_tests_properties(cli_checkpoint_versions PROPERTIES TIMEOUT 300
+                     ENVIRONMENT_MODIFICATION "DISPLAY=unset:")

@@ -201,3 +201,22 @@ TEST(Checkpoint, RestoreRefusesMissingOrInconsistentState) {
   // The intact one restores.
   EXPECT_NO_THROW(TriaxialTest::restore(tiny(1), good));
 }
+
+// The state layout's counts (state_layout.hpp, in its fingerprint) are what save_state
+// writes: an array added or a length changed without touching them fails here.
+TEST(Checkpoint, StateHoldsTheArraysItsLayoutCounts) {
+  TriaxialTest t(tiny(1));
+  while (t.curve().size() < 3 && t.advance(500)) {
+  }
+  ASSERT_GE(t.curve().size(), 3u);
+  MemoryArchive world, all;
+  t.world().save_state(world, "world");
+  t.save_state(all);
+  EXPECT_EQ(world.arrays().size(), kWorldStateArrays);
+  EXPECT_EQ(all.arrays().size(), kWorldStateArrays + kTestStateArrays);
+  EXPECT_EQ(all.arrays().at("test/config_test").count, kTestConfigDoubles);
+  EXPECT_EQ(all.arrays().at("test/material").count, kMaterialStateDoubles);
+  EXPECT_EQ(all.arrays().at("world/walls/position").count, kStateWalls);
+  EXPECT_EQ(all.arrays().at("test/curve/values").count,
+            kCurvePointDoubles * all.arrays().at("test/curve/step").count);
+}

@@ -240,6 +240,9 @@ TEST_F(Integrity, CheckpointsRefuseDamageTruncationAndOtherVersions) {
     EXPECT_EQ(get_value<int64_t>(r, "world/step"), 77);
     EXPECT_EQ(r.config_toml(), "[test]\n");
     EXPECT_EQ(r.engine_version(), std::string(engine_version()));
+    EXPECT_EQ(r.engine().state_layout, kStateLayoutVersion);
+    EXPECT_EQ(r.engine().layout_fingerprint, state_layout_fingerprint());
+    EXPECT_EQ(r.engine().physics, kPhysicsVersion);
     EXPECT_THROW(get_value<double>(r, "world/step"), StateError);  // another type
   }
   auto refused = [&](const std::string& p, const std::string& text) {
