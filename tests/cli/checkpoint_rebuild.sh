@@ -10,7 +10,8 @@ src=$(cd "$src" && pwd)
   || fail "reference run exit $?"
 ref_hash=$(grep '^state hash' "$work/ref.out") || fail "no state hash printed"
 [ -e "$work/ref/checkpoint_prev.h5" ] || fail "no checkpoint_prev.h5 to resume from"
-h5dump -d /engine_version "$work/ref/checkpoint.h5" >"$work/ref.engine" || fail "no /engine_version"
+engine_of() { h5dump -d /engine_version -d /physics_version -d /state_layout -d /layout_fingerprint "$1" | grep -v '^HDF5'; }
+engine_of "$work/ref/checkpoint.h5" >"$work/ref.engine" || fail "no /engine_version"
 
 # The copy, edited: text only.
 mkdir -p "$work/tree"
@@ -30,17 +31,18 @@ nice cmake --build "$work/tree/build" -j2 --target triax >"$work/build.log" 2>&1
   || fail "build failed: $(tail -20 "$work/build.log")"
 echo "second triax built in $(( $(date +%s) - start )) s"
 triax2="$work/tree/build/bin/triax"
-"$triax2" lesson --list 2>/dev/null | grep -q "how rolling resistance" \
-  || echo "(note: the changed title is not listed by 'triax lesson --list')"
+# (the presets in assets/lessons override the built-in title when listed: look in the binary)
+grep -q "how rolling resistance stops a ball" "$triax2" || fail "the rebuilt triax lacks the new title"
 
 cp -r "$work/ref" "$work/resumed"
-"$triax2" resume "$work/resumed" --previous -q >"$work/resumed.out" 2>"$work/resumed.err" \
+rm "$work/resumed/checkpoint.h5"  # the rebuilt triax writes it anew from checkpoint_prev.h5
+"$triax2" resume "$work/resumed" --previous --checkpoint-every 1% -q >"$work/resumed.out" 2>"$work/resumed.err" \
   || fail "the rebuilt triax refused the checkpoint: exit $? ($(cat "$work/resumed.err"))"
 grep -q "not bitwise" "$work/resumed.err" && fail "resumed as another engine: $(cat "$work/resumed.err")"
 grep -q '"notes"' "$work/resumed/summary.json" && fail "notes recorded: $(cat "$work/resumed/summary.json")"
 grep -qx "$ref_hash" "$work/resumed.out" \
   || fail "$(grep '^state hash' "$work/resumed.out") after the rebuild, $ref_hash uninterrupted"
 cmp -s "$work/ref/curve.csv" "$work/resumed/curve.csv" || fail "curve.csv differs"
-h5dump -d /engine_version "$work/resumed/checkpoint.h5" >"$work/resumed.engine" || fail "no new checkpoint"
+engine_of "$work/resumed/checkpoint.h5" >"$work/resumed.engine" || fail "no new checkpoint"
 cmp -s "$work/ref.engine" "$work/resumed.engine" || fail "the rebuilt engine has another version"
 echo "cli checkpoint rebuild: ok (resumed to $ref_hash)"
