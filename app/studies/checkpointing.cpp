@@ -169,7 +169,6 @@ ResumePoint load_resume_point(const std::string& path, const TriaxConfig& cfg,
                             "--allow-other-engine");
     not_bitwise = "Resumed from " + path + ", " + what +
                   " (--allow-other-engine): not bitwise the uninterrupted run.";
-    std::fprintf(stderr, "triax: warning: %s\n", not_bitwise.c_str());
   }
   TriaxConfig saved;
   try {
@@ -181,13 +180,15 @@ ResumePoint load_resume_point(const std::string& path, const TriaxConfig& cfg,
   ResumePoint rp;
   try {
     rp.test = TriaxialTest::restore(cfg, r);
-    if (!not_bitwise.empty()) rp.test->add_note(not_bitwise);
-    rp.not_bitwise = not_bitwise;
     const int64_t snapshots = get_value<int64_t>(r, "session/snapshots");
     if (snapshots < 0) throw StateError("session/snapshots is negative");
     rp.snapshots = static_cast<size_t>(snapshots);
   } catch (const StateError& e) {
     throw CheckpointError(path + ": " + e.what());
+  }
+  if (!not_bitwise.empty()) {
+    std::fprintf(stderr, "triax: warning: %s\n", not_bitwise.c_str());
+    rp.test->add_note(not_bitwise);
   }
   return rp;
 }

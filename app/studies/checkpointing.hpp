@@ -76,8 +76,7 @@ void check_same_config(const TriaxConfig& cfg, const TriaxConfig& checkpoint_cfg
 
 struct ResumePoint {
   std::unique_ptr<TriaxialTest> test;
-  size_t snapshots = 0;     // results.h5 snapshots written before the checkpoint
-  std::string not_bitwise;  // why the continuation is not bitwise ("" when it is)
+  size_t snapshots = 0;  // results.h5 snapshots written before the checkpoint
 };
 // Opens the checkpoint (every dataset checked), checks its engine version and config
 // against cfg, and restores the test with cfg's thread count. Throws CheckpointError.
