@@ -297,6 +297,23 @@ TEST_F(Integrity, CheckpointsRefuseDamageTruncationAndOtherVersions) {
   }
   refused(other, "checkpoint format version 99");
   refused(file("missing.h5"), "no such file");
+  // Another state layout (its version, or the same version with another fingerprint) is
+  // refused with both named; another physics version opens, for the resume to decide.
+  EngineVersion older;
+  older.state_layout = kStateLayoutVersion - 1;
+  write_checkpoint(file("layout.h5"), "[test]\n", fill, older);
+  refused(file("layout.h5"), "engine state layout " + std::to_string(kStateLayoutVersion - 1) +
+                                 ", this engine has layout " + std::to_string(kStateLayoutVersion));
+  EngineVersion reshaped;
+  reshaped.layout_fingerprint ^= 1;
+  write_checkpoint(file("fingerprint.h5"), "[test]\n", fill, reshaped);
+  refused(file("fingerprint.h5"), "state layout fingerprint");
+  EngineVersion newer;
+  newer.physics = kPhysicsVersion + 1;
+  write_checkpoint(file("physics.h5"), "[test]\n", fill, newer);
+  const CheckpointReader r(file("physics.h5"));
+  EXPECT_EQ(r.engine().physics, kPhysicsVersion + 1);
+  EXPECT_EQ(r.engine_version(), engine_version_text(newer));
 }
 
 }  // namespace triax
