@@ -70,6 +70,7 @@ void write_summary(h5::Group& g, const TestSummary& s) {
   g.set_attribute("steps", s.steps);
   g.set_attribute("wall_seconds", s.wall_seconds);
   g.set_attribute("status", s.status);
+  if (!s.notes.empty()) g.set_attribute("notes", s.notes);  // e.g. resumed across engines
 }
 
 TestSummary read_summary(const h5::Group& g) {
@@ -91,6 +92,7 @@ TestSummary read_summary(const h5::Group& g) {
   s.steps = attribute_or(g, "steps", int64_t{0});
   s.wall_seconds = attribute_or(g, "wall_seconds", kNaN);
   s.status = text_attribute_or_empty(g, "status");
+  s.notes = text_attribute_or_empty(g, "notes");
   return s;
 }
 

@@ -59,6 +59,7 @@ nlohmann::ordered_json summary_object(const TestSummary& s) {
   j["steps"] = s.steps;
   j["wall_seconds"] = number_or_null(s.wall_seconds);
   j["status"] = s.status;
+  if (!s.notes.empty()) j["notes"] = s.notes;
   return j;
 }
 }  // namespace

@@ -78,6 +78,10 @@ struct ResumePoint {
 };
 // Opens the checkpoint (every dataset checked), checks its engine version and config
 // against cfg, and restores the test with cfg's thread count. Throws CheckpointError.
-ResumePoint load_resume_point(const std::string& path, const TriaxConfig& cfg);
+// Another state layout is always refused; another physics version too unless
+// allow_other_engine, which continues it, says so on stderr and in the test's notes
+// (summary.json, results.h5's /summary).
+ResumePoint load_resume_point(const std::string& path, const TriaxConfig& cfg,
+                              bool allow_other_engine = false);
 
 }  // namespace triax
