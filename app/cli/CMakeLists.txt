@@ -1,26 +1,33 @@
-# The headless command line `triax` (run, series, bench, render, config).
+# `triax`, the headless command line: one file per subcommand on top of the libraries.
 find_package(CLI11 REQUIRED)
 add_executable(triax
+  # the command line itself: subcommand list, shared options, exit codes
   main.cpp
   config_options.cpp
+  # one run and its console: the session adapter, the progress line, Ctrl-C
+  run_session.cpp
   progress_line.cpp
   interrupt_flag.cpp
-  run_session.cpp
+  # single runs
   run_command.cpp
   series_command.cpp
-  bench_command.cpp
+  resume_command.cpp
   config_command.cpp
-  render_command.cpp
+  # many runs (app/studies)
   sweep_command.cpp
-  plot_command.cpp
+  calibrate_command.cpp
+  # pictures: off-screen frames and movies (a damaged results.h5 read in a child process),
+  # figures
+  render_command.cpp
   render_panels.cpp
   child_probe.cpp
-  resume_command.cpp)
-target_link_libraries(triax PRIVATE triax_engine triax_formats triax_session triax_render CLI11::CLI11)
-# `triax calibrate` (app/studies).
-target_sources(triax PRIVATE calibrate_command.cpp)
-target_link_libraries(triax PRIVATE triax_studies)
-target_link_libraries(triax PRIVATE triax_plots)
-# `triax lesson` (the teaching scenes, engine/lessons/).
-target_sources(triax PRIVATE lesson_command.cpp)
-target_link_libraries(triax PRIVATE triax_lessons triax_lesson_files)
+  plot_command.cpp
+  # the teaching scenes
+  lesson_command.cpp
+  # engine throughput and the state hash
+  bench_command.cpp)
+target_link_libraries(triax PRIVATE
+  triax_engine triax_formats triax_session triax_studies
+  triax_render triax_plots
+  triax_lessons triax_lesson_files
+  CLI11::CLI11)

@@ -5,16 +5,19 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 
 add_library(triax_studies STATIC
+  # the farm: batches of jobs run locally (threads) or under mpirun (below), one job a run
+  # through app/session, samples prepared once and shared
   farm.cpp
   local_farm.cpp
   run_job.cpp
   sample_cache.cpp
   job_record.cpp
+  # sweeps: the table of rows and the report over them (sweep.csv, sweep.h5)
   sweep_table.cpp
   sweep_report.cpp)
 target_include_directories(triax_studies PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(triax_studies
-  PUBLIC triax_engine triax_formats Threads::Threads
+  PUBLIC triax_engine triax_formats triax_session Threads::Threads
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 if(MPI_CXX_FOUND)
   target_sources(triax_studies PRIVATE mpi_farm.cpp)
@@ -27,5 +30,3 @@ endif()
 target_compile_features(triax_studies PUBLIC cxx_std_20)
 # `triax calibrate`: the calibration/ folder and NLopt.
 add_subdirectory(calibration)
-# A row's run and its folder (run_job.cpp): app/session.
-target_link_libraries(triax_studies PUBLIC triax_session)

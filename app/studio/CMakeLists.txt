@@ -25,11 +25,17 @@ else()
   set(TRIAX_STUDIO_GLAD triax_studio_glad)
 endif()
 
-# The simulation thread and the plot maths know nothing of GL/ImGui: they are also built
-# alone by the tests (the thread under ThreadSanitizer).
-add_library(triax_studio_core STATIC simulation_thread.cpp)
+# What runs off the GUI thread and knows nothing of GL or ImGui: the simulation thread and
+# the lesson thread (also built alone by the tests, under ThreadSanitizer).
+add_library(triax_studio_core STATIC simulation_thread.cpp lesson_thread.cpp)
 target_include_directories(triax_studio_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(triax_studio_core PUBLIC triax_engine)
+target_link_libraries(triax_studio_core PUBLIC triax_engine triax_lessons)
+
+# Files read in a helper process (the studio itself, --replay-helper), so that a damaged
+# results.h5 ends the helper, not the studio: also linked by tests/studio.
+add_library(triax_studio_replay STATIC replay_source.cpp helper_process.cpp)
+target_include_directories(triax_studio_replay PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(triax_studio_replay PUBLIC triax_engine triax_formats Threads::Threads)
 
 # The ImGui OpenGL3 back end is compiled from the Debian package's source against glad:
 # the copy inside libimgui.a brings its own loader, which fails under OSMesa.
@@ -41,26 +47,41 @@ target_include_directories(triax_studio_imgui_gl3 PRIVATE /usr/include/imgui/bac
 target_link_libraries(triax_studio_imgui_gl3 PUBLIC ${TRIAX_STUDIO_GLAD} PkgConfig::IMGUI)
 
 add_executable(triax-studio
+  # the application: window, frame loop, command queue, the scripted mode (--script)
   main.cpp
   studio_app.cpp
-  plot.cpp
+  script_runner.cpp
+  asset_paths.cpp
+  status_bar.cpp
+  # one file per panel
   parameters_panel.cpp
   run_panel.cpp
   plots_panel.cpp
+  plot.cpp
   runs_panel.cpp
   fabric_panel.cpp
   files_panel.cpp
   view3d_panel.cpp
   view3d_window.cpp
-  status_bar.cpp
-  screenshot.cpp
-  movie_recorder.cpp
-  asset_paths.cpp
+  lessons_panel.cpp
+  sweep_panel.cpp
+  calibrate_panel.cpp
+  # what the panels drive in the background: sweeps, calibration (its state, curves and
+  # report), saved runs and checkpoints (a probe process checks a checkpoint first)
   sweep_session.cpp
-  sweep_panel.cpp)
-target_link_libraries(triax-studio PRIVATE triax_studio_core triax_formats triax_plots
-  triax_studio_imgui_gl3 PkgConfig::IMGUI glfw CLI11::CLI11 Threads::Threads)
-target_link_libraries(triax-studio PRIVATE triax_studies)
+  calibrate_session.cpp
+  calibrate_state.cpp
+  calibrate_curves.cpp
+  calibrate_report.cpp
+  saved_state.cpp
+  probe_process.cpp
+  # pictures of the 3D view
+  screenshot.cpp
+  movie_recorder.cpp)
+target_link_libraries(triax-studio PRIVATE
+  triax_studio_core triax_studio_replay triax_studio_imgui_gl3
+  triax_formats triax_session triax_studies triax_plots triax_lesson_files
+  PkgConfig::IMGUI glfw CLI11::CLI11 Threads::Threads)
 if(TARGET triax_render)
   target_link_libraries(triax-studio PRIVATE triax_render)
   target_compile_definitions(triax-studio PRIVATE TRIAX_STUDIO_HAVE_RENDER=1)
@@ -68,23 +89,3 @@ endif()
 # Fallback for finding assets/ when the executable is not beside the source tree.
 target_compile_definitions(triax-studio PRIVATE
   TRIAX_STUDIO_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
-# The lessons: their thread (no GL) in the core library, their panel in the studio.
-target_sources(triax_studio_core PRIVATE lesson_thread.cpp)
-target_link_libraries(triax_studio_core PUBLIC triax_lessons)
-target_sources(triax-studio PRIVATE lessons_panel.cpp)
-target_link_libraries(triax-studio PRIVATE triax_lesson_files)
-# Replays and kept files read in a helper process (the studio itself, --replay-helper), and
-# the scripted mode (--script): the source library is also linked by tests/studio.
-add_library(triax_studio_replay STATIC replay_source.cpp helper_process.cpp)
-target_include_directories(triax_studio_replay PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(triax_studio_replay PUBLIC triax_engine triax_formats Threads::Threads)
-target_sources(triax-studio PRIVATE script_runner.cpp)
-target_link_libraries(triax-studio PRIVATE triax_studio_replay)
-# Save state / Continue from checkpoint (checkpoint.h5 and the run folder: app/session).
-target_sources(triax-studio PRIVATE saved_state.cpp probe_process.cpp)
-target_link_libraries(triax-studio PRIVATE triax_session)
-# The Calibrate panel: `triax calibrate` in a background session (calibrate_session), the
-# state the panel edits and controls, the curves it shows, what the scripted mode reports,
-# and the panel's drawing.
-target_sources(triax-studio PRIVATE calibrate_session.cpp calibrate_state.cpp calibrate_curves.cpp
-  calibrate_report.cpp calibrate_panel.cpp)

@@ -7,7 +7,7 @@ foreach(t run_outputs bad_input series_envelope render_movie checkpoint_resume d
                    ${CMAKE_CURRENT_BINARY_DIR}/${t})
   set_tests_properties(cli_${t} PROPERTIES TIMEOUT 600 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endforeach()
-# triax sweep (issue 11): local jobs, MPI, resume, failures and bad tables, job arrays.
+# triax sweep: local jobs, MPI, resume, failures and bad tables, job arrays.
 foreach(t sweep_jobs sweep_mpi sweep_resume sweep_failures sweep_array)
   add_test(NAME cli_${t}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
@@ -19,7 +19,7 @@ add_test(NAME cli_lessons
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lessons.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/lessons)
 set_tests_properties(cli_lessons PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
-# `triax calibrate` (issue 12): kn recovered on a fixed tiny packing, resume from the
+# `triax calibrate`: kn recovered on a fixed tiny packing, resume from the
 # journal after a kill, bad target files and bounds, the MPI farm, the sample's porosity,
 # measured curves as targets.
 foreach(t calibrate_kn calibrate_resume calibrate_bad_input calibrate_mpi calibrate_laws
@@ -29,12 +29,12 @@ foreach(t calibrate_kn calibrate_resume calibrate_bad_input calibrate_mpi calibr
                    ${CMAKE_CURRENT_BINARY_DIR}/${t})
   set_tests_properties(cli_${t} PROPERTIES TIMEOUT 600 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endforeach()
-# Sweep rows resume from their checkpoints after a kill (issue 13).
+# Sweep rows resume from their checkpoints after a kill.
 add_test(NAME cli_sweep_checkpoint
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_checkpoint.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/sweep_checkpoint)
 set_tests_properties(cli_sweep_checkpoint PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
-# Every run folder holds the same files, each results.xdmf opens in ParaView (issue 22):
+# Every run folder holds the same files, each results.xdmf opens in ParaView:
 # run, sweep (local and mpirun), series, the studio's Save results / Save state, resume.
 set(_studio "")
 if(TARGET triax-studio)

@@ -32,8 +32,12 @@ TriaxConfig tiny() {
        "test.axial_strain_max=0.03", "test.snapshot_interval=0.01", "test.threads=1"});
 }
 
+// ctest runs each test of this file in a process of its own, two at once (-j2): every
+// process gets folders of its own (its pid), or one's reference run would be removed
+// under another reading it.
 std::string fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(testing::TempDir()) / ("triax_session_" + name);
+  const fs::path d = fs::path(testing::TempDir()) /
+                     ("triax_session_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(d);
   return d.string();
 }

@@ -59,7 +59,7 @@ if(NOT TRIAX_TSAN AND NOT TRIAX_ASAN)  # one sanitizer per binary
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1;OMP_NUM_THREADS=1")
 endif()
 
-# (4) The Sweep panel in scripted mode (issue 11): three tiny rows through the farm.
+# (4) The Sweep panel in scripted mode: three tiny rows through the farm.
 if(XVFB_RUN AND TARGET triax-studio)
   add_test(NAME studio_scripted_sweep
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_scripted.sh $<TARGET_FILE:triax-studio>
@@ -86,7 +86,7 @@ if(XVFB_RUN AND TARGET triax-studio)
   set_tests_properties(studio_scripted_lesson PROPERTIES TIMEOUT 120
     PASS_REGULAR_EXPRESSION "triax-studio: lesson=rolling-ball state=(running|finished) fraction=0\\.[1-9]|fraction=1\\.000")
 endif()
-# (5) Replays read in a helper process (issue 13): the helper hands back what the reader
+# (5) Replays read in a helper process: the helper hands back what the reader
 # reads; damaged/truncated files, killed/garbage/hung helpers fail cleanly. No GL.
 if(TARGET triax_studio_replay)
   add_executable(studio_test_replay_source test_replay_source.cpp)
@@ -123,7 +123,7 @@ if(TARGET triax_studio_replay AND NOT TRIAX_TSAN AND NOT TRIAX_ASAN)
   set_tests_properties(studio_replay_source_tsan PROPERTIES TIMEOUT 300
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1")
 endif()
-# (6) Save state / Continue from checkpoint (issue 13) in scripted mode: a studio run saved
+# (6) Save state / Continue from checkpoint in scripted mode: a studio run saved
 # mid-shear is finished by `triax resume` and by the studio itself, bitwise the
 # uninterrupted `triax run`; damaged and truncated checkpoints are refused in the window.
 if(XVFB_RUN AND TARGET triax-studio AND TARGET triax)
@@ -132,7 +132,7 @@ if(XVFB_RUN AND TARGET triax-studio AND TARGET triax)
             $<TARGET_FILE:triax> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/save_state)
   set_tests_properties(studio_scripted_save_state PROPERTIES TIMEOUT 300)
 endif()
-# (7) The Calibrate panel in scripted mode (issue 12): the panel's result equals `triax
+# (7) The Calibrate panel in scripted mode: the panel's result equals `triax
 # calibrate`'s for the same arguments, Apply changes the parameters, Stop is Ctrl-C.
 if(XVFB_RUN AND TARGET triax-studio AND TARGET triax)
   add_test(NAME studio_scripted_calibrate
@@ -140,7 +140,7 @@ if(XVFB_RUN AND TARGET triax-studio AND TARGET triax)
             $<TARGET_FILE:triax> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scripted_calibrate)
   set_tests_properties(studio_scripted_calibrate PROPERTIES TIMEOUT 300)
 endif()
-# (8) The Calibrate panel's session (issue 12) polled from another thread, under
+# (8) The Calibrate panel's session polled from another thread, under
 # ThreadSanitizer: the session and the test instrumented, the studies library as built.
 if(NOT TRIAX_TSAN AND NOT TRIAX_ASAN AND TARGET triax_studies)
   add_executable(studio_test_calibrate_session_tsan test_calibrate_session.cpp
