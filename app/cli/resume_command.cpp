@@ -78,7 +78,8 @@ void add_resume_command(CLI::App& app) {
       "resume",
       "Continue the run in DIR from DIR/checkpoint.h5 (written by `triax run` every minute, "
       "at --checkpoint-every, and on Ctrl-C). The finished DIR (results.h5, results.xdmf, "
-      "curve.csv, summary.json) is bitwise the uninterrupted run's, whatever the thread counts before "
+      "curve.csv, summary.json) is bitwise the uninterrupted run's, whatever the thread counts "
+      "before "
       "and after. A checkpoint of another format, state layout or physics version (unless "
       "--allow-other-engine), a damaged or truncated one, or one whose config differs from "
       "DIR/results.h5's (or from --config/--set, if given) is refused with exit code 2.\nExit "

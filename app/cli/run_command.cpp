@@ -79,7 +79,8 @@ void add_run_command(CLI::App& app) {
       "Run one drained triaxial test: radius expansion to the target porosity (or a packing "
       "file), isotropic compression to sigma3 between six servo walls, then axial compression at "
       "constant strain rate with the lateral walls at sigma3. Writes DIR/results.h5, "
-      "DIR/results.xdmf (ParaView), DIR/curve.csv and DIR/summary.json.\nExit codes: 0 done, 2 bad input, 3 stopped early "
+      "DIR/results.xdmf (ParaView), DIR/curve.csv and DIR/summary.json.\nExit codes: 0 done, 2 bad "
+      "input, 3 stopped early "
       "(results so far written), 1 other failure.");
   add_config_options(*cmd, opt->config);
   cmd->add_option("-o,--out", opt->out, "Output directory")->required();

@@ -281,7 +281,8 @@ void add_sweep_command(CLI::App& app) {
       "sweep",
       "Run one test per row of a table (a parameter study), each exactly as `triax run --config "
       "BASE --set KEY=VALUE ...` would, in DIR/row_NNNN/ (results.h5, results.xdmf, curve.csv, "
-      "summary.json, row.json); then DIR/sweep.csv and DIR/sweep.h5: the row's values, status (done / failed "
+      "summary.json, row.json); then DIR/sweep.csv and DIR/sweep.h5: the row's values, status "
+      "(done / failed "
       "+ why / pending), E, nu, phi, psi, q_peak, eps1 at peak, wall seconds, and the Coulomb "
       "envelope of each group of rows that differ only in test.sigma3_kpa. Rows that share a "
       "sample are prepared once.\n"

@@ -36,8 +36,8 @@ TriaxConfig tiny() {
 // process gets folders of its own (its pid), or one's reference run would be removed
 // under another reading it.
 std::string fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(testing::TempDir()) /
-                     ("triax_session_" + std::to_string(getpid()) + "_" + name);
+  const fs::path d =
+      fs::path(testing::TempDir()) / ("triax_session_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(d);
   return d.string();
 }
