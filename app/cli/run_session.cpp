@@ -13,8 +13,9 @@ SessionResult run_session(const TriaxConfig& cfg, const SessionOptions& opt,
                           const World* prepared) {
   ensure_output_dir(opt.out_dir);
   // A checkpoint is checked whole before results.h5 is touched (a bad one changes nothing).
-  ResumePoint resumed =
-      opt.resume_from.empty() ? ResumePoint{} : load_resume_point(opt.resume_from, cfg, opt.allow_other_engine);
+  ResumePoint resumed = opt.resume_from.empty()
+                            ? ResumePoint{}
+                            : load_resume_point(opt.resume_from, cfg, opt.allow_other_engine);
   RunDirectory dir = resumed.test ? RunDirectory::resume(opt.out_dir, cfg, *resumed.test,
                                                          resumed.snapshots, opt.quiet)
                                   : RunDirectory::create(opt.out_dir, cfg);

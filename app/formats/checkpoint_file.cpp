@@ -233,8 +233,7 @@ CheckpointReader::CheckpointReader(const std::string& path, bool verify)
              hex(state_layout_fingerprint()) + " (both layout " + std::to_string(layout) +
              "): its state cannot be read here");
   }
-  m.versions.physics =
-      m.file->has("/physics_version") ? m.i64("/physics_version") : 0;
+  m.versions.physics = m.file->has("/physics_version") ? m.i64("/physics_version") : 0;
   m.engine = m.text("/engine_version");
   m.config = m.text("/config_toml");
   if (!verify) return;

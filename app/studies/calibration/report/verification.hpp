@@ -2,7 +2,8 @@
 // --pressures ...` does (the sample generated once from the calibrated config, one test per
 // target pressure from copies of it), the tests run `workers` at once. Writes
 // DIR/verification/ (per pressure a run folder through app/session: results.h5, results.xdmf,
-// curve.csv, summary.json; target_curve.csv with curves; envelope.json) and tells the observer (on_verified).
+// curve.csv, summary.json; target_curve.csv with curves; envelope.json) and tells the observer
+// (on_verified).
 #pragma once
 #include <cstdint>
 #include <filesystem>
