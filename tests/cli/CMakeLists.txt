@@ -49,9 +49,8 @@ if(TRIAX_ASAN)  # OpenMPI's plug-ins reach LeakSanitizer (Makefile): mpirun in R
 endif()
 # Checkpoints across engine versions: physics version (refused, or --allow-other-engine),
 # state layout and its fingerprint (always refused). A small tool edits their headers.
-find_package(HDF5 REQUIRED COMPONENTS C)
 add_executable(checkpoint_header checkpoint_header.cpp)
-target_link_libraries(checkpoint_header PRIVATE hdf5::hdf5)
+target_link_libraries(checkpoint_header PRIVATE triax_formats)
 add_test(NAME cli_checkpoint_versions
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_versions.sh ${TRIAX_BIN}
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_versions

@@ -160,6 +160,8 @@ class File : public Node {
   static File create(const std::string& path, Format f = Format::Default,
                      bool strong_close = false);
   static File open(const std::string& path, Format f = Format::Default);  // read-only
+  // Read-write, for changing a few values in place (the tests' header tool).
+  static File open_for_update(const std::string& path, Format f = Format::Default);
   static bool is_hdf5(const std::string& path);  // false for a missing or foreign file
 
   const std::string& filename() const { return filename_; }

@@ -466,6 +466,13 @@ File File::open(const std::string& path, Format f) {
   return File(std::move(h), path);
 }
 
+File File::open_for_update(const std::string& path, Format f) {
+  detail::quiet();
+  Handle fapl = detail::file_access(f, false);
+  Handle h = check(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.id()), K::File, path, "cannot open");
+  return File(std::move(h), path);
+}
+
 bool File::is_hdf5(const std::string& path) {
   detail::quiet();
   return H5Fis_hdf5(path.c_str()) > 0;
