@@ -2,10 +2,13 @@
 # concept. The teaching scenes built on it are a library of their own (lessons/).
 add_library(triax_engine STATIC)
 target_sources(triax_engine PRIVATE
-  # State: particles as arrays, the world and its step, the state archive and hash, and
-  # the versions a saved state is continued under (physics_version.hpp, state_layout.hpp).
+  # State: particles as arrays, the world (set-up and step; its Verlet-list rebuild; what is
+  # read off it), the state archive and hash, and the versions a saved state is continued
+  # under (physics_version.hpp, state_layout.hpp).
   particles.cpp
   world.cpp
+  world_rebuild.cpp
+  world_observe.cpp
   world_state.cpp
   state_archive.cpp
   state_hash.cpp
