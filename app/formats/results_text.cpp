@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/formats/results_file.hpp"
+#include "app/formats/summary_fields.hpp"
 
 namespace triax {
 
@@ -40,8 +41,7 @@ void write_curve_csv(const std::string& path, const std::vector<CurvePoint>& cur
   write_text_file(path, out);
 }
 
-namespace {
-nlohmann::ordered_json summary_object(const TestSummary& s) {
+nlohmann::ordered_json summary_fields(const TestSummary& s) {
   const MacroParameters& m = s.macro;
   nlohmann::ordered_json j;
   j["sigma3_kpa"] = number_or_null(s.sigma3 / 1e3);
@@ -62,10 +62,9 @@ nlohmann::ordered_json summary_object(const TestSummary& s) {
   if (!s.notes.empty()) j["notes"] = s.notes;
   return j;
 }
-}  // namespace
 
 std::string summary_json(const TestSummary& s) {
-  return summary_object(s).dump(2) + "\n";
+  return summary_fields(s).dump(2) + "\n";
 }
 
 std::string envelope_json(const CoulombEnvelope& e, double wall_seconds,
@@ -75,7 +74,7 @@ std::string envelope_json(const CoulombEnvelope& e, double wall_seconds,
   j["rms_misfit_kpa"] = number_or_null(e.rms_misfit / 1e3);
   j["wall_seconds"] = number_or_null(wall_seconds);
   j["tests"] = nlohmann::ordered_json::array();
-  for (const TestSummary& s : tests) j["tests"].push_back(summary_object(s));
+  for (const TestSummary& s : tests) j["tests"].push_back(summary_fields(s));
   return j.dump(2) + "\n";
 }
 

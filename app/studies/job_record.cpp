@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "app/formats/config_file.hpp"
+#include "app/formats/summary_fields.hpp"
 
 namespace triax::studies {
 
@@ -48,29 +49,17 @@ void write_file_atomically(const std::string& path, const std::string& text) {
 }
 
 std::string job_record_json(const FarmResult& r, const TriaxConfig& cfg) {
-  const TestSummary& s = r.summary;
-  const MacroParameters& m = s.macro;
   json j;
   j["status"] = job_status_name(r.status);
   j["error"] = r.error;
   j["wall_seconds"] = num(r.wall_seconds);
   j["prepare_seconds"] = num(r.prepare_seconds);
   j["worker"] = r.worker;
-  j["sigma3_kpa"] = num(s.sigma3 / 1e3);
-  j["young_modulus_mpa"] = num(m.young_modulus / 1e6);
-  j["secant_modulus_1pct_mpa"] = num(m.secant_modulus_1pct / 1e6);
-  j["poisson_ratio"] = num(m.poisson_ratio);
-  j["peak_friction_angle_deg"] = num(m.peak_friction_deg);
-  j["dilatancy_angle_deg"] = num(m.dilatancy_deg);
-  j["peak_deviator_kpa"] = num(m.peak_deviator / 1e3);
-  j["axial_strain_at_peak"] = num(m.axial_strain_at_peak);
-  j["characteristic_axial_strain"] = num(m.characteristic_strain);
-  j["characteristic_volumetric_strain"] = num(m.characteristic_epsv);
-  j["initial_porosity"] = num(s.initial_porosity);
-  j["particles"] = s.particles;
-  j["steps"] = s.steps;
-  j["test_wall_seconds"] = num(s.wall_seconds);
-  j["test_status"] = s.status;
+  // The summary's own fields (summary.json's), its wall time and status named as the test's
+  // beside the row's own.
+  const nlohmann::ordered_json summary = summary_fields(r.summary);
+  for (const auto& [key, value] : summary.items())
+    j[key == "wall_seconds" ? "test_wall_seconds" : key == "status" ? "test_status" : key] = value;
   j["resumed_from_step"] = r.resumed_from_step;  // -1: run from the start
   j["checkpoints"] = r.checkpoints;
   j["config_toml"] = to_toml(cfg);
