@@ -94,6 +94,6 @@ TEST(PhysicsVersion, EngineVersionIsBuiltFromTheNumbersNotTheSources) {
   EXPECT_EQ(v.layout_fingerprint, state_layout_fingerprint());
   EXPECT_EQ(engine_version(), "triax-engine physics " + std::to_string(kPhysicsVersion) +
                                   " layout " + std::to_string(kStateLayoutVersion));
-  static_assert(state_layout_fingerprint() == state_layout_fingerprint());  // compile time
-  EXPECT_NE(state_layout_fingerprint(), 0u);
+  constexpr uint64_t fingerprint = state_layout_fingerprint();  // known at compile time
+  EXPECT_NE(fingerprint, 0u);
 }

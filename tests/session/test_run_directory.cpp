@@ -120,8 +120,22 @@ TEST(RunDirectory, NewFolderReplacesAnOlderRunsCheckpointsAndIndex) {
   EXPECT_THROW(dir.finish(TestSummary{}, {}, nullptr), std::logic_error);
 }
 
+TEST(RunDirectory, FolderThatCannotBeMadeIsRefusedByName) {
+  // A regular file where a parent folder should be: refused for root too (CI runs as root).
+  const std::string f = fresh_dir("not_a_folder");
+  std::ofstream(f) << "a file, not a folder";
+  const std::string d = f + "/run";
+  try {
+    RunDirectory::create(d, tiny());
+    ADD_FAILURE() << "a folder under a regular file was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(d), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(d));
+}
+
 TEST(RunDirectory, UnwritableFolderIsRefusedByName) {
-  if (geteuid() == 0) GTEST_SKIP() << "root writes anywhere";
+  if (geteuid() == 0) GTEST_SKIP() << "root writes anywhere (the case above holds for root)";
   const std::string d = fresh_dir("readonly");
   fs::create_directories(d);
   fs::permissions(d, fs::perms::owner_read | fs::perms::owner_exec);
