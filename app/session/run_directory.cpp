@@ -78,41 +78,56 @@ RunDirectory RunDirectory::resume(const std::string& dir, const TriaxConfig& cfg
   return d;
 }
 
+ResultsAtCheckpoint read_results_at_checkpoint(const std::string& path, size_t snapshots,
+                                               const TriaxConfig* same_config) {
+  ResultsAtCheckpoint r;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
+    r.problem = "no results.h5 from before the checkpoint";
+    return r;
+  }
+  try {
+    const ResultsReader old(path);
+    if (same_config) check_same_config(old.config(), *same_config, path);
+    const size_t have = old.snapshot_count();
+    for (size_t k = 0; k < snapshots && k < have; ++k) r.snapshots.push_back(old.snapshot(k));
+    if (r.snapshots.size() < snapshots)
+      r.problem = path + " held " + std::to_string(have) + " of the " + std::to_string(snapshots) +
+                  " snapshots written before the checkpoint";
+    r.isotropic = old.fabric("isotropic");
+  } catch (const std::exception& e) {  // ResultsError; CheckpointError: another run's
+    r.problem = e.what();
+  }
+  return r;
+}
+
+std::string results_before_checkpoint(const std::string& dir) {
+  std::error_code ec;
+  const std::string aside = aside_path(dir);
+  return fs::exists(aside, ec) ? aside : results_path(dir);
+}
+
 void RunDirectory::restore(const std::string& old_results, const TriaxialTest& test,
                            size_t snapshots, bool quiet) {
   for (const CurvePoint& p : test.curve()) append_curve(p);
-  std::string problem;
-  size_t copied = 0;
-  std::error_code ec;
+  ResultsAtCheckpoint old;
   if (snapshots > 0 || !test.curve().empty()) {
-    if (!fs::exists(old_results, ec)) {
-      problem = "no results.h5 from before the checkpoint";
-    } else {
-      try {
-        const ResultsReader old(old_results);
-        const size_t have = old.snapshot_count();
-        for (; copied < snapshots && copied < have; ++copied) write_snapshot(old.snapshot(copied));
-        if (copied < snapshots)
-          problem = "results.h5 held " + std::to_string(have) + " of the " +
-                    std::to_string(snapshots) + " snapshots written before the checkpoint";
-        if (!test.curve().empty())
-          if (const std::optional<Fabric> f = old.fabric("isotropic"))
-            write_fabric("isotropic", *f);
-      } catch (const ResultsError& e) {
-        problem = e.what();
-      }
-    }
+    old = read_results_at_checkpoint(old_results, snapshots);
+    for (const Snapshot& s : old.snapshots) write_snapshot(s);
+    if (!test.curve().empty() && old.isotropic) write_fabric("isotropic", *old.isotropic);
   }
-  if (!problem.empty())
+  if (!old.problem.empty())
     std::fprintf(stderr,
                  "triax: warning: %s; results.h5 has the whole curve but only %zu of the %zu "
                  "snapshots before the checkpoint\n",
-                 problem.c_str(), copied, snapshots);
+                 old.problem.c_str(), old.snapshots.size(), snapshots);
   else if (!quiet)
     std::fprintf(stderr, "resume: step %lld, %zu curve rows and %zu snapshots carried over\n",
-                 static_cast<long long>(test.world().step_count()), test.curve().size(), copied);
+                 static_cast<long long>(test.world().step_count()), test.curve().size(),
+                 old.snapshots.size());
   results_->flush();
-  if (problem.empty()) fs::remove(old_results, ec);
+  std::error_code ec;
+  if (old.problem.empty()) fs::remove(old_results, ec);
 }
 
 void RunDirectory::append_curve(const CurvePoint& p) {

@@ -10,6 +10,7 @@
 #pragma once
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,22 @@ class RunDirectory {
   std::unique_ptr<ResultsWriter> results_;
   XdmfIndex xdmf_;
 };
+
+// What a run's results.h5 held when its checkpoint was taken (the checkpoint records how
+// many snapshots): those snapshots and the isotropic fabric, read from `path` (the run's
+// results.h5, or the one a resume set aside). `problem` says what the file could not give
+// (missing, damaged, fewer snapshots, or, with `same_config`, another run's); what could be
+// read is kept. Both a resumed run's folder and the studio's Continue take it from here.
+struct ResultsAtCheckpoint {
+  std::vector<Snapshot> snapshots;
+  std::optional<Fabric> isotropic;
+  std::string problem;  // empty: everything there
+};
+ResultsAtCheckpoint read_results_at_checkpoint(const std::string& path, size_t snapshots,
+                                               const TriaxConfig* same_config = nullptr);
+// The file read_results_at_checkpoint wants for the run in dir: results_before_resume.h5
+// when a resume set the original aside, else results.h5.
+std::string results_before_checkpoint(const std::string& dir);
 
 // Creates dir (and parents) and checks that it is writable; throws std::runtime_error
 // with a clear message.

@@ -120,25 +120,13 @@ std::shared_ptr<ContinuedRun> load_checkpoint(const std::string& where, int thre
   // beside it (the original one if a `triax resume` had set it aside), if it is the same
   // run's: saving the continued run again then gives a complete results.h5.
   std::string missing;
-  const fs::path dir = path.parent_path();
-  fs::path results = dir / "results_before_resume.h5";
-  if (!fs::exists(results, ec)) results = dir / "results.h5";
   if (rp.snapshots > 0 || !run->test->curve().empty()) {
-    try {
-      const ResultsReader r(results.string());
-      check_same_config(r.config(), run->config, results.string());
-      const size_t have = std::min(rp.snapshots, r.snapshot_count());
-      for (size_t k = 0; k < have; ++k)
-        run->snapshots.push_back(std::make_shared<const Snapshot>(r.snapshot(k)));
-      if (have < rp.snapshots)
-        missing = results.string() + " holds " + std::to_string(have) + " of the " +
-                  std::to_string(rp.snapshots) + " snapshots";
-      if (const std::optional<Fabric> f = r.fabric("isotropic"))
-        run->fabric_isotropic = std::make_shared<const Fabric>(*f);
-    } catch (const std::exception& e) {  // ResultsError, CheckpointError (another run)
-      missing = e.what();
-      run->snapshots.clear();
-    }
+    ResultsAtCheckpoint old = read_results_at_checkpoint(
+        results_before_checkpoint(path.parent_path().string()), rp.snapshots, &run->config);
+    missing = old.problem;
+    for (Snapshot& s : old.snapshots)
+      run->snapshots.push_back(std::make_shared<const Snapshot>(std::move(s)));
+    if (old.isotropic) run->fabric_isotropic = std::make_shared<const Fabric>(*old.isotropic);
   }
   if (note) {
     const Progress p = run->test->progress();
