@@ -1,5 +1,6 @@
 # Thin wrapper: `make run` (install what is missing, build, run the studio or, with no
-# display, the default headless test with a movie) and `make test` (same set-up + ctest).
+# display, the default headless test with its movie: `triax run --movie` composes the 3-D
+# view beside the curves, app/cli/render_panels.cpp) and `make test` (same set-up + ctest).
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_ARGS ?=
@@ -49,7 +50,7 @@ run: build
 	@if [ -n "$$DISPLAY" ] || [ -n "$$WAYLAND_DISPLAY" ]; then \
 	  $(BUILD)/bin/triax-studio --config assets/configs/labenne.toml; \
 	else \
-	  echo "make run: no display found; running the default test headless (assets/configs/labenne.toml) and writing out/movie.mp4"; \
+	  echo "make run: no display found; running the default test headless (assets/configs/labenne.toml) and writing out/movie.mp4 (the 3-D view with its force chains beside the q-eps1 and epsv-eps1 curves)"; \
 	  $(BUILD)/bin/triax run --config assets/configs/labenne.toml --out out --movie out/movie.mp4; \
 	fi
 

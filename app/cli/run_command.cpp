@@ -136,6 +136,7 @@ void add_run_command(CLI::App& app) {
     int code = run_one(cfg, so);
     // A run stopped early (3) still gets the movie of what it recorded.
     if (!opt->movie.empty() && (code == 0 || code == 3)) {
+      std::fflush(stdout);  // the summary before the movie's lines
       const int m = write_run_movie(opt->out, opt->movie, opt->theme, opt->quiet);
       if (m != 0 && code == 0) code = m;
     }

@@ -11,3 +11,7 @@ set_tests_properties(plots_figures_xdmf_movies PROPERTIES TIMEOUT 600
 add_executable(plots_test_plot_layout test_plot_layout.cpp)
 target_link_libraries(plots_test_plot_layout PRIVATE triax_plots GTest::gtest_main)
 gtest_discover_tests(plots_test_plot_layout DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+add_test(NAME plots_themes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/themes.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/themes)
+set_tests_properties(plots_themes PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
