@@ -76,11 +76,14 @@ std::string run_label(const std::string& tag, const Input& in, double beta, bool
 }  // namespace
 
 void apply_chains_look(render::SceneOptions& sc, const render::Theme& theme) {
-  sc.both_sphere_scale = 0.35f;
+  // Chosen on frames at eps1 = 12 % of the 10,648-sphere default test and of quick.toml's
+  // 1,500 at 1280x720: spheres as small dots (they would hide the network at 10,648), only
+  // the contacts above 1.3 x the mean force, up to 1.5 mean radii wide.
+  sc.both_sphere_scale = 0.2f;
   sc.sphere_tint = theme.muted_sphere;
-  sc.chain_width = 1.0f;
-  sc.chain_min_width = 0.15f;
-  sc.chain_threshold = 1.0;
+  sc.chain_width = 1.5f;
+  sc.chain_min_width = 0.2f;
+  sc.chain_threshold = 1.3;
 }
 
 int run_render_panels(const RenderCommandOptions& o) {
