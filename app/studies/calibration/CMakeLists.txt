@@ -22,6 +22,7 @@ target_sources(triax_studies PRIVATE
   report/tables.cpp
   report/verification.cpp
   report/sensitivity.cpp
+  report/identifiability.cpp
   report/report.cpp
   # the procedure, and its comparison over contact laws
   run.cpp

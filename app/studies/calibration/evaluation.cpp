@@ -104,13 +104,13 @@ std::vector<Candidate> Evaluation::evaluate(const std::string& phase, const Leve
   // Per candidate and row: the test's index in tests_; -1 none; -2 - j the same test as job j.
   std::vector<std::vector<int64_t>> test_of(us.size(),
                                             std::vector<int64_t>(target.rows.size(), -1));
+  // Per candidate the level it is evaluated at: L, or the level above when L cannot grow
+  // the candidate's sample (the screen sample jams before porosities the full one reaches).
+  std::vector<const Level*> at(us.size(), &L);
   for (size_t k = 0; k < us.size(); ++k) {
     Candidate c;
     c.id = next_candidate_++;
     c.phase = phase;
-    c.level = L.name;
-    c.full = L.full;
-    c.elastic = L.elastic;
     c.u = us[k];
     for (double& v : c.u) v = std::clamp(v, 0.0, 1.0);
     c.x = space_.from_unit(c.u);
@@ -118,7 +118,12 @@ std::vector<Candidate> Evaluation::evaluate(const std::string& phase, const Leve
     TriaxConfig cfg;
     bool valid = true;
     try {
-      cfg = levels_.config(L, space_.apply(c.x));
+      const TriaxConfig applied = space_.apply(c.x);
+      at[k] = &levels_.reachable(L, applied);
+      if (at[k] != &L)
+        log_("candidate %lld: the %s level cannot grow its sample; evaluated at the %s level",
+             (long long)c.id, L.name.c_str(), at[k]->name.c_str());
+      cfg = levels_.config(*at[k], applied);
     } catch (const ConfigError& e) {
       log_("candidate %lld refused by the config's validation: %s", (long long)c.id, e.what());
       valid = false;
@@ -126,14 +131,17 @@ std::vector<Candidate> Evaluation::evaluate(const std::string& phase, const Leve
       log_("candidate %lld: its sample could not be generated: %s", (long long)c.id, e.what());
       valid = false;
     }
+    c.level = at[k]->name;
+    c.full = at[k]->full;
+    c.elastic = at[k]->elastic;
     for (size_t r = 0; r < target.rows.size() && valid; ++r) {
       TriaxConfig tc = cfg;
       tc.test.sigma3 = target.rows[r].sigma3;
-      const std::string key = job_key(L.name, tc);
+      const std::string key = job_key(at[k]->name, tc);
       TestRecord rec;
       rec.candidate = c.id;
       rec.phase = phase;
-      rec.level = L.name;
+      rec.level = at[k]->name;
       rec.params = c.x;
       rec.sigma3 = tc.test.sigma3;
       if (const JournalEntry* e = journal_.find(key)) {
@@ -143,7 +151,7 @@ std::vector<Candidate> Evaluation::evaluate(const std::string& phase, const Leve
         rec.elapsed = e->elapsed;
         elapsed_ = std::max(elapsed_, e->elapsed);
         ++(e->previous ? replayed_ : reused_);
-        rec.error = objective_.test_errors(r, rec.result.summary, L.elastic);
+        rec.error = objective_.test_errors(r, rec.result.summary, at[k]->elastic);
         rec.curve_error = objective_.curve_errors(r, e->result.curve);
         rec.result.curve.clear();
         notify_test(static_cast<int64_t>(tests_.size()), rec, key, {});
@@ -171,7 +179,8 @@ std::vector<Candidate> Evaluation::evaluate(const std::string& phase, const Leve
   for (size_t k = 0; k < order.size(); ++k) order[k] = k;
   auto cost = [&](size_t k) {
     const TriaxConfig& c = jobs[k].config;
-    return c.test.axial_strain_max / std::sqrt(c.test.sigma3) * (L.full ? 5.0 : 1.0);
+    return c.test.axial_strain_max / std::sqrt(c.test.sigma3) *
+           (at[job_slot[k].first]->full ? 5.0 : 1.0);
   };
   std::stable_sort(order.begin(), order.end(),
                    [&](size_t a, size_t b) { return cost(a) > cost(b); });
@@ -187,10 +196,11 @@ std::vector<Candidate> Evaluation::evaluate(const std::string& phase, const Leve
       rec.result = res;
       rec.result.curve.clear();
       const size_t row = job_slot[static_cast<size_t>(res.id)].second;
+      const Level& JL = *at[job_slot[static_cast<size_t>(res.id)].first];
       rec.curve_error = objective_.curve_errors(row, res.curve);
       rec.elapsed = now();
       elapsed_ = std::max(elapsed_, rec.elapsed);
-      const std::string key = job_key(L.name, jobs[res.id].config);
+      const std::string key = job_key(JL.name, jobs[res.id].config);
       // A test cut short by the stop request is not a result: it runs again on resume.
       const bool cut = !res.ok && opt_.stop && opt_.stop->load();
       if (res.error != "not started" && !cut) {
@@ -198,7 +208,7 @@ std::vector<Candidate> Evaluation::evaluate(const std::string& phase, const Leve
         rec.counted = true;
         JournalEntry e;
         e.key = key;
-        e.level = L.name;
+        e.level = JL.name;
         e.sigma3 = rec.sigma3;
         e.result = rec.result;
         // The curve terms are recomputed from the journaled curve on resume.
@@ -215,7 +225,7 @@ std::vector<Candidate> Evaluation::evaluate(const std::string& phase, const Leve
            jobs.size(), jobs[res.id].label.c_str(), m.young_modulus / 1e6, m.poisson_ratio,
            m.peak_friction_deg, m.dilatancy_deg, res.wall_seconds,
            res.ok ? "" : "  FAILED: ", res.ok ? "" : res.error.c_str());
-      rec.error = objective_.test_errors(row, rec.result.summary, L.elastic);
+      rec.error = objective_.test_errors(row, rec.result.summary, JL.elastic);
       notify_test(job_test[res.id], rec, key, res.curve);
     });
   }
@@ -240,7 +250,7 @@ std::vector<Candidate> Evaluation::evaluate(const std::string& phase, const Leve
       xs += (p ? " " : "") + space_.params()[p].name + "=" + fmtg(c.x[p], 4);
     const Candidate& b = best();
     log_("candidate %lld (%s, %s): %s -> error %.4g (largest term %.3g; best %.4g at %s)",
-         (long long)c.id, phase.c_str(), L.name.c_str(), xs.c_str(), c.objective, c.max_term,
+         (long long)c.id, phase.c_str(), c.level.c_str(), xs.c_str(), c.objective, c.max_term,
          b.id >= 0 ? b.objective : kNan, b.id >= 0 ? b.level.c_str() : "-");
     candidates_.push_back(c);
   }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 
 #include "app/studies/calibration/parameter_space.hpp"
 #include "engine/error.hpp"
@@ -40,6 +42,7 @@ std::string Levels::prepare_sample(const std::string& name, const TriaxConfig& c
     return path.string();
   }
   fs::create_directories(path.parent_path());
+  ++growths_;
   log_("%s sample: generating %lld spheres (seed %llu)", name.c_str(),
        static_cast<long long>(cfg.sample.count), static_cast<unsigned long long>(cfg.sample.seed));
   TriaxialTest prep(cfg);
@@ -125,14 +128,53 @@ std::string Levels::candidate_sample(const Level& L, const TriaxConfig& applied)
     name += "_" + set_.sample_keys[k].substr(std::strlen("sample.")) + fmtg(v[k], 10);
   auto it = samples_.find(name);
   if (it != samples_.end()) return it->second;
-  const std::string path = prepare_sample(name, g);
-  samples_[name] = path;
-  return path;
+  // A growth that failed once fails again (the same seed, count, box and material): it is
+  // not tried a second time, in this session or a resumed one.
+  const fs::path marker = dir_ / "samples" / (name + ".failed");
+  if (!failed_.count(name) && reuse_ && fs::exists(marker)) {
+    std::ifstream in(marker);
+    std::stringstream why;
+    why << in.rdbuf();
+    failed_[name] = why.str();
+    log_("%s sample: could not be grown in an earlier session (%s): not tried again", name.c_str(),
+         marker.c_str());
+  }
+  if (auto f = failed_.find(name); f != failed_.end()) throw SimulationError(f->second, 0, -1);
+  try {
+    const std::string path = prepare_sample(name, g);
+    samples_[name] = path;
+    return path;
+  } catch (const SimulationError& e) {
+    failed_[name] = e.what();
+    log_(
+        "%s sample: cannot be grown (%s); tried once, not again: candidates with these values "
+        "go to the %s level",
+        name.c_str(), e.what(), above(L).name.c_str());
+    std::ofstream(marker) << e.what();
+    throw;
+  }
+}
+
+std::string Levels::sample_path(const Level& L, const TriaxConfig& applied) {
+  return set_.sample_keys.empty() ? L.packing : candidate_sample(L, applied);
+}
+
+bool Levels::reaches(const Level& L, const TriaxConfig& applied) {
+  try {
+    sample_path(L, applied);
+    return true;
+  } catch (const SimulationError&) {
+    return false;
+  }
+}
+
+const Level& Levels::reachable(const Level& L, const TriaxConfig& applied) {
+  return L.full || reaches(L, applied) ? L : above(L);
 }
 
 TriaxConfig Levels::config(const Level& L, const TriaxConfig& applied) {
   TriaxConfig c = applied;
-  c.sample.packing_file = set_.sample_keys.empty() ? L.packing : candidate_sample(L, c);
+  c.sample.packing_file = sample_path(L, c);
   if (L.elastic) c.test.axial_strain_max = std::max(set_.elastic_strain, c.test.small_strain);
   c.test.snapshot_interval = 0;
   c.test.threads = threads();

@@ -56,7 +56,20 @@ class Levels {
   int64_t screen_count() const { return screen_count_; }
   // The test config of a candidate at level L: `applied` (the base with the candidate's
   // values) on the level's sample and shear, without snapshots.
+  // Throws SimulationError when the level's sample for these values cannot be grown.
   TriaxConfig config(const Level& L, const TriaxConfig& applied);
+  // The packing a candidate with these values starts from at level L (the level's own, or
+  // the one grown for its sample values); throws SimulationError as config() does.
+  std::string sample_path(const Level& L, const TriaxConfig& applied);
+  // Whether L's sample for these values can be grown (grows it when not yet tried).
+  bool reaches(const Level& L, const TriaxConfig& applied);
+  // The level of the same shear on the config's own sample (L itself when it is full).
+  const Level& above(const Level& L) const { return L.elastic ? full_elastic_ : full_; }
+  // L when it reaches these values, else the level above (which may fail in turn).
+  const Level& reachable(const Level& L, const TriaxConfig& applied);
+  // Samples grown by this session (a failed growth counts: it was tried), and failed.
+  int growths() const { return growths_; }
+  int failed_growths() const { return static_cast<int>(failed_.size()); }
 
  private:
   std::string prepare_sample(const std::string& name, const TriaxConfig& cfg);
@@ -73,6 +86,8 @@ class Levels {
   bool screening_ = false;
   int64_t screen_count_ = 0;
   std::map<std::string, std::string> samples_;  // candidate sample name -> packing path
+  std::map<std::string, std::string> failed_;   // sample name -> why it could not be grown
+  int growths_ = 0;
 };
 
 }  // namespace triax::studies::calibration

@@ -4,8 +4,9 @@
 //   3 joint      Gauss-Newton on every free key against every measure (screen)
 //   4 full       output space mapping from the screen optimum to the full sample
 //   5 refine     NLopt BOBYQA on the full level, until --budget-minutes or the evaluation limit
-//   verify       `triax series` of the calibrated set on a freshly prepared full sample
-//   sensitivity  each free key alone around the result (paper Fig. 11), screen level
+//   verify       `triax series` of the calibrated set on the search's own full-level sample
+//   sensitivity  each free key alone around the result (paper Fig. 11), screen level (full
+//                when the screen sample cannot reach it), and what the targets identify
 #include <filesystem>
 #include <memory>
 #include <sstream>
@@ -17,6 +18,7 @@
 #include "app/studies/calibration/levels.hpp"
 #include "app/studies/calibration/objective.hpp"
 #include "app/studies/calibration/parameter_space.hpp"
+#include "app/studies/calibration/report/identifiability.hpp"
 #include "app/studies/calibration/report/report.hpp"
 #include "app/studies/calibration/report/sensitivity.hpp"
 #include "app/studies/calibration/report/tables.hpp"
@@ -266,12 +268,9 @@ CalibrationOutcome Procedure::run() {
 
 CalibrationOutcome Procedure::finish() {
   const bool interrupted = opt_.stop && opt_.stop->load();
-  std::string stopped_by = "converged";
-  if (interrupted)
-    stopped_by = "interrupted";
-  else if (ev_->elapsed() > opt_.budget_minutes * 60)
-    stopped_by = "budget";
   const Candidate best = ev_->best();
+  const std::string stopped_by =
+      stop_reason(interrupted, ev_->elapsed() > opt_.budget_minutes * 60, best);
   CalibrationOutcome out;
   if (best.id < 0) {
     log_("no candidate completed every test; nothing calibrated");
@@ -281,28 +280,47 @@ CalibrationOutcome Procedure::finish() {
     out.replayed = ev_->replayed();
     return out;
   }
-  const ReportContext rc{dir_,
-                         &base_,
-                         opt_.config_origin,
-                         targets_.origin(),
-                         targets_.has_curves() ? targets_.curves_path : "",
-                         levels_->screening(),
-                         levels_->screen_count(),
-                         evaluator_.describe(),
-                         ev_->elapsed()};
+  ReportContext rc{dir_,
+                   &base_,
+                   opt_.config_origin,
+                   targets_.origin(),
+                   targets_.has_curves() ? targets_.curves_path : "",
+                   levels_->screening(),
+                   levels_->screen_count(),
+                   evaluator_.describe(),
+                   ev_->elapsed(),
+                   "",
+                   nullptr};
   log_("best: candidate %lld (%s level), error %.4g; search %.0f s, %lld tests run, %lld replayed",
        (long long)best.id, best.level.c_str(), best.objective, ev_->elapsed(),
        (long long)ev_->runs(), (long long)ev_->replayed());
+  if (stopped_by == "stalled")
+    log_(
+        "the search ended with budget left and a term outside its tolerance: stalled, not "
+        "converged");
+  // One preparation protocol: the check runs on the search's own full-level sample.
+  TriaxConfig calibrated = space_.apply(best.x);
+  try {
+    rc.packing = levels_->sample_path(levels_->full(), calibrated);
+    calibrated.sample.packing_file = rc.packing;
+  } catch (const SimulationError& e) {
+    log_("the full level cannot grow the best's sample (%s): the verification grows its own",
+         e.what());
+  }
   Verification check;
+  std::vector<std::string> identified;
   if (!interrupted) {
     // Something usable before the check.
     write_calibrated_toml(rc, space_, best);
     write_report_json(rc, *ev_, best, check.report, false, stopped_by);
-    check =
-        verify(space_.apply(best.x), best.x, objective_, dir_, opt_, evaluator_.workers(), log_);
+    check = verify(calibrated, best.x, objective_, dir_, opt_, evaluator_.workers(), log_);
     ev_->add_runs(check.tests);
-    if (opt_.sensitivity && !(opt_.stop && opt_.stop->load()))
-      write_sensitivity(*ev_, levels_->screen(), best, dir_);
+    if (opt_.sensitivity && !(opt_.stop && opt_.stop->load())) {
+      const SensitivityRuns sr = write_sensitivity(*ev_, *levels_, best, dir_);
+      const Identifiability id = identifiability_from_sensitivity(objective_, sr);
+      rc.identifiability = identifiability_json(id, space_, sr.centre.u, sr.level);
+      identified = identifiability_lines(id, space_, sr.centre.u);
+    }
   }
   write_tables(dir_, *ev_, base_, targets_.origin());
   write_calibrated_toml(rc, space_, best);
@@ -313,6 +331,8 @@ CalibrationOutcome Procedure::finish() {
   out.verified = check.completed;
   out.within_tolerance = check.completed && check.report.value("within_tolerance", false);
   if (check.completed && !opt_.quiet) print_verification(check.report, curves_ != nullptr);
+  if (!opt_.quiet)
+    for (const std::string& line : identified) std::printf("%s\n", line.c_str());
   out.exit_code = interrupted ? 3 : (check.completed ? 0 : 1);
   return out;
 }

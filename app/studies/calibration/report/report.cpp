@@ -31,12 +31,65 @@ void write_calibrated_toml(const ReportContext& ctx, const ParameterSpace& space
        << "# from " << (ctx.config_origin.empty() ? "<defaults>" : ctx.config_origin) << "; free: ";
   for (size_t p = 0; p < space.size(); ++p)
     toml << (p ? ", " : "") << space.params()[p].key << " = " << fmtg(best.x[p], 8);
-  toml << "\n# Runs as is: triax series --config calibrated.toml --pressures ...\n\n";
+  toml << "\n# Runs as is: triax series --config calibrated.toml --pressures ...\n";
   TriaxConfig written = cal;
   written.test.threads = ctx.base->test.threads;
-  toml << to_toml(written);
+  if (!ctx.packing.empty()) {
+    // The search's own full-level sample: the verification and any run of this file start
+    // from the packing every candidate of the search started from.
+    const std::filesystem::path p(ctx.packing);
+    const std::filesystem::path rel = p.lexically_relative(ctx.dir);
+    const bool under = !rel.empty() && *rel.begin() != "..";
+    written.sample.packing_file = under ? rel.string() : p.string();
+    const SampleConfig& g = cal.sample;
+    toml << "# The sample is the search's full-level packing (sample.packing_file), grown once by "
+            "frictionless\n# growth with the base config's material (kn = "
+         << fmtg(ctx.base->material.kn, 6) << " Pa); its generation keys: count = " << g.count
+         << ", porosity = " << fmtg(g.porosity, 10) << ", seed = " << g.seed
+         << ".\n# Without packing_file the [sample] keys grow a new sample with this file's "
+            "material: another packing.\n";
+  }
+  toml << "\n" << to_toml(written);
   write_text_file((ctx.dir / "calibrated.toml").string(), toml.str());
 }
+
+std::string stop_reason(bool interrupted, bool over_budget, const Candidate& best) {
+  if (interrupted) return "interrupted";
+  if (over_budget) return "budget";
+  return best.id >= 0 && std::isfinite(best.max_term) && best.max_term <= 1 ? "converged"
+                                                                            : "stalled";
+}
+
+namespace {
+// The verification's difference from the search's best on its own sample, per target and
+// measure (verification - search; E and nu relative, the angles in degrees).
+json verification_vs_search(const json& verification, const json& search_rows) {
+  json out = json::object();
+  if (!verification.contains("per_target")) return out;
+  const char* keys[kMeasures] = {"young_modulus_MPa", "poisson_ratio", "peak_friction_angle_deg",
+                                 "dilatancy_angle_deg"};
+  const char* dk[kMeasures] = {"delta_E_rel", "delta_nu_rel", "delta_phi_deg", "delta_psi_deg"};
+  json rows = json::array();
+  json worst = json::object();
+  for (const json& v : verification["per_target"]) {
+    for (const json& c : search_rows) {
+      if (std::abs(c["sigma3_kPa"].get<double>() - v["sigma3_kPa"].get<double>()) > 1e-9) continue;
+      json r = {{"sigma3_kPa", v["sigma3_kPa"]}};
+      for (int q = 0; q < kMeasures; ++q) {
+        if (!v.contains(keys[q]) || v[keys[q]].is_null() || c[keys[q]].is_null()) continue;
+        const double a = v[keys[q]].get<double>(), b = c[keys[q]].get<double>();
+        const double d = q < 2 ? (b != 0 ? a / b - 1 : kNan) : a - b;
+        r[dk[q]] = jnum(d);
+        if (std::isfinite(d)) worst[dk[q]] = std::max(worst.value(dk[q], 0.0), std::abs(d));
+      }
+      rows.push_back(r);
+    }
+  }
+  out["per_target"] = rows;
+  out["worst_abs"] = worst;
+  return out;
+}
+}  // namespace
 
 void write_report_json(const ReportContext& ctx, const Evaluation& ev, const Candidate& best,
                        const json& verification, bool verified, const std::string& stopped_by) {
@@ -107,8 +160,30 @@ void write_report_json(const ReportContext& ctx, const Evaluation& ev, const Can
     }
   }
   cs["per_target"] = per;
+  json outside = json::array();
+  for (size_t s = 0;
+       s < ev.objective().size() && best.r.size() == Eigen::Index(ev.objective().size()); ++s) {
+    const ErrorTerm& t = ev.objective().terms()[s];
+    const double v = std::abs(best.r[s]) / std::sqrt(t.weight);
+    if (std::isfinite(v) && v > 1)
+      outside.push_back({{"term", term_name(t)},
+                         {"sigma3_kPa", ev.objective().target().rows[t.row].sigma3 / 1e3},
+                         {"in_tolerances", v}});
+  }
+  cs["terms_outside_tolerance"] = outside;
   rep["calibration_sample"] = cs;
+  // One preparation protocol for the search and its check (docs/calibration.md).
+  rep["sample_protocol"] =
+      ctx.packing.empty()
+          ? "the verification grows its sample from calibrated.toml's [sample] keys with the "
+            "calibrated material: not the search's sample"
+          : "every sample is grown once by frictionless growth with the base config's material "
+            "and written as a packing; every search test and the verification start from such "
+            "a packing (the verification and calibrated.toml from the best's full-level one: " +
+                ctx.packing + ")";
   rep["verification"] = verification;
+  rep["verification_vs_search"] = verification_vs_search(verification, per);
+  if (!ctx.identifiability.is_null()) rep["identifiability"] = ctx.identifiability;
   // On the calibration's own clock (earlier sessions included): the search alone, then
   // everything (search, verification and the sensitivity runs).
   rep["search_wall_seconds"] = ctx.search_elapsed >= 0 ? ctx.search_elapsed : ev.elapsed();

@@ -20,10 +20,20 @@ struct ReportContext {
   int64_t screen_count = 0;
   std::string evaluator;       // its describe()
   double search_elapsed = -1;  // the calibration clock when the search ended (-1: now)
+  // The sample the verification and calibrated.toml use: the search's full-level packing
+  // (sample.packing_file, written relative to dir when it lies under it), or "" to grow it
+  // from the [sample] keys.
+  std::string packing;
+  // report.json's "identifiability" (identifiability_json), or null.
+  nlohmann::json identifiability;
 };
 
 void write_calibrated_toml(const ReportContext& ctx, const ParameterSpace& space,
                            const Candidate& best);
+// Why the search ended: "interrupted", "budget", "converged" (every term of the best within
+// its tolerance) or "stalled" (the phases ended with budget left and a term outside its
+// tolerance: the search found no better point, which is not a converged calibration).
+std::string stop_reason(bool interrupted, bool over_budget, const Candidate& best);
 // `verification`: verify()'s report (empty: not run); `verified`: it completed.
 void write_report_json(const ReportContext& ctx, const Evaluation& ev, const Candidate& best,
                        const nlohmann::json& verification, bool verified,

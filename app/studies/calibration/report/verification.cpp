@@ -42,19 +42,28 @@ Verification verify(const TriaxConfig& cfg, const std::vector<double>& x,
   const fs::path vdir = dir / "verification";
   fs::create_directories(vdir);
   if (opt.events && opt.events->on_phase) opt.events->on_phase("verify", "series");
-  log("verification: a series of the calibrated set on the config's own sample (freshly "
-      "generated, or its packing file)");
+  // On a packing (the search's own full-level sample) every test starts from the file, as
+  // each of the search's tests did: the same protocol, so the same numbers. Otherwise the
+  // sample is grown once and copied, as `triax series` does.
+  const bool from_packing = !cfg.sample.packing_file.empty();
+  if (from_packing)
+    log("verification: a series of the calibrated set on %s (the search's full-level sample)",
+        cfg.sample.packing_file.c_str());
+  else
+    log("verification: a series of the calibrated set on a sample grown from its config");
   const auto t0 = std::chrono::steady_clock::now();
   std::unique_ptr<TriaxialTest> prep;
-  try {
-    prep = std::make_unique<TriaxialTest>(cfg);
-    while (prep->stage() == Stage::Generation && !(opt.stop && opt.stop->load()))
-      prep->advance(1000);
-  } catch (const std::exception& e) {
-    log("verification: sample preparation failed: %s", e.what());
-    return result;
+  if (!from_packing) {
+    try {
+      prep = std::make_unique<TriaxialTest>(cfg);
+      while (prep->stage() == Stage::Generation && !(opt.stop && opt.stop->load()))
+        prep->advance(1000);
+    } catch (const std::exception& e) {
+      log("verification: sample preparation failed: %s", e.what());
+      return result;
+    }
+    if (prep->stage() == Stage::Generation) return result;
   }
-  if (prep->stage() == Stage::Generation) return result;
   const size_t n = target.rows.size();
   std::vector<TestSummary> sums(n);
   std::vector<std::vector<CurvePoint>> dem(n);
@@ -72,7 +81,9 @@ Verification verify(const TriaxConfig& cfg, const std::vector<double>& x,
       try {
         // A folder like every run's (app/session), so a verified pressure opens in
         // `triax plot`, the studio and ParaView as a `triax series` one does.
-        TriaxialTest t(c, prep->world());
+        std::unique_ptr<TriaxialTest> test = prep ? std::make_unique<TriaxialTest>(c, prep->world())
+                                                  : std::make_unique<TriaxialTest>(c);
+        TriaxialTest& t = *test;
         RunDirectory folder =
             RunDirectory::create((vdir / pressure_dir(c.test.sigma3)).string(), c);
         RunLoopOptions loop;
@@ -180,7 +191,10 @@ Verification verify(const TriaxConfig& cfg, const std::vector<double>& x,
       {"envelope_friction_angle_deg", jnum(env.friction_angle_deg)},
       {"wall_seconds", wall},
       {"completed", all_done},
-      {"sample", "generated from calibrated.toml (its [sample] section), as `triax series` does"}};
+      {"sample", from_packing
+                     ? "the packing calibrated.toml names (sample.packing_file): every "
+                       "test starts from it, as the search's tests did"
+                     : "grown from calibrated.toml's [sample] keys, as `triax series` does"}};
   result.completed = all_done;
   return result;
 }

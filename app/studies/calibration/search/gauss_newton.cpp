@@ -54,7 +54,9 @@ Candidate gauss_newton(SearchProblem& problem, const GaussNewtonStep& step, Cand
     } else {
       for (size_t k = 0; k < P.size(); ++k) {
         const int p = P[k];
-        if (!res[k].ok) continue;
+        // A perturbation evaluated at another level (its sample out of this one's reach)
+        // measures another sample: no difference quotient across levels.
+        if (!res[k].ok || res[k].level != cur.level) continue;
         for (size_t s = 0; s < terms; ++s)
           if (active(s, cur.r) && std::isfinite(res[k].r[s]))
             J(s, p) = (res[k].r[s] - cur.r[s]) / du[p];
@@ -91,7 +93,7 @@ Candidate gauss_newton(SearchProblem& problem, const GaussNewtonStep& step, Cand
     for (int p : P) d[p] = u[p] - cur.u[p];
     if (d.cwiseAbs().maxCoeff() < 2e-4) break;  // at a bound, or converged in u
     Candidate next = problem.evaluate(step.phase, L, {u}).front();
-    if (next.ok) {
+    if (next.ok && next.level == cur.level) {
       // Broyden: J += (dr - J d) d^T / (d^T d), on the rows both candidates measured.
       const Eigen::VectorXd Jd = J * d;
       for (size_t s = 0; s < terms; ++s)
