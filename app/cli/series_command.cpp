@@ -94,7 +94,9 @@ void add_series_command(CLI::App& app) {
         if (opt->resume && series_resume_point(c, so, r)) {
           // finished before: its summary is kept
         } else {
-          r = run_session(c, so, &prep->world());
+          // On a packing every test starts from the file, as `triax run` and the
+          // calibration's tests do (the same numbers); a generated sample is shared.
+          r = run_session(c, so, cfg.sample.packing_file.empty() ? &prep->world() : nullptr);
         }
       } catch (const CheckpointError& e) {
         std::fprintf(stderr, "triax: %s: %s\n", name, e.what());

@@ -21,9 +21,9 @@ add_test(NAME cli_lessons
 set_tests_properties(cli_lessons PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 # `triax calibrate`: kn recovered on a fixed tiny packing, resume from the
 # journal after a kill, bad target files and bounds, the MPI farm, the sample's porosity,
-# measured curves as targets.
+# measured curves as targets, one preparation protocol for the search and its verification.
 foreach(t calibrate_kn calibrate_resume calibrate_bad_input calibrate_mpi calibrate_laws
-          calibrate_porosity calibrate_curves)
+          calibrate_porosity calibrate_curves calibrate_protocol)
   add_test(NAME cli_${t}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/${t})

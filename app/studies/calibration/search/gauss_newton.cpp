@@ -19,7 +19,11 @@ Candidate gauss_newton(SearchProblem& problem, const GaussNewtonStep& step, Cand
     return obj.counts(s, M, L.elastic) && std::isfinite(r[s]);
   };
   // The residuals the step minimises: the level's own, or corrected by `shift`.
-  auto R = [&](const Candidate& c) -> Eigen::VectorXd { return shift ? c.r + *shift : c.r; };
+  // (A candidate evaluated at another level, its sample out of this one's reach, is that
+  // level's own: no correction.)
+  auto R = [&](const Candidate& c) -> Eigen::VectorXd {
+    return shift && c.level == L.name ? c.r + *shift : c.r;
+  };
   auto F = [&](const Candidate& c) { return c.ok ? obj.value(R(c), M, L.elastic, nullptr) : kInf; };
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(terms, n);
   const bool have_jac =
