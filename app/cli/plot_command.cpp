@@ -56,23 +56,28 @@ int run_plot(const PlotCommandOptions& o) {
     what = *kind == PathKind::Sweep         ? "sweep"
            : *kind == PathKind::Calibration ? "calibration"
                                             : "curves";
-  static const char* kinds[] = {"curves", "mohr", "macro", "fabric", "sweep", "calibration"};
+  static const char* kinds[] = {"curves", "mohr",        "macro",          "fabric",
+                                "sweep",  "calibration", "identifiability"};
   if (std::find(std::begin(kinds), std::end(kinds), what) == std::end(kinds))
-    return fail(2, "--what '" + what + "' (curves, mohr, macro, fabric, sweep, calibration)");
-  const bool table = what == "sweep" || what == "calibration";
+    return fail(2, "--what '" + what +
+                       "' (curves, mohr, macro, fabric, sweep, calibration, identifiability)");
+  const bool identifiability = what == "identifiability";
+  const bool table = what == "sweep" || what == "calibration" || identifiability;
   const bool table_path = *kind == PathKind::Sweep || *kind == PathKind::Calibration;
   if (table != table_path || (what == "sweep" && *kind != PathKind::Sweep) ||
-      (what == "calibration" && *kind != PathKind::Calibration))
+      ((what == "calibration" || identifiability) && *kind != PathKind::Calibration))
     return fail(2, "--what " + what + " does not apply to a " + path_kind_name(*kind) + " ('" +
                        o.path + "')");
 
   SeriesData series;
   Table tab;
   std::optional<CalibrationData> cal;  // a calibration directory (not a bare .csv)
+  IdentifiabilityData ident;
   try {
+    if (identifiability) ident = read_identifiability(o.path);
     if (*kind == PathKind::Run) series = as_series(read_run(o.path));
     if (*kind == PathKind::Series) series = read_series(o.path);
-    if (table) {
+    if (table && !identifiability) {
       const fs::path p(o.path);
       if (what == "calibration" && fs::is_directory(p))
         cal = read_calibration(p.string());
@@ -100,6 +105,7 @@ int run_plot(const PlotCommandOptions& o) {
       if (what == "macro") draw_macro(cv, r, series, refs, sym);
       if (what == "fabric") draw_fabric(cv, r, series, sym);
       if (what == "sweep") draw_sweep(cv, r, tab, sym);
+      if (identifiability) draw_identifiability(cv, r, ident);
       if (what == "calibration") {
         if (cal)
           draw_calibration(cv, r, *cal, refs, sym);
@@ -147,7 +153,8 @@ void add_plot_command(CLI::App& app) {
   sub->add_option("--what", opts->what,
                   "curves (q-eps1 and epsv-eps1 with the lab/paper references; default for runs "
                   "and series) | mohr (peak circles, envelope through the origin) | macro (E, nu, "
-                  "phi, psi against sigma3) | fabric | sweep | calibration");
+                  "phi, psi against sigma3) | fabric | sweep | calibration | identifiability (a "
+                  "calibration DIR: singular values and directions of its targets' Jacobian)");
   sub->add_option("--size", opts->size, "figure size WxH in pixels (SVG: user units)")
       ->capture_default_str();
   sub->add_option("--assets", opts->assets,

@@ -12,6 +12,8 @@
 //                against beta and mu, from the sensitivity runs) and the verification's
 //                q-eps1 / epsv-eps1 curves over the lab values; a bare calibration.csv:
 //                its macro results and parameters against the evaluation
+//   identifiability  a calibration directory's report.json: the singular values of its
+//                targets' Jacobian at the result and each direction's parameter loadings
 #pragma once
 #include <optional>
 #include <span>
@@ -50,6 +52,21 @@ void draw_sweep(Canvas& cv, const Rect& r, const Table& t, const Symbols& sym);
 void draw_calibration(Canvas& cv, const Rect& r, const Table& t, const Symbols& sym);
 void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const References& refs,
                       const Symbols& sym);
+
+// What a calibration's targets identify (report.json's "identifiability"): the singular
+// values of the normalised residual Jacobian at the result and each direction's loadings
+// on the free parameters (figures_identifiability.cpp).
+struct IdentifiabilityData {
+  std::string level;
+  std::vector<std::string> names, verdicts;  // per free parameter
+  std::vector<double> singular;              // largest first
+  std::vector<bool> pinned;
+  std::vector<std::vector<double>> loadings;  // per direction, per parameter
+  double threshold = 0;                       // the singular value above which it is pinned
+};
+// DIR/report.json; throws FigureDataError when it has no (valid) identifiability.
+IdentifiabilityData read_identifiability(const std::string& dir);
+void draw_identifiability(Canvas& cv, const Rect& r, const IdentifiabilityData& d);
 
 // The azimuth rose of contact normals (directions: bins over 0-180 deg are mirrored).
 // The first histogram is filled, the others outlined in their colours.

@@ -1,10 +1,10 @@
 // What the targets identify (report/identifiability.hpp), against the analytic evaluator
 // (analytic_evaluator.hpp): E = 40 MPa (kn / 1e9) alpha^0.15 ... and nu falls with
 // ln(alpha). With E alone targeted, kn and alpha enter only through kn * alpha^0.15 (ln E
-// linear in both log-scaled unit coordinates): one direction is pinned, the other free,
-// and neither parameter is pinned with the other refitted. With E and nu, both are
-// pinned. The Jacobian comes from the sensitivity runs (central differences) at the true
-// point, as the calibration makes it; no engine run (a fixed packing).
+// linear in both log-scaled unit coordinates): one direction is pinned, the other free;
+// alpha is free (kn makes up for it), kn is not (alpha's bounds end the trade). With E and
+// nu, both are pinned. The Jacobian comes from the sensitivity runs (central differences) at the
+// true point, as the calibration makes it; no engine run (a fixed packing).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -73,15 +73,23 @@ TEST(CalibrationIdentifiability, AProductLeavesOneDirectionFree) {
   const double lkn = std::log(400.0), lal = std::log(1 / 0.005);
   const Eigen::Vector2d v = id.directions[1].loading;
   EXPECT_NEAR(v[0] * lkn / (v[1] * lal), -0.15, 1e-3) << v.transpose();
-  // Alone, each is held by E; with the other refitted, neither is.
+  // Alone, each is held by E. With the other refitted within its bounds: alpha is free
+  // (kn makes up for any alpha in its bounds by a factor 0.133 of the move), kn is not
+  // (alpha would need 7.5 times kn's move, and its bounds end that), so kn stays pinned.
   for (const ParameterRange& p : id.parameters) {
-    EXPECT_EQ(p.verdict, "free");
     EXPECT_TRUE(std::isfinite(p.alone_lo) && std::isfinite(p.alone_hi));
     EXPECT_LT(p.alone_lo, 0);
     EXPECT_GT(p.alone_hi, 0);
+    EXPECT_LE(p.profile_lo, p.alone_lo + 1e-12);
+    EXPECT_GE(p.profile_hi, p.alone_hi - 1e-12);
   }
-  EXPECT_EQ(j["free"].size(), 2u);
-  EXPECT_EQ(j["pinned"].size(), 0u);
+  EXPECT_EQ(id.parameters[1].verdict, "free");
+  EXPECT_EQ(id.parameters[0].verdict, "pinned");
+  EXPECT_GT(id.parameters[0].profile_hi - id.parameters[0].profile_lo,
+            id.parameters[0].alone_hi - id.parameters[0].alone_lo + 0.1)
+      << "alpha's trade widens kn's range";
+  EXPECT_EQ(j["free"], nlohmann::json::array({"alpha"}));
+  EXPECT_EQ(j["pinned"], nlohmann::json::array({"kn"}));
   EXPECT_EQ(j["directions"][1]["pinned"], false);
 }
 
@@ -120,6 +128,18 @@ TEST(CalibrationIdentifiability, ClosedFormJacobian) {
   // Alone: |r|^2 / 2 = u^2 <= 1.
   EXPECT_NEAR(id.parameters[0].alone_hi, 1, 1e-12);
   EXPECT_EQ(id.parameters[0].verdict, "free");
+  // Two independent columns and one the targets barely see (round-off of a zero effect):
+  // the two are pinned, with the others refitted too; the third is free.
+  Eigen::MatrixXd K(2, 3);
+  K << 10, 0, 1e-17, 0, 10, 0;
+  const Identifiability three =
+      analyse_identifiability(K, Eigen::Vector2d(0.1, 0), 2, {0.5, 0.5, 0.5});
+  ASSERT_TRUE(three.valid);
+  EXPECT_EQ(three.parameters[0].verdict, "pinned");
+  EXPECT_EQ(three.parameters[1].verdict, "pinned");
+  EXPECT_EQ(three.parameters[2].verdict, "free");
+  EXPECT_TRUE(three.directions[0].pinned && three.directions[1].pinned);
+  EXPECT_FALSE(three.directions[2].pinned);
   const Identifiability none = analyse_identifiability(Eigen::MatrixXd(0, 2), {}, 0, {});
   EXPECT_FALSE(none.valid);
 }

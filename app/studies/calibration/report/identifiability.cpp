@@ -40,12 +40,57 @@ void quadratic_range(const Eigen::VectorXd& y, const Eigen::VectorXd& j, double 
   *hi = (-b + std::sqrt(disc)) / a;
 }
 
-// y with the span of the columns of A removed (least squares).
-Eigen::VectorXd project_out(const Eigen::MatrixXd& A, const Eigen::VectorXd& y) {
-  if (A.cols() == 0) return y;
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A);
-  cod.setThreshold(1e-10);
-  return y - A * cod.solve(y);
+// min |y + A d|^2 over lo <= d <= hi (a convex quadratic in a box: coordinate descent from
+// d = 0, which is feasible).
+double box_least_squares(const Eigen::MatrixXd& A, const Eigen::VectorXd& y,
+                         const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(A.cols());
+  Eigen::VectorXd e = y;
+  for (int sweep = 0; sweep < 5000; ++sweep) {
+    double moved = 0;
+    for (Eigen::Index k = 0; k < A.cols(); ++k) {
+      const double a = A.col(k).squaredNorm();
+      if (a <= 0) continue;
+      const double next = std::clamp(d[k] - A.col(k).dot(e) / a, lo[k], hi[k]);
+      e += A.col(k) * (next - d[k]);
+      moved = std::max(moved, std::abs(next - d[k]));
+      d[k] = next;
+    }
+    if (moved < 1e-13) break;
+  }
+  return e.squaredNorm();
+}
+
+// The profile range of parameter p: the moves of p from the result for which the others,
+// re-fitted within their bounds, keep |r + J du|^2 <= cap; clipped to p's own bounds.
+void profile_range(const Eigen::MatrixXd& J, const Eigen::VectorXd& r, double cap,
+                   const std::vector<double>& u, Eigen::Index p, double* lo, double* hi) {
+  const Eigen::Index n = J.cols();
+  Eigen::MatrixXd others(J.rows(), n - 1);
+  Eigen::VectorXd olo(n - 1), ohi(n - 1);
+  for (Eigen::Index q = 0, c = 0; q < n; ++q)
+    if (q != p) {
+      others.col(c) = J.col(q);
+      olo[c] = -u[q];
+      ohi[c] = 1 - u[q];
+      ++c;
+    }
+  auto F = [&](double dp) {
+    const Eigen::VectorXd y = r + J.col(p) * dp;
+    return n > 1 ? box_least_squares(others, y, olo, ohi) : y.squaredNorm();
+  };
+  // F is convex and F(0) <= cap: bisection towards each bound.
+  auto edge = [&](double bound) {
+    if (F(bound) <= cap) return bound;
+    double in = 0, out = bound;
+    for (int k = 0; k < 60; ++k) {
+      const double mid = 0.5 * (in + out);
+      (F(mid) <= cap ? in : out) = mid;
+    }
+    return in;
+  };
+  *lo = edge(-u[p]);
+  *hi = edge(1 - u[p]);
 }
 
 }  // namespace
@@ -80,13 +125,11 @@ Identifiability analyse_identifiability(const Eigen::MatrixXd& J, const Eigen::V
   for (Eigen::Index p = 0; p < n; ++p) {
     ParameterRange pr;
     quadratic_range(r, J.col(p), cap, &pr.alone_lo, &pr.alone_hi);
-    Eigen::MatrixXd others(J.rows(), n - 1);
-    for (Eigen::Index q = 0, c = 0; q < n; ++q)
-      if (q != p) others.col(c++) = J.col(q);
-    quadratic_range(project_out(others, r), project_out(others, J.col(p)), cap, &pr.profile_lo,
-                    &pr.profile_hi);
+    std::vector<double> uu(u.begin(), u.end());
+    uu.resize(n, 0.5);
+    profile_range(J, r, cap, uu, p, &pr.profile_lo, &pr.profile_hi);
     const double at = p < Eigen::Index(u.size()) ? u[p] : 0.5;
-    const bool below = at + pr.profile_lo > 0, above = at + pr.profile_hi < 1;
+    const bool below = at + pr.profile_lo > 1e-9, above = at + pr.profile_hi < 1 - 1e-9;
     pr.verdict = below && above ? "pinned"
                  : below        ? "pinned below"
                  : above        ? "pinned above"

@@ -11,8 +11,9 @@
 // already above that, twice its own objective. A direction is pinned when moving along it
 // by half the bounds' unit range (0.5) takes the objective past the limit, free otherwise.
 // Per parameter, two ranges: alone (the others held at the result) and with the others
-// re-fitted (profile: the others absorb what they can); a parameter is pinned when its
-// profile range ends inside the bounds on both sides.
+// re-fitted within their bounds (profile: the others absorb what they can); a parameter is
+// pinned when its profile range ends inside its bounds on both sides, free when it reaches
+// both (the targets cannot tell its values apart: another parameter makes up for it).
 #pragma once
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
@@ -33,7 +34,8 @@ struct IdentifiedDirection {
 };
 
 struct ParameterRange {
-  // Unit-coordinate moves from the result (may be +-inf), before clipping to the bounds.
+  // Unit-coordinate moves from the result: alone may be +-inf (not clipped to the bounds),
+  // profile is clipped to them.
   double alone_lo = 0, alone_hi = 0, profile_lo = 0, profile_hi = 0;
   std::string verdict;  // "pinned", "free", "pinned below" / "pinned above" (one side)
 };
