@@ -101,3 +101,30 @@ TEST(CalibrationReport, TablesAndReportHoldEveryTestAndTheBest) {
   EXPECT_FALSE(rep.contains("target_curves"));
   fs::remove_all(dir);
 }
+
+// calibrated.toml names the search's full-level sample relative to itself; a copy in
+// another folder (--laws: the better law's set one level up) still leads to that packing.
+TEST(CalibrationReport, CalibratedTomlNamesTheSearchSampleFromAnyFolder) {
+  const fs::path dir = scratch_dir("report_packing");
+  const fs::path law = dir / "linear";
+  fs::create_directories(law / "samples");
+  const TriaxConfig base = packing_config();
+  fs::copy_file(base.sample.packing_file, law / "samples" / "full.txt");
+  const ParameterSpace space(base, {"kn"}, {});
+  Candidate best;
+  best.id = 0;
+  best.x = {kTrueKn};
+  ReportContext rc{law, &base, "quick.toml", "analytic.csv", "", false, 0, "analytic", 1.0};
+  rc.packing = (law / "samples" / "full.txt").string();
+  write_calibrated_toml(rc, space, best);
+  const std::string text = read_all(law / "calibrated.toml");
+  EXPECT_NE(text.find("packing_file = \"samples/full.txt\""), std::string::npos) << text;
+  EXPECT_NE(text.find("its generation keys: count = "), std::string::npos) << text;
+  copy_calibrated_toml(law, dir);
+  for (const fs::path& toml : {law / "calibrated.toml", dir / "calibrated.toml"}) {
+    const TriaxConfig cal = load_config_file(toml.string());
+    EXPECT_TRUE(fs::equivalent(cal.sample.packing_file, law / "samples" / "full.txt")) << toml;
+    EXPECT_NEAR(cal.material.kn / kTrueKn, 1.0, 1e-6);
+  }
+  fs::remove_all(dir);
+}

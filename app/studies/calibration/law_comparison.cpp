@@ -12,6 +12,7 @@
 
 #include "app/formats/config_file.hpp"
 #include "app/formats/results_file.hpp"
+#include "app/studies/calibration/report/report.hpp"
 
 namespace triax::studies {
 
@@ -209,8 +210,8 @@ CalibrationOutcome run_law_comparison(const TriaxConfig& base, const Calibration
   }
   write_text_file((fs::path(opt.out_dir) / "laws.json").string(), cmp.dump(2) + "\n");
   write_text_file((fs::path(opt.out_dir) / "laws.csv").string(), csv.str());
-  fs::copy_file(fs::path(b.dir) / "calibrated.toml", fs::path(opt.out_dir) / "calibrated.toml",
-                fs::copy_options::overwrite_existing);
+  calibration::copy_calibrated_toml(b.dir,
+                                    opt.out_dir);  // its packing path rewritten for this folder
   if (!opt.quiet) {
     std::fprintf(stderr, "calibrate: law comparison (verification series of each law):\n");
     std::fprintf(stderr, "calibrate:   %-14s %10s %8s %8s %8s %8s\n", "law", "objective", "E %",

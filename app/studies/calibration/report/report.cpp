@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -42,15 +43,40 @@ void write_calibrated_toml(const ReportContext& ctx, const ParameterSpace& space
     const bool under = !rel.empty() && *rel.begin() != "..";
     written.sample.packing_file = under ? rel.string() : p.string();
     const SampleConfig& g = cal.sample;
-    toml << "# The sample is the search's full-level packing (sample.packing_file), grown once by "
-            "frictionless\n# growth with the base config's material (kn = "
-         << fmtg(ctx.base->material.kn, 6) << " Pa); its generation keys: count = " << g.count
-         << ", porosity = " << fmtg(g.porosity, 10) << ", seed = " << g.seed
-         << ".\n# Without packing_file the [sample] keys grow a new sample with this file's "
-            "material: another packing.\n";
+    if (ctx.base->sample.packing_file == ctx.packing)
+      toml << "# The sample is the base config's packing file, as in every test of the search.\n";
+    else
+      toml
+          << "# The sample is the search's full-level packing (sample.packing_file), grown once by "
+             "frictionless\n# growth with the base config's material (kn = "
+          << fmtg(ctx.base->material.kn, 6) << " Pa); its generation keys: count = " << g.count
+          << ", porosity = " << fmtg(g.porosity, 10) << ", seed = " << g.seed
+          << ".\n# Without packing_file the [sample] keys grow a new sample with this file's "
+             "material: another packing.\n";
   }
   toml << "\n" << to_toml(written);
   write_text_file((ctx.dir / "calibrated.toml").string(), toml.str());
+}
+
+void copy_calibrated_toml(const std::filesystem::path& from, const std::filesystem::path& to) {
+  std::ifstream in(from / "calibrated.toml");
+  if (!in) throw std::runtime_error("cannot read " + (from / "calibrated.toml").string());
+  const std::string key = "packing_file = \"";
+  const std::filesystem::path up =
+      std::filesystem::absolute(from).lexically_normal().lexically_relative(
+          std::filesystem::absolute(to).lexically_normal());
+  std::ostringstream out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(key, 0) == 0) {
+      const size_t end = line.find('"', key.size());
+      const std::string value = line.substr(key.size(), end - key.size());
+      if (!value.empty() && std::filesystem::path(value).is_relative())
+        line = key + (up / value).generic_string() + line.substr(end);
+    }
+    out << line << "\n";
+  }
+  write_text_file((to / "calibrated.toml").string(), out.str());
 }
 
 std::string stop_reason(bool interrupted, bool over_budget, const Candidate& best) {

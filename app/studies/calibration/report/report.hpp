@@ -30,6 +30,9 @@ struct ReportContext {
 
 void write_calibrated_toml(const ReportContext& ctx, const ParameterSpace& space,
                            const Candidate& best);
+// from/calibrated.toml copied to to/calibrated.toml, its relative sample.packing_file
+// rewritten to lead to the same packing (--laws: the better law's set in the parent folder).
+void copy_calibrated_toml(const std::filesystem::path& from, const std::filesystem::path& to);
 // Why the search ended: "interrupted", "budget", "converged" (every term of the best within
 // its tolerance) or "stalled" (the phases ended with budget left and a term outside its
 // tolerance: the search found no better point, which is not a converged calibration).
