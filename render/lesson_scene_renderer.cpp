@@ -522,8 +522,14 @@ void LessonFrameRenderer::resize(int width, int height) {
 }
 
 Image LessonFrameRenderer::render(const Snapshot& snapshot, const LessonScene& scene) {
-  if (!reference_ || reference_->positions.size() != snapshot.positions.size())
+  // Displacement and rotation from the start of the scene's colour phase (the sandpile's
+  // collapse after its column settled), or of another set of bodies.
+  if (!reference_ || reference_->positions.size() != snapshot.positions.size() ||
+      reference_phase_ != scene.color_phase) {
     reference_ = snapshot;
+    reference_phase_ = scene.color_phase;
+    sphere_max_ = 0;
+  }
   const float aspect = static_cast<float>(width_) / height_;
   const OrbitCamera goal = lesson_camera(scene, aspect);
   if (!camera_set_) {

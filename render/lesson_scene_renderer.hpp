@@ -75,7 +75,8 @@ class LessonSceneRenderer {
 // Headless (OSMesa, no display): one lesson frame's 3-D view as an image, for the lesson
 // movies. Keeps, from one frame to the next, the camera (it eases towards each scene's
 // framing box, framed at once on the first frame), the reference for displacement and
-// rotation colours (the first snapshot) and grow-only colour ranges.
+// rotation colours (the first snapshot of the scene's colour phase) and grow-only colour
+// ranges.
 class LessonFrameRenderer {
  public:
   LessonFrameRenderer(int width, int height, LessonViewOptions options = {});  // RenderError
@@ -102,6 +103,7 @@ class LessonFrameRenderer {
   OrbitCamera camera_;
   bool camera_set_ = false;
   std::optional<Snapshot> reference_;
+  std::string reference_phase_;
   double sphere_max_ = 0;
 };
 

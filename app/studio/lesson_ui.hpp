@@ -24,6 +24,7 @@ struct LessonUi {
   LessonParameters edit;  // what the sliders edit; Start/Restart uses it
   std::shared_ptr<const LessonView> view;
   uint64_t reference_run = ~uint64_t{0};  // run whose first snapshot is the 3D reference
+  std::string reference_phase;            // and the scene's colour phase it was taken in
   std::string message;
   // The 3D view's settings of the triaxial layout, restored on leaving.
   int saved_color = 0;

@@ -284,13 +284,16 @@ void close_lessons(StudioApp& app) {
 void draw_lessons_layout(StudioApp& app, ImVec2 d) {
   LessonUi& u = app.lesson_ui;
   u.view = app.lessons.view();
-  // Displacement and rotation colours are relative to the lesson's first state.
+  // Displacement and rotation colours are relative to the first state of the scene's colour
+  // phase (the sandpile's collapse, after its column settled), as in the lesson movies.
   const Snapshot* ref = app.view3d.reference();
+  const std::string phase = u.view && u.view->scene ? u.view->scene->color_phase : "";
   if (u.view && u.view->snapshot &&
-      (u.view->run_id != u.reference_run ||
+      (u.view->run_id != u.reference_run || phase != u.reference_phase ||
        (ref && ref->positions.size() != u.view->snapshot->positions.size()))) {
     app.view3d.set_reference(u.view->snapshot);
     u.reference_run = u.view->run_id;
+    u.reference_phase = phase;
   }
   const float status_h = ImGui::GetFrameHeight() + 6;
   const float h = d.y - status_h;

@@ -214,6 +214,7 @@ class SandpileLesson : public Lesson {
     sc.scale = 2 * r_mean_;
     sc.azimuth_deg = 0;
     sc.elevation_deg = 14;
+    sc.color_phase = phase_ == 0 ? "column" : "pile";  // displacement: from the release on
     double top = 0;
     for (size_t k = 0; k < s.positions.size(); ++k)
       top = std::max(top, s.positions[k].y() + s.radii[k]);

@@ -103,6 +103,9 @@ struct LessonScene {
   // A length of the picture (m): arrows and lines are drawn this much wide / 20.
   double scale = 0;
   bool wall_box = false;  // draw the snapshot's wall box too (a triaxial sample's walls)
+  // Displacement and rotation colours are measured from the first state of a phase: they
+  // start again when this changes (the sandpile's collapse after its column settled).
+  std::string color_phase;
   bool empty() const {
     return surfaces.empty() && arrows.empty() && labels.empty() && paths.empty() && lines.empty() &&
            markers.empty();

@@ -142,6 +142,43 @@ TEST(LessonSceneRender, RollingBallFrameShowsItsFloorAndIsNotBlank) {
   EXPECT_TRUE(labelled);
 }
 
+// Displacement colours count from the first state of the scene's colour phase.
+TEST(LessonSceneRender, DisplacementStartsAgainWithTheColourPhase) {
+  LessonViewOptions o = plain();
+  o.spheres.color = ColorMode::Displacement;
+  LessonFrameRenderer fr(kW, kH, o);
+  fr.camera_rate = 1;
+  LessonScene sc = known_scene();
+  sc.surfaces.clear();
+  sc.arrows.clear();
+  sc.labels.clear();
+  sc.color_phase = "column";
+  Snapshot s = one_sphere();
+  const auto centre = [&](const Snapshot& snap) {
+    const OrbitCamera& cam = fr.camera();
+    const Mat4f m = cam.projection(static_cast<float>(kW) / kH, 10) * cam.view();
+    const Vec3f p = snap.positions[0].cast<float>();
+    const Eigen::Vector4f c = m * Eigen::Vector4f(p.x(), p.y(), p.z(), 1);
+    const int x = static_cast<int>((c.x() / c.w() * 0.5f + 0.5f) * kW);
+    const int y = static_cast<int>((0.5f - 0.5f * c.y() / c.w()) * kH);
+    return std::make_pair(x, y);
+  };
+  const Image still = fr.render(s, sc);
+  const auto c0 = centre(s);
+  const auto at_rest = still.pixel(c0.first, c0.second);
+  s.positions[0] += Vec3(0.3, 0, 0);
+  const Image moved = fr.render(s, sc);
+  const auto c1 = centre(s);
+  const auto shifted = moved.pixel(c1.first, c1.second);
+  int diff = 0;
+  for (int k = 0; k < 3; ++k) diff += std::abs(shifted[k] - at_rest[k]);
+  EXPECT_GT(diff, 60) << "a displaced sphere keeps the colour of zero displacement";
+  sc.color_phase = "pile";  // a new phase: this state is the new reference
+  const Image again = fr.render(s, sc);
+  const auto back = again.pixel(c1.first, c1.second);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(back[k], at_rest[k], 3) << "channel " << k;
+}
+
 TEST(LessonCamera, TiltedUpFramesTheBoxWithTheBoardTilted) {
   LessonScene sc;
   const double tilt = 20 * M_PI / 180;
