@@ -262,6 +262,13 @@ struct LessonSceneRenderer::Impl {
     so.hud = false;
     so.walls = ls.wall_box ? WallStyle::Wire : WallStyle::None;
     const Snapshot* r = ref && ref->positions.size() == snap.positions.size() ? ref : nullptr;
+    // At the start nothing has moved or turned yet: a scale from 0 to 1 (mm, degree), not an
+    // empty one that paints everything in its middle colour.
+    if (!so.color_max && (so.color == ColorMode::Displacement || so.color == ColorMode::Rotation)) {
+      double largest = 0;
+      for (double x : sphere_scalars(snap, r, so.color)) largest = std::max(largest, x);
+      if (largest < 1) so.color_max = 1.0;
+    }
     Scene scene = build_scene(snap, r, so);
     // The 2-D layer goes over the lesson's 3-D elements: drawn here, after them.
     Scene overlay_part;
@@ -544,7 +551,7 @@ Image LessonFrameRenderer::render(const Snapshot& snapshot, const LessonScene& s
   if (!o.spheres.color_max && mode != ColorMode::Radius && mode != ColorMode::Rolling) {
     for (double x : sphere_scalars(snapshot, &*reference_, mode))
       sphere_max_ = std::max(sphere_max_, x);
-    if (sphere_max_ > 0) o.spheres.color_max = sphere_max_;
+    o.spheres.color_max = std::max(sphere_max_, 1.0);  // at least 1 mm or 1 degree
   }
   ctx_->backend.make_current();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
