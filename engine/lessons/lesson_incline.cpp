@@ -342,8 +342,10 @@ class InclineLesson : public Lesson {
     } else {
       const Snapshot s = sweep_.world->snapshot();
       const Vec3 c = s.positions[0];
-      sc.surfaces.push_back(floor_surface(-4 * R, 12 * R, -2.5 * R, 2.5 * R, 0.0, board));
-      sc.arrows.push_back(gravity_arrow(Vec3(-2.5 * R, 0, 0) + 4.5 * R * sc.up, g, 2.5 * R));
+      // The ball is the third one of the first phase: at z = 6 R.
+      sc.surfaces.push_back(
+          floor_surface(-4 * R, 12 * R, c.z() - 2.5 * R, c.z() + 2.5 * R, 0.0, board));
+      sc.arrows.push_back(gravity_arrow(Vec3(-2.5 * R, 0, c.z()) + 4.5 * R * sc.up, g, 2.5 * R));
       std::string what = "rolling resistance: ";
       if (onset_ >= 0) {
         char b[64];

@@ -91,6 +91,9 @@ TEST(LessonScene, InclineBoardAtTheTiltGravityDownLabelsAndGrowingPaths) {
   EXPECT_GT(tilt, onset);         // it ends past the onset ...
   EXPECT_LT(tilt, onset + 1.01);  // ... by the lesson's 1 degree
   EXPECT_TRUE(has_label(c, "rolling resistance: rolls"));
+  // The ball is on its board (within the board's half-width of its centre line).
+  const Vec3 on_board = l->snapshot().positions[0] - c.surfaces[0].centre;
+  EXPECT_LT(std::abs(on_board.z()), c.surfaces[0].u.norm());
 }
 
 TEST(LessonScene, OneContactArrowsCarryTheContactForceAndMoment) {
