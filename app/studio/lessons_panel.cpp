@@ -78,6 +78,7 @@ void start_selected(StudioApp& app) {
   const LessonInfo& info = u.catalog[u.selected];
   app.lessons.start(info, u.edit, pace_for(info.name));
   app.view3d.set_reference(nullptr);
+  app.view3d.reset_lesson_view();
 }
 
 void draw_panel(StudioApp& app, ImVec2 pos, ImVec2 size) {
@@ -254,7 +255,7 @@ bool open_lesson(StudioApp& app, const std::string& name, bool start,
   u.selected = found;
   load_selected(app);
   app.view3d.show_hud = false;  // the standard HUD is the triaxial test's
-  app.view3d.zoom = 0.7f;       // the scenes are long boxes in a tall view
+  app.view3d.zoom = 1.0f;       // the lesson's scene frames its moving bodies
   for (const std::string& kv : sets) {
     const size_t eq = kv.find('=');
     try {
@@ -283,13 +284,16 @@ void close_lessons(StudioApp& app) {
 void draw_lessons_layout(StudioApp& app, ImVec2 d) {
   LessonUi& u = app.lesson_ui;
   u.view = app.lessons.view();
-  // Displacement and rotation colours are relative to the lesson's first state.
+  // Displacement and rotation colours are relative to the first state of the scene's colour
+  // phase (the sandpile's collapse, after its column settled), as in the lesson movies.
   const Snapshot* ref = app.view3d.reference();
+  const std::string phase = u.view && u.view->scene ? u.view->scene->color_phase : "";
   if (u.view && u.view->snapshot &&
-      (u.view->run_id != u.reference_run ||
+      (u.view->run_id != u.reference_run || phase != u.reference_phase ||
        (ref && ref->positions.size() != u.view->snapshot->positions.size()))) {
     app.view3d.set_reference(u.view->snapshot);
     u.reference_run = u.view->run_id;
+    u.reference_phase = phase;
   }
   const float status_h = ImGui::GetFrameHeight() + 6;
   const float h = d.y - status_h;
@@ -300,9 +304,12 @@ void draw_lessons_layout(StudioApp& app, ImVec2 d) {
   if (!u.active) return;  // left for the triaxial layout this frame
   place_window({left_w, 0}, {mid_w, h});
   if (ImGui::Begin("Lesson 3D view", nullptr, kTiledWindow)) {
-    app.view3d.draw_controls();
-    app.view3d_rect =
-        app.view3d.draw(u.view ? u.view->snapshot.get() : nullptr, ImGui::GetContentRegionAvail());
+    app.view3d.draw_lesson_controls();
+    // The board, gravity, the forces and moments with their values, the bodies' labels and
+    // paths, as the lesson movies show them (render/lesson_scene_renderer.hpp).
+    app.view3d_rect = app.view3d.draw_lesson(u.view ? u.view->snapshot.get() : nullptr,
+                                             u.view ? u.view->scene.get() : nullptr,
+                                             ImGui::GetContentRegionAvail());
   }
   ImGui::End();
   draw_plot_window(app, {left_w + mid_w, 0}, {rest - mid_w, h});
