@@ -124,7 +124,9 @@ void add_chains(const Snapshot& s, const SceneOptions& opt, double mean_radius, 
 
   ColorScale sc;
   sc.map = ColorMapKind::Inferno;
-  sc.map_from = 0.3f;  // the near-black start would vanish on the dark background
+  // The part of the map that shows on the theme's background (theme.hpp).
+  sc.map_from = opt.theme->chain_map_from;
+  sc.map_to = opt.theme->chain_map_to;
   const bool kilo = ref >= 1e3;
   const double unit = kilo ? 1e-3 : 1.0;
   sc.title = kilo ? "|Fn| (kN)" : "|Fn| (N)";
@@ -162,7 +164,10 @@ void add_chains(const Snapshot& s, const SceneOptions& opt, double mean_radius, 
 
 Scene build_scene(const Snapshot& s, const Snapshot* reference, const SceneOptions& opt) {
   Scene scene;
-  scene.background = opt.background;
+  scene.theme = opt.theme;
+  scene.background = opt.theme->clear;
+  scene.box.face = opt.theme->wall_face;
+  scene.box.edge = opt.theme->wall_edge;
   const size_t n = s.positions.size();
   double mean_radius = 0;
   for (size_t i = 0; i < n && i < s.radii.size(); ++i) mean_radius += s.radii[i];

@@ -13,6 +13,7 @@
 #include "render/color.hpp"
 #include "render/color_mode.hpp"
 #include "render/colormap.hpp"
+#include "render/theme.hpp"
 
 namespace triax::render {
 
@@ -54,7 +55,8 @@ struct SceneOptions {
   bool hud = true;
   bool color_bar = true;
   std::vector<std::string> extra_hud;  // appended under the standard lines
-  Color background{0.10f, 0.11f, 0.13f, 1.0f};
+  // Clear colour, wall box, overlay text and colour bars; a static table (render/theme.hpp).
+  const Theme* theme = &kDarkTheme;
 };
 
 struct SphereInstance {
@@ -74,8 +76,8 @@ struct WallBox {
   bool visible = false;
   WallStyle style = WallStyle::None;
   Vec3f min = Vec3f::Zero(), max = Vec3f::Zero();
-  Color face{0.55f, 0.65f, 0.80f, 0.10f};
-  Color edge{0.75f, 0.82f, 0.92f, 1.0f};
+  Color face = kDarkTheme.wall_face;
+  Color edge = kDarkTheme.wall_edge;
 };
 
 struct LegendEntry {
@@ -90,7 +92,8 @@ struct Scene {
   std::vector<ColorScale> color_bars;  // drawn right to left
   std::vector<LegendEntry> legend;
   std::vector<std::string> hud;
-  Color background;
+  Color background = kDarkTheme.clear;
+  const Theme* theme = &kDarkTheme;                              // the overlay's colours
   Vec3f bounds_min = Vec3f::Zero(), bounds_max = Vec3f::Zero();  // all drawn geometry
 
   float bounding_radius() const { return 0.5f * (bounds_max - bounds_min).norm(); }

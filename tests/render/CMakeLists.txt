@@ -1,5 +1,5 @@
 # Renderer tests. They run with DISPLAY unset: the GL ones use OSMesa (no X needed).
-set(_render_tests test_scene test_camera test_gl_pixels test_output)
+set(_render_tests test_scene test_camera test_gl_pixels test_output test_theme)
 foreach(name ${_render_tests})
   add_executable(render_${name} ${name}.cpp)
   target_link_libraries(render_${name} PRIVATE triax_render GTest::gtest_main stb)

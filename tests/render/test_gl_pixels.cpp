@@ -88,7 +88,7 @@ int chain_pixels_in_column(double fn) {
   const Image img = b.read_pixels();
   const int x = to_pixel(cam, scene, Vec3f(0, 0, 0)).first;  // midway between A and B
   int n = 0;
-  for (int y = 0; y < kH; ++y) n += !is_background(img, x, y, o.background);
+  for (int y = 0; y < kH; ++y) n += !is_background(img, x, y, o.theme->clear);
   return n;
 }
 
@@ -124,7 +124,7 @@ TEST(GlPixels, SphereCentresShowTheirMapColour) {
   // Background far from everything, in each corner.
   for (auto [x, y] : {std::pair{3, 3}, std::pair{kW - 4, 3}, std::pair{3, kH - 4},
                       std::pair{kW - 4, kH - 4}, std::pair{kW / 2, kH / 2 - 60}}) {
-    EXPECT_TRUE(is_background(img, x, y, o.background)) << "(" << x << ", " << y << ")";
+    EXPECT_TRUE(is_background(img, x, y, o.theme->clear)) << "(" << x << ", " << y << ")";
   }
   EXPECT_EQ(b.last_stats().spheres, 3u);
 }
@@ -159,7 +159,7 @@ TEST(GlPixels, BothViewShowsTheChainBetweenShrunkSpheres) {
   b.draw(scene, cam);
   const Image img = b.read_pixels();
   const auto mid = to_pixel(cam, scene, Vec3f(-0.6f, 0, 0));
-  EXPECT_FALSE(is_background(img, mid.first, mid.second, o.background));
+  EXPECT_FALSE(is_background(img, mid.first, mid.second, o.theme->clear));
   EXPECT_EQ(b.last_stats().segments, 1u);
   EXPECT_EQ(b.last_stats().spheres, 3u);
 }

@@ -288,7 +288,7 @@ TEST(NullBackend, RecordsWhatWouldBeDrawn) {
   EXPECT_EQ(b.last_stats().box_edges, 12u);
   EXPECT_EQ(b.last_stats().overlay_triangles, 0u);
   const Image img = b.read_pixels();
-  EXPECT_EQ(img.pixel(10, 10)[0], to_byte(o.background.r));
+  EXPECT_EQ(img.pixel(10, 10)[0], to_byte(o.theme->clear.r));
 }
 
 TEST(Overlay, TextStaysInsideTheFrame) {
