@@ -1,5 +1,6 @@
 # `triax`, the headless command line: one file per subcommand on top of the libraries.
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
 add_executable(triax
   # the command line itself: subcommand list, shared options, exit codes
   main.cpp
@@ -22,12 +23,14 @@ add_executable(triax
   render_panels.cpp
   child_probe.cpp
   plot_command.cpp
-  # the teaching scenes
+  # the teaching scenes, their movies and the lesson set's index.html
   lesson_command.cpp
+  lesson_movie.cpp
+  lesson_set.cpp
   # engine throughput and the state hash
   bench_command.cpp)
 target_link_libraries(triax PRIVATE
   triax_engine triax_formats triax_session triax_studies
   triax_render triax_plots
   triax_lessons triax_lesson_files
-  CLI11::CLI11)
+  CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -9,6 +9,8 @@ add_library(triax_lessons STATIC
   lesson_incline.cpp
   lesson_rolling_ball.cpp
   lesson_sandpile.cpp
-  lesson_triaxial_rolling.cpp)
+  lesson_triaxial_rolling.cpp
+  # What a lesson movie tells: phases, captions, checks reached.
+  lesson_story.cpp)
 target_link_libraries(triax_lessons PUBLIC triax_engine)
 target_compile_features(triax_lessons PUBLIC cxx_std_20)

@@ -86,6 +86,8 @@ class Lesson {
   virtual bool finished() const = 0;
   virtual double fraction_done() const = 0;  // 0..1, for progress
   virtual Snapshot snapshot() const = 0;
+  // The scenes a movie shows side by side, in step (one by default: snapshot()).
+  virtual std::vector<Snapshot> views() const { return {snapshot()}; }
   virtual LessonTable table() const = 0;
   virtual LessonPlot plot() const = 0;
   // More plots of the same run, shown under the first (none by default).

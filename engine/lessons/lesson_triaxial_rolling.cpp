@@ -113,6 +113,10 @@ class TriaxialRollingLesson : public Lesson {
     if (runs_[1]) return runs_[1]->snapshot();
     return prep_->snapshot();
   }
+  std::vector<Snapshot> views() const override {  // beta = 0 beside beta > 0
+    if (runs_[1]) return {runs_[0]->snapshot(), runs_[1]->snapshot()};
+    return {prep_->snapshot()};
+  }
 
   LessonTable table() const override {
     LessonTable t;
