@@ -95,9 +95,20 @@ class TriaxialRollingLesson : public Lesson {
           std::make_unique<TriaxialTest>(config_for(params_, params_.get("beta")), prep_->world());
       return true;
     }
-    // Both runs side by side, so that the overlay grows together.
+    // Both runs side by side, in step: once one is in shear ahead of the other (its
+    // isotropic stage ended sooner, or it is further in eps1), only the one behind runs.
+    // Each run's own steps are the same whichever order they come in.
+    const bool shear0 = runs_[0]->stage() == Stage::Shear,
+               shear1 = runs_[1]->stage() == Stage::Shear;
+    int only = -1;
+    if (!done_[0] && !done_[1] && (shear0 || shear1)) {
+      if (shear0 != shear1)
+        only = shear0 ? 1 : 0;
+      else
+        only = runs_[0]->progress().axial_strain <= runs_[1]->progress().axial_strain ? 0 : 1;
+    }
     for (int k = 0; k < 2; ++k) {
-      if (done_[k]) continue;
+      if (done_[k] || (only >= 0 && k != only)) continue;
       const bool more = runs_[k]->advance(std::max<int64_t>(1, max_steps / 2));
       if (!more) {
         if (runs_[k]->stage() == Stage::Failed)

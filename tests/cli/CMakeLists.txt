@@ -19,6 +19,12 @@ add_test(NAME cli_lessons
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lessons.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/lessons)
 set_tests_properties(cli_lessons PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+# The lesson movies (sizes, length, drawn regions, themes) and the lesson set's index.html.
+add_test(NAME cli_lesson_movies
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lesson_movies.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/lesson_movies)
+set_tests_properties(cli_lesson_movies PROPERTIES TIMEOUT 300
+                     ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 # `triax calibrate`: kn recovered on a fixed tiny packing, resume from the
 # journal after a kill, bad target files and bounds, the MPI farm, the sample's porosity,
 # measured curves as targets.
