@@ -306,8 +306,10 @@ struct LessonMovie::Impl {
         cv.marker(tip->second, plots::MarkerShape::Circle, r, look.series(static_cast<int>(k)));
         const std::string note = story.line_note ? story.line_note(state, k) : "";
         if (!note.empty()) {
+          // Beside the tip, or left of it where the frame ends.
           const Pt ts = cv.text_size(note);
-          const float x = std::min(tip->second.x + r + 4, pw - pad - ts.x);
+          float x = tip->second.x + r + 4;
+          if (x + ts.x > pw - pad) x = tip->second.x - r - 4 - ts.x;
           cv.text({x, tip->second.y - ts.y - r}, look.series(static_cast<int>(k)), note);
         }
       }
@@ -322,6 +324,9 @@ struct LessonMovie::Impl {
       cv.text({pad, y}, look.text, "Checks against the closed form");
       y += lh * 1.15f;
       const float tag = cv.text_size("FAIL ").x;
+      if (checks.empty())  // triaxial-rolling: from the two runs' macro parameters
+        cv.text({pad, y}, look.muted,
+                fit(cv, "measured when the lesson has finished", pw - 2 * pad));
       for (const LessonCheck& c : checks) {
         if (y + 2 * lh > ch) break;
         const bool got = story.reached(c.name, phase);
