@@ -34,7 +34,9 @@ add_library(triax_render STATIC
   backend_osmesa.cpp
   backend_glfw.cpp
   movie_writer.cpp
-  frame_recorder.cpp)
+  frame_recorder.cpp
+  # A lesson's picture (engine/lessons/lesson_scene.hpp, header only) over its spheres.
+  lesson_scene_renderer.cpp)
 target_include_directories(triax_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(triax_render
   PUBLIC Eigen3::Eigen triax_glad

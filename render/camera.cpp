@@ -8,7 +8,14 @@
 namespace triax::render {
 namespace {
 constexpr float kDeg = static_cast<float>(M_PI / 180.0);
+
+// The shortest rotation taking +y to `up` (exactly the identity for +y).
+Eigen::Matrix3f up_turn(const Vec3f& up) {
+  const float n = up.norm();
+  if (!(n > 0) || up == Vec3f(0, 1, 0)) return Eigen::Matrix3f::Identity();
+  return Eigen::Quaternionf::FromTwoVectors(Vec3f(0, 1, 0), up / n).toRotationMatrix();
 }
+}  // namespace
 
 Mat4f look_at(const Vec3f& eye, const Vec3f& target, const Vec3f& up) {
   const Vec3f f = (target - eye).normalized();
@@ -41,11 +48,11 @@ Vec3f OrbitCamera::eye() const {
   const float az = azimuth_deg * kDeg;
   const float el = std::clamp(elevation_deg, -89.0f, 89.0f) * kDeg;
   const Vec3f dir(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
-  return target + distance * dir;
+  return target + distance * (up_turn(up) * dir);
 }
 
 Mat4f OrbitCamera::view() const {
-  return look_at(eye(), target, Vec3f(0, 1, 0));
+  return look_at(eye(), target, up_turn(up) * Vec3f(0, 1, 0));
 }
 
 Mat4f OrbitCamera::projection(float aspect, float scene_radius) const {
@@ -63,6 +70,27 @@ void OrbitCamera::fit(const Vec3f& box_min, const Vec3f& box_max, float aspect) 
   const float half_x = std::atan(std::tan(half_y) * aspect);
   const float half = std::min(half_y, half_x);
   distance = 1.02f * radius / std::sin(half);
+}
+
+void OrbitCamera::frame(const Vec3f& box_min, const Vec3f& box_max, float aspect, float margin) {
+  target = 0.5f * (box_min + box_max);
+  distance = 1;
+  const Mat4f v = view();  // the direction only; the distance is what is solved for
+  const Vec3f right = v.block<1, 3>(0, 0).transpose();
+  const Vec3f upv = v.block<1, 3>(1, 0).transpose();
+  const Vec3f fwd = -v.block<1, 3>(2, 0).transpose();
+  const float ty = std::tan(0.5f * fov_y_deg * kDeg), tx = ty * aspect;
+  float need = 0;
+  for (int k = 0; k < 8; ++k) {
+    const Vec3f c(k & 1 ? box_max.x() : box_min.x(), k & 2 ? box_max.y() : box_min.y(),
+                  k & 4 ? box_max.z() : box_min.z());
+    const Vec3f d = c - target;
+    // In view at depth D + d.fwd: |d.right| <= tx (D + d.fwd), the same for up.
+    need = std::max(
+        {need, std::abs(d.dot(right)) / tx - d.dot(fwd), std::abs(d.dot(upv)) / ty - d.dot(fwd)});
+  }
+  const float size = std::max((box_max - box_min).norm(), 1e-6f);
+  distance = std::max(need * (1 + margin), 0.05f * size);
 }
 
 void OrbitCamera::orbit(float d_az, float d_el) {

@@ -4,6 +4,8 @@ add_library(triax_lessons STATIC
   # The lesson interface, its registry and the shared single-ball scene.
   lesson.cpp
   lesson_ball.cpp
+  # What each lesson's picture shows besides its spheres (lesson_scene.hpp).
+  lesson_scene_parts.cpp
   # One file per lesson.
   lesson_one_contact.cpp
   lesson_incline.cpp

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/lessons/lesson_scene.hpp"
 #include "engine/snapshot.hpp"
 
 namespace triax {
@@ -96,6 +97,9 @@ class Lesson {
   virtual std::vector<LessonCheck> checks() const = 0;
   // A few lines for a HUD or a status line: what the scene shows now.
   virtual std::vector<std::string> status_lines() const = 0;
+  // What the picture shows besides the snapshot's spheres at this step: the board, gravity,
+  // forces and moments with their values, a label per body, paths, fits, the framing box.
+  virtual LessonScene scene() const = 0;
   // Changes a live parameter from the next step on (a slider). Throws LessonError.
   virtual void set_live(const std::string& key, double value);
   virtual double simulated_time() const = 0;  // s

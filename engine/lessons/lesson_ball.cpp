@@ -38,6 +38,7 @@ FloorBall::Contact FloorBall::floor_contact() const {
     c.sliding = wc.flags[e] & kSliding;
     c.fn = wc.fn[e];
     c.moment = wall.kr * wc.theta[e].norm();
+    c.moment_on_ball = wall.kr * wc.theta[e];  // M = kr theta_r on the particle (world.cpp)
     const double m_pl = world->material().eta * wall.r_mean * c.fn;
     c.ratio = m_pl > 0 ? c.moment / m_pl : 0.0;
   }

@@ -20,6 +20,7 @@ struct FloorBall {
   struct Contact {
     bool touching = false, plastic = false, sliding = false;
     double fn = 0, moment = 0, ratio = 0;  // |M| (N m), |M| / (eta R |Fn|)
+    Vec3 moment_on_ball = Vec3::Zero();    // the rolling moment vector (N m), for the picture
   };
   Contact floor_contact() const;
 };

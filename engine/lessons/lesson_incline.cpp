@@ -9,12 +9,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <sstream>
 
 #include "engine/lessons/lesson.hpp"
 #include "engine/lessons/lesson_ball.hpp"
 #include "engine/lessons/lesson_closed_forms.hpp"
+#include "engine/lessons/lesson_scene_parts.hpp"
 
 namespace triax {
 
@@ -120,7 +122,8 @@ class InclineLesson : public Lesson {
         sweep_time_ += dt_;
         const FloorBall::Contact c = sweep_.floor_contact();
         sweep_ratio_ = c.ratio;
-        if (steps_ % record_every_ == 0) sweep_rows_.push_back({sweep_tilt_, c.ratio});
+        if (steps_ % record_every_ == 0)
+          sweep_rows_.push_back({sweep_tilt_, c.ratio, sweep_.world->position(sweep_.id).x()});
         if (c.plastic && onset_ < 0) onset_ = sweep_tilt_;
         // Past the onset by 1 degree (it rolls away), or 5 degrees past the closed form.
         if (c.plastic && onset_ >= 0 && onset_time_ < 0) onset_time_ = sweep_time_;
@@ -281,6 +284,89 @@ class InclineLesson : public Lesson {
     return {a.str(), b.str()};
   }
 
+  // The board at its tilt (the picture's up is against gravity, so the board shows tilted),
+  // gravity, each ball with its label, spot and path, the rolling moment that holds the
+  // third one; in the threshold phase the one ball on the board tilting on.
+  LessonScene scene() const override {
+    LessonScene sc;
+    const double R = balls_[0].radius;
+    sc.scale = R;
+    sc.azimuth_deg = 12;
+    sc.elevation_deg = 24;
+    const bool sweep = phase_ >= 1;
+    const double tilt = sweep ? sweep_tilt_ : tilt_;
+    const Vec3 g = tilted_gravity(g_, tilt);
+    sc.up = -g.normalized();
+    char board[96];
+    if (sweep)
+      std::snprintf(board, sizeof board, "board, tilt %.1f deg (rolls past %.1f deg)", tilt / kDeg,
+                    threshold_ / kDeg);
+    else
+      std::snprintf(board, sizeof board, "board, tilt %.1f deg", tilt / kDeg);
+    auto moment_of = [&](const FloorBall& b, const Vec3& c) {
+      const FloorBall::Contact fc = b.floor_contact();
+      const double m_pl = params_.get("eta") * b.wall.r_mean * fc.fn;
+      LessonArrow m = moment_arrow(c, fc.moment_on_ball, m_pl, 1.35 * R, "M");
+      m.label += fc.plastic ? ", plastic: it rolls" : ", elastic: it holds";
+      return m;
+    };
+    std::vector<Vec3> framed;
+    if (!sweep) {
+      const Snapshot s = snapshot();  // the three balls, ids 0, 1, 2
+      const double t_hold =
+          params_.get("tilt_deg") / params_.get("tilt_rate_deg_per_s") + params_.get("duration_s");
+      const double reach = std::min(0.5 * g_ * std::sin(target()) * t_hold * t_hold, 100.0);
+      double x_far = reach;
+      for (int k = 0; k < 3; ++k) x_far = std::max(x_far, s.positions[k].x());
+      sc.surfaces.push_back(floor_surface(-4 * R, x_far + 4 * R, -2.5 * R, 8.5 * R, 0.0, board));
+      sc.arrows.push_back(gravity_arrow(Vec3(-2.5 * R, 0, 3 * R) + 4.5 * R * sc.up, g, 2.5 * R));
+      const char* names[3] = {"no friction", "friction", "rolling resistance"};
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 c = s.positions[k];
+        const double v = balls_[k].world->velocity(balls_[k].id).x();
+        const char* verb = k == 0 ? "slides" : (k == 1 || v > 1e-3 ? "rolls" : "stays");
+        sc.labels.push_back({c + 1.2 * R * sc.up, std::string(names[k]) + ": " + verb,
+                             kSceneBody[k], SceneRole::Body});
+        sc.markers.push_back(body_spot(c, s.orientations[k], R));
+        LessonPath path;
+        for (const Row& r : rows_) path.points.push_back(Vec3(r.x[k], balls_[k].d0, c.z()));
+        path.points.push_back(c);
+        path.points = thin_path(path.points, 400);
+        path.color = kSceneBody[k];
+        path.label = names[k];
+        sc.paths.push_back(std::move(path));
+        framed.push_back(c);
+        framed.push_back(Vec3(0, c.y(), c.z()));  // where it started
+      }
+      sc.arrows.push_back(moment_of(balls_[2], s.positions[2]));
+    } else {
+      const Snapshot s = sweep_.world->snapshot();
+      const Vec3 c = s.positions[0];
+      sc.surfaces.push_back(floor_surface(-4 * R, 12 * R, -2.5 * R, 2.5 * R, 0.0, board));
+      sc.arrows.push_back(gravity_arrow(Vec3(-2.5 * R, 0, 0) + 4.5 * R * sc.up, g, 2.5 * R));
+      std::string what = "rolling resistance: ";
+      if (onset_ >= 0) {
+        char b[64];
+        std::snprintf(b, sizeof b, "rolls (from %.1f deg)", onset_ / kDeg);
+        what += b;
+      } else {
+        what += "stays";
+      }
+      sc.labels.push_back({c + 1.2 * R * sc.up, what, kSceneBody[2], SceneRole::Body});
+      sc.markers.push_back(body_spot(c, s.orientations[0], R));
+      sc.arrows.push_back(moment_of(sweep_, c));
+      LessonPath path;
+      for (const SweepRow& r : sweep_rows_) path.points.push_back(Vec3(r.x, sweep_.d0, c.z()));
+      path.points.push_back(c);
+      path.points = thin_path(path.points, 400);
+      path.color = kSceneBody[2];
+      sc.paths.push_back(std::move(path));
+      framed = {c, Vec3(0, c.y(), c.z())};
+    }
+    frame_points(sc, framed, 2.5 * R);
+    return sc;
+  }
+
  private:
   struct Row {
     double t, tilt;
@@ -288,7 +374,7 @@ class InclineLesson : public Lesson {
     double ratio;
   };
   struct SweepRow {
-    double tilt, ratio;
+    double tilt, ratio, x;  // x: the ball's centre, for its path in the picture
   };
 
   double target() const { return params_.get("tilt_deg") * kDeg; }

@@ -10,6 +10,7 @@
 #include "engine/contact_law.hpp"
 #include "engine/lessons/lesson.hpp"
 #include "engine/lessons/lesson_closed_forms.hpp"
+#include "engine/lessons/lesson_scene_parts.hpp"
 #include "engine/world.hpp"
 
 namespace triax {
@@ -192,6 +193,57 @@ class OneContactLesson : public Lesson {
     b << "kr = " << stiff_.kr << " N m/rad, Mpl = eta r Fn = " << m_pl_
       << " N m, theta_c = " << 1e3 * theta_c_ << " mrad";
     return {a.str(), b.str()};
+  }
+
+  // The two spheres, the normal force on each at the contact and the rolling moment on A
+  // there, with the engine's values; a spot on each sphere shows the imposed rolling.
+  LessonScene scene() const override {
+    LessonScene sc;
+    const Snapshot s = world_.snapshot();
+    const double r = params_.get("radius_m");
+    sc.scale = r;
+    sc.azimuth_deg = 0;
+    sc.elevation_deg = 15;
+    for (uint32_t id : {a_, b_})
+      sc.markers.push_back(body_spot(s.positions[id], s.orientations[id], r));
+    const Vec3 mid = 0.5 * (s.positions[a_] + s.positions[b_]);
+    const bool spun = !rows_.empty();
+    const bool turning_up = legs_.empty() || leg_ >= legs_.size() || legs_[leg_] > theta_;
+    // Sphere A turns with -omega/2, B with +omega/2 about +z (seen from +z: the camera's side).
+    const char* a_turn = turning_up ? "clockwise" : "anticlockwise";
+    const char* b_turn = turning_up ? "anticlockwise" : "clockwise";
+    sc.labels.push_back({s.positions[a_] + Vec3(0, 1.05 * r, 0),
+                         std::string("A: turned ") + (spun ? a_turn : "(at rest)"), kSceneBody[0],
+                         SceneRole::Body});
+    sc.labels.push_back({s.positions[b_] + Vec3(0, 1.05 * r, 0),
+                         std::string("B: turned ") + (spun ? b_turn : "(at rest)"), kSceneBody[1],
+                         SceneRole::Body});
+    if (!s.contacts.empty()) {
+      const SnapshotContact& c = s.contacts.front();
+      const Vec3 n_ab = c.a == a_ ? c.normal : Vec3(-c.normal);  // from A towards B
+      // Arrows 1.2 r long at the set force: the length reads as a fraction of it.
+      const double per_newton = 1.2 * r / fn_;
+      LessonArrow on_b, on_a;
+      on_b.origin = mid;
+      on_b.vector = n_ab * c.fn * per_newton;
+      on_b.value = c.fn;
+      on_b.unit = "N";
+      on_b.label = scene_value("Fn", c.fn, "N", 4);
+      on_b.color = kSceneForce;
+      on_b.role = SceneRole::Force;
+      on_a = on_b;
+      on_a.vector = -on_b.vector;
+      on_a.label.clear();  // the same force, once written
+      sc.arrows.push_back(on_b);
+      sc.arrows.push_back(on_a);
+      const Vec3 m_on_a = c.a == a_ ? c.moment : Vec3(-c.moment);
+      LessonArrow m = moment_arrow(mid, m_on_a, m_pl_, 0.55 * r, "M");
+      const bool plastic = !rows_.empty() && rows_.back().plastic;
+      m.label += plastic ? ", rolling-plastic" : ", elastic";
+      sc.arrows.push_back(m);
+    }
+    frame_points(sc, {s.positions[a_], s.positions[b_]}, 1.3 * r);
+    return sc;
   }
 
  private:

@@ -12,6 +12,7 @@
 #include "engine/lessons/lesson.hpp"
 #include "engine/lessons/lesson_ball.hpp"
 #include "engine/lessons/lesson_closed_forms.hpp"
+#include "engine/lessons/lesson_scene_parts.hpp"
 
 namespace triax {
 
@@ -180,6 +181,52 @@ class RollingBallLesson : public Lesson {
     else
       b << "no rolling resistance (beta = 0 or eta = 0): it rolls on at v0";
     return {a.str(), b.str()};
+  }
+
+  // The floor, gravity, the ball with its label, its speed and the rolling moment the floor
+  // puts on it, the path it has rolled (its centre, from the recorded rows).
+  LessonScene scene() const override {
+    LessonScene sc;
+    const World& w = *ball_.world;
+    const double R = ball_.radius;
+    const Vec3 c = w.position(ball_.id);
+    sc.scale = R;
+    sc.azimuth_deg = 0;
+    sc.elevation_deg = 22;
+    const double reach = std::max(x_max_, resists_ ? s_exact_ : 2.0 * v0_ * t_end_ / 2);
+    sc.surfaces.push_back(floor_surface(-3 * R, std::min(reach, 100.0) + 3 * R, -2.5 * R, 2.5 * R,
+                                        0.0, "floor: friction and rolling resistance"));
+    sc.arrows.push_back(gravity_arrow(c + Vec3(-2.6 * R, 2.0 * R, 0), Vec3(0, -g_, 0), 1.5 * R));
+    const Vec3 v = w.velocity(ball_.id);
+    LessonArrow va;
+    va.origin = c;
+    va.vector = v / v0_ * 2.0 * R;  // 2 R at the launch speed
+    va.value = v.x();
+    va.unit = "m/s";
+    va.label = scene_value("v", v.x(), "m/s");
+    va.color = kSceneVelocity;
+    va.role = SceneRole::Velocity;
+    if (v.norm() > 1e-3 * v0_) sc.arrows.push_back(va);
+    const FloorBall::Contact fc = ball_.floor_contact();
+    if (fc.touching && resists_) {
+      const double m_pl = params_.get("eta") * ball_.wall.r_mean * fc.fn;
+      LessonArrow m = moment_arrow(c, fc.moment_on_ball, m_pl, 1.35 * R, "M");
+      m.label += fc.plastic ? ", plastic: eta R Fn" : ", elastic";
+      sc.arrows.push_back(m);
+    }
+    std::string name = resists_ ? scene_value("rolling resistance: eta", params_.get("eta"), "")
+                                : std::string("no rolling resistance");
+    sc.labels.push_back({c + Vec3(0, 1.15 * R, 0), name, kSceneBody[0], SceneRole::Body});
+    sc.markers.push_back(body_spot(c, w.snapshot().orientations[ball_.id], R));
+    LessonPath path;
+    for (const Row& r : rows_) path.points.push_back(Vec3(r.x, ball_.d0, 0));
+    path.points.push_back(c);
+    path.points = thin_path(path.points, 400);
+    path.color = kSceneBody[0];
+    path.label = scene_value("rolled", x_max_, "m");
+    sc.paths.push_back(std::move(path));
+    frame_points(sc, {Vec3(std::min(0.0, c.x()), 0, 0), c, Vec3(x_max_, c.y(), c.z())}, 2.2 * R);
+    return sc;
   }
 
  private:

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "engine/lessons/lesson.hpp"
+#include "engine/lessons/lesson_scene_parts.hpp"
 #include "engine/sample_generation.hpp"
 #include "engine/world.hpp"
 
@@ -199,6 +200,73 @@ class SandpileLesson : public Lesson {
     b << "beta = " << params_.get("beta") << ", eta = " << params_.get("eta")
       << ": rolling resistance holds grains on the flank";
     return {a.str(), b.str()};
+  }
+
+  // The rough floor, the column's side walls while they stand (translucent), gravity, the
+  // grains' label, and once the pile forms its fitted flank on both sides of the axis in the
+  // plane z = 0 (facing the suggested camera), with the angle of repose written beside it.
+  LessonScene scene() const override {
+    LessonScene sc;
+    const Snapshot s = world_->snapshot();
+    const double w = params_.get("column_width_m");
+    const Profile pr = phase_ == 2 ? final_ : measure();
+    const double reach = phase_ >= 1 ? std::max(pr.reach, w) : 0.5 * w;
+    sc.scale = 2 * r_mean_;
+    sc.azimuth_deg = 0;
+    sc.elevation_deg = 14;
+    double top = 0;
+    for (size_t k = 0; k < s.positions.size(); ++k)
+      top = std::max(top, s.positions[k].y() + s.radii[k]);
+    const double half = std::max(reach, w) + 4 * r_mean_;
+    sc.surfaces.push_back(
+        floor_surface(-half, half, -half, half, 0.0,
+                      scene_value("rough floor: mu", params_.get("mu_deg"), "deg")));
+    for (int j : kSides) {
+      const Wall& wall = world_->walls()[j];
+      if (!wall.active || phase_ == 2) continue;
+      LessonSurface side;
+      const Vec3 n = Vec3::Unit(wall.axis);
+      const Vec3 along = Vec3::Unit(2 - wall.axis);  // x walls span z, z walls span x
+      const double x_half = 0.5 * w;
+      side.centre = wall.position * n + 0.5 * height0_ * Vec3::UnitY();
+      side.u = x_half * along;
+      side.v = 0.5 * height0_ * Vec3::UnitY();
+      side.color = {0.70f, 0.78f, 0.90f, 0.22f};
+      side.role = SceneRole::Other;
+      sc.surfaces.push_back(side);
+    }
+    sc.arrows.push_back(gravity_arrow(Vec3(-0.8 * half, std::max(top, 0.3 * w), 0),
+                                      Vec3(0, -params_.get("g"), 0), 0.25 * w));
+    char grains[96];
+    std::snprintf(grains, sizeof grains, "%zu grains, rolling resistance beta %.2g, eta %.2g",
+                  s.positions.size(), params_.get("beta"), params_.get("eta"));
+    sc.labels.push_back({Vec3(0, top + 2 * r_mean_, 0), grains, kSceneBody[0], SceneRole::Body});
+    if (phase_ >= 1 && pr.fit_n >= 2) {
+      char angle[64];
+      std::snprintf(angle, sizeof angle, "angle of repose %.1f deg (fit)", pr.angle_deg);
+      for (double side : {1.0, -1.0}) {
+        LessonSceneLine flank;
+        flank.a = Vec3(side * pr.fit_rho0, pr.intercept + pr.slope * pr.fit_rho0, 0);
+        flank.b = Vec3(side * pr.fit_rho1, pr.intercept + pr.slope * pr.fit_rho1, 0);
+        flank.label = side > 0 ? angle : "";
+        flank.color = kSceneFit;
+        flank.on_top = true;
+        sc.lines.push_back(flank);
+        // The level the angle is measured from, at the flank's foot.
+        LessonSceneLine level;
+        level.a = flank.b;
+        level.b = Vec3(side * pr.fit_rho0, flank.b.y(), 0);
+        level.color = {kSceneFit.r, kSceneFit.g, kSceneFit.b, 0.6f};
+        level.on_top = true;
+        sc.lines.push_back(level);
+      }
+      frame_points(sc, {Vec3(-reach, 0, -reach), Vec3(reach, top, reach)}, 2 * r_mean_);
+    } else {
+      frame_points(sc,
+                   {Vec3(-0.5 * w, 0, -0.5 * w), Vec3(0.5 * w, std::max(top, 0.5 * w), 0.5 * w)},
+                   2 * r_mean_);
+    }
+    return sc;
   }
 
  private:

@@ -5,9 +5,11 @@
 // generated once (frictionless growth, paper §8.1) and copied, as in `triax series`.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "engine/lessons/lesson.hpp"
+#include "engine/lessons/lesson_scene_parts.hpp"
 #include "engine/triaxial_test.hpp"
 #include "engine/world.hpp"
 
@@ -243,6 +245,65 @@ class TriaxialRollingLesson : public Lesson {
       }
     }
     return {a.str(), b.str()};
+  }
+
+  // The sample shown (the run with rolling resistance): its two platens, sigma1 pressing on
+  // them and sigma3 on the sides as arrows with their values, and what the sample is.
+  LessonScene scene() const override {
+    LessonScene sc;
+    const Snapshot s = snapshot();
+    const Vec3 lo(s.walls[0].position, s.walls[2].position, s.walls[4].position);
+    const Vec3 hi(s.walls[1].position, s.walls[3].position, s.walls[5].position);
+    if (!(hi.x() > lo.x() && hi.y() > lo.y() && hi.z() > lo.z())) return sc;
+    const Vec3 size = hi - lo, mid = 0.5 * (lo + hi);
+    sc.scale = size.x();
+    sc.azimuth_deg = 30;
+    sc.elevation_deg = 18;
+    sc.wall_box = true;
+    for (double y : {lo.y(), hi.y()}) {
+      LessonSurface p;
+      p.centre = Vec3(mid.x(), y, mid.z());
+      p.u = Vec3(0, 0, 0.6 * size.z());
+      p.v = Vec3(0.6 * size.x(), 0, 0);
+      p.color = {0.62f, 0.66f, 0.72f, 1};
+      p.role = SceneRole::Board;
+      p.label = y == hi.y() ? "platen" : "";
+      sc.surfaces.push_back(p);
+    }
+    const double arrow = 0.35 * size.y();
+    if (runs_[1]) {
+      LessonArrow s1;
+      s1.origin = Vec3(mid.x(), hi.y() + arrow, mid.z());
+      s1.vector = Vec3(0, -arrow, 0);
+      s1.value = s.test.sigma1 / 1e3;
+      s1.unit = "kPa";
+      s1.label = scene_value("sigma1", s1.value, "kPa");
+      s1.color = kSceneForce;
+      s1.role = SceneRole::Force;
+      sc.arrows.push_back(s1);
+      for (double side : {1.0, -1.0}) {
+        LessonArrow s3;
+        const double x = side > 0 ? hi.x() : lo.x();
+        s3.origin = Vec3(x + side * 0.5 * arrow, mid.y(), mid.z());
+        s3.vector = Vec3(-side * 0.5 * arrow, 0, 0);
+        s3.value = s.test.sigma3 / 1e3;
+        s3.unit = "kPa";
+        s3.label = side > 0 ? scene_value("sigma3", s3.value, "kPa") : "";
+        s3.color = kSceneGravity;
+        s3.role = SceneRole::Force;
+        sc.arrows.push_back(s3);
+      }
+    }
+    char what[128];
+    if (runs_[1])
+      std::snprintf(what, sizeof what, "rolling resistance: beta %.3g, eta %.3g, eps1 %.2f %%",
+                    params_.get("beta"), params_.get("eta"), 100 * s.test.axial_strain);
+    else
+      std::snprintf(what, sizeof what, "preparing the sample");
+    sc.labels.push_back({Vec3(mid.x(), lo.y(), hi.z()), what, kSceneBody[1], SceneRole::Body});
+    frame_points(sc, {lo, hi}, 0.15 * size.x());
+    sc.frame_max.y() += arrow;  // the sigma1 arrow above the top platen
+    return sc;
   }
 
  private:
