@@ -25,3 +25,13 @@ if(TARGET triax_formats AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_render_comma
     PROPERTIES TIMEOUT 300 ENVIRONMENT "LP_NUM_THREADS=2"
                ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endif()
+
+# A lesson's picture over its spheres (render/lesson_scene_renderer): the lessons build the
+# scenes, so this one links them too.
+add_executable(render_test_lesson_scene_render test_lesson_scene_render.cpp)
+target_link_libraries(render_test_lesson_scene_render PRIVATE triax_render triax_lessons
+                      GTest::gtest_main)
+gtest_discover_tests(render_test_lesson_scene_render
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 300 ENVIRONMENT "LP_NUM_THREADS=2"
+             ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
