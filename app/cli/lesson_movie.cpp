@@ -9,7 +9,8 @@
 
 #include "app/plots/figure_raster.hpp"
 #include "app/plots/plot.hpp"
-#include "render/frame_recorder.hpp"
+#include "render/color_mode.hpp"
+#include "render/lesson_scene_renderer.hpp"
 #include "render/movie_writer.hpp"
 #include "render/theme.hpp"
 
@@ -90,11 +91,15 @@ void blit(render::Image& dst, const render::Image& src, int x0, int y0) {
 class TipCanvas : public Canvas {
  public:
   explicit TipCanvas(Canvas& c) : c_(c) {}
-  std::map<std::string, Pt> tips;
+  std::map<std::string, Pt> tips, tops;  // the last and the highest point of each line
 
   void line(Pt a, Pt b, Color c, float t) override { c_.line(a, b, c, t); }
   void polyline(std::span<const Pt> pts, Color c, float t, bool dashed) override {
-    if (!pts.empty() && !group_.empty()) tips[group_] = pts.back();
+    if (!pts.empty() && !group_.empty()) {
+      tips[group_] = pts.back();
+      tops[group_] = *std::min_element(pts.begin(), pts.end(),
+                                       [](const Pt& a, const Pt& b) { return a.y < b.y; });
+    }
     c_.polyline(pts, c, t, dashed);
   }
   void rect_filled(Pt a, Pt b, Color c) override { c_.rect_filled(a, b, c); }
@@ -175,9 +180,9 @@ struct LessonMovie::Impl {
   size_t phase = 0;
   std::vector<std::string> shown;
   std::unique_ptr<render::MovieWriter> movie;
-  // Off-screen views by (count of views, index): the camera of each is framed on the first
-  // snapshot it draws and kept.
-  std::map<std::pair<size_t, size_t>, std::unique_ptr<render::FrameRecorder>> views;
+  // Off-screen views by (count of views, index): each camera eases towards its scene's
+  // framing box from one frame to the next (render/lesson_scene_renderer.hpp).
+  std::map<std::pair<size_t, size_t>, std::unique_ptr<render::LessonFrameRenderer>> views;
   plots::FigureContext title_font, body_font, small_font;
   int title_h, caption_h, view_w, mid_h, plot_h, label_h;
   render::Image last;
@@ -206,29 +211,29 @@ struct LessonMovie::Impl {
     movie = std::make_unique<render::MovieWriter>(mo);
   }
 
-  render::FrameRecorder& view(size_t count, size_t index, int w, int h) {
+  render::LessonFrameRenderer& view(size_t count, size_t index, int w, int h) {
     auto& r = views[{count, index}];
     if (!r) {
-      render::RecorderOptions ro;
-      ro.color = *render::parse_color_mode(o.color_mode);
-      ro.backend = o.backend;
-      ro.width = ro.view_width = w;
-      ro.height = ro.view_height = h;
-      ro.render_only = true;
-      // The triaxial HUD (strains, stresses) is not the lesson's: its numbers are below.
-      ro.scene.hud = false;
-      ro.scene.walls = render::WallStyle::Wire;
-      ro.scene.theme = look.theme;
-      r = std::make_unique<render::FrameRecorder>(ro);
+      render::LessonViewOptions vo;
+      vo.spheres.color = *render::parse_color_mode(o.color_mode);
+      vo.spheres.theme = look.theme;
+      if (look.theme->name == "light") {  // dark ink on the light page, no drop shadow
+        vo.style.text = look.theme->text;
+        vo.style.shadow = false;
+        vo.style.colored_labels = false;  // pale label colours vanish on white
+        vo.style.label_box = render::Color{1, 1, 1, 0.7f};
+        vo.style.outline = render::Color{0.2f, 0.2f, 0.22f, 0.9f};
+      }
+      r = std::make_unique<render::LessonFrameRenderer>(w, h, vo);
     }
     return *r;
   }
 
   render::Image compose(const Lesson& lesson) {
     const int W = o.width, H = o.height;
-    const std::vector<Snapshot> snaps = lesson.views();
+    const std::vector<Lesson::View> snaps = lesson.views();
     const LessonPlot plot = lesson.plot();
-    const StoryState state{lesson, snaps.back(), plot};
+    const StoryState state{lesson, snaps.back().snapshot, plot};
     phase = story.phase_at(state, phase);
     const std::string& caption = story.phases().empty() ? "" : story.phases()[phase].caption;
     if (shown.empty() || shown.back() != caption) shown.push_back(caption);
@@ -251,13 +256,15 @@ struct LessonMovie::Impl {
     const int each_w = (view_w / static_cast<int>(n)) & ~1;
     const int lab = n > 1 ? label_h : 0;
     for (size_t k = 0; k < n; ++k) {
-      const render::Image v = view(n, k, each_w, (mid_h - lab) & ~1).render(snaps[k]);
+      const render::Image v =
+          view(n, k, each_w, (mid_h - lab) & ~1).render(snaps[k].snapshot, snaps[k].scene);
       blit(frame, v, static_cast<int>(k) * each_w, title_h + lab);
       if (n > 1) {
         const std::string s = k < story.view_labels.size() ? story.view_labels[k] : "";
         const render::Image l = small_font.raster(each_w, lab, look.page, [&](Canvas& cv) {
           const std::string t =
-              fit(cv, s + fmt(", ε1 = %.2f %%", 100 * snaps[k].test.axial_strain), each_w - 8.0f);
+              fit(cv, s + fmt(", ε1 = %.2f %%", 100 * snaps[k].snapshot.test.axial_strain),
+                  each_w - 8.0f);
           cv.text({(each_w - cv.text_size(t).x) * 0.5f, (lab - cv.line_height()) * 0.5f},
                   look.series(static_cast<int>(k)), t);
         });
@@ -265,60 +272,25 @@ struct LessonMovie::Impl {
       }
     }
 
-    // The lesson's plot: the engine's lines, the closed form dashed over them, a marker at
-    // the tip of each measured line (where the lesson is now).
-    const int pw = W - view_w;
-    const render::Image panel = body_font.raster(pw, plot_h, look.page, [&](Canvas& base) {
-      TipCanvas cv(base);
-      const float pad = body_font.font_size() * 0.4f;
-      plots::PlotOptions po;
-      po.title = fit(cv, plot.title, pw - 2 * pad - 10);
-      po.x_label = plot.x_label;
-      po.y_label = plot.y_label;
-      po.x_include_zero = po.y_include_zero = false;
-      std::vector<plots::PlotSeries> series;
-      std::vector<std::string> measured;
-      for (const LessonLine& l : plot.lines) {
-        plots::PlotSeries s;
-        s.label = l.label;
-        s.xs = l.x;
-        s.ys = l.y;
-        if (l.analytic) {
-          s.style = plots::SeriesStyle::DashedLine;
-          s.color = look.closed_form;
-          s.thickness = 1.8f;
-        } else {
-          s.color = look.series(static_cast<int>(measured.size()));
-          s.thickness = 2.4f;
-          measured.push_back(l.label);
-        }
-        series.push_back(s);
-      }
-      std::stable_partition(series.begin(), series.end(), [](const plots::PlotSeries& s) {
-        return s.style != plots::SeriesStyle::DashedLine;
-      });
-      plots::draw_plot(cv, {pad, pad, pw - pad, plot_h - pad}, po, series, nullptr, look.plot);
-      const float r = std::max(4.0f, body_font.font_size() * 0.32f);
-      for (size_t k = 0; k < measured.size(); ++k) {
-        const auto tip = cv.tips.find(measured[k]);
-        if (tip == cv.tips.end()) continue;
-        cv.circle(tip->second, r + 2, look.ink, 20, 2.0f);
-        cv.marker(tip->second, plots::MarkerShape::Circle, r, look.series(static_cast<int>(k)));
-        const std::string note = story.line_note ? story.line_note(state, k) : "";
-        if (!note.empty()) {
-          // Beside the tip, or left of it where the frame ends.
-          const Pt ts = cv.text_size(note);
-          float x = tip->second.x + r + 4;
-          if (x + ts.x > pw - pad) x = tip->second.x - r - 4 - ts.x;
-          cv.text({x, tip->second.y - ts.y - r}, look.series(static_cast<int>(k)), note);
-        }
-      }
-    });
-    blit(frame, panel, view_w, title_h);
+    // The lesson's plot, and under it its checks.
+    const int pw = W - view_w, ch = mid_h - plot_h;
+    blit(frame, draw_lesson_plot(body_font, plot, state, pw, plot_h, true), view_w, title_h);
+    // The checks: every name known so far, the values once the story reaches it. A lesson
+    // whose checks come at its end (triaxial-rolling) shows its second plot here until then.
+    const std::vector<LessonPlot> extra =
+        checks.empty() ? lesson.extra_plots() : std::vector<LessonPlot>{};
+    if (!extra.empty())
+      blit(frame, draw_lesson_plot(small_font, extra.front(), state, pw, ch, false), view_w,
+           title_h + plot_h);
+    else
+      blit(frame, draw_checks(lesson, checks, pw, ch), view_w, title_h + plot_h);
+    blit(frame, draw_caption(caption), 0, H - caption_h);
+    return frame;
+  }
 
-    // The checks: every name known so far, the values once the story reaches it.
-    const int ch = mid_h - plot_h;
-    const render::Image table = small_font.raster(pw, ch, look.page, [&](Canvas& cv) {
+  render::Image draw_checks(const Lesson& lesson, const std::vector<LessonCheck>& checks, int pw,
+                            int ch) {
+    return small_font.raster(pw, ch, look.page, [&](Canvas& cv) {
       const float lh = cv.line_height() * 1.05f, pad = small_font.font_size() * 0.6f;
       float y = 2;
       cv.text({pad, y}, look.text, "Checks against the closed form");
@@ -347,10 +319,12 @@ struct LessonMovie::Impl {
         y += lh;
       }
     });
-    blit(frame, table, view_w, title_h + plot_h);
+  }
 
-    // The caption of the phase: at most three lines (the smaller font if it needs more).
-    auto draw_caption = [&](plots::FigureContext& f) {
+  // The caption of the phase: at most three lines (the smaller font if it needs more).
+  render::Image draw_caption(const std::string& caption) {
+    const int W = o.width;
+    auto draw = [&](plots::FigureContext& f) {
       bool fits = true;
       render::Image img = f.raster(W, caption_h, look.plot.frame_bg, [&](Canvas& cv) {
         const float pad = body_font.font_size() * 0.8f;
@@ -367,10 +341,60 @@ struct LessonMovie::Impl {
       });
       return std::make_pair(std::move(img), fits);
     };
-    auto [cap, fits] = draw_caption(body_font);
-    if (!fits) cap = draw_caption(small_font).first;
-    blit(frame, cap, 0, H - caption_h);
-    return frame;
+    auto [cap, fits] = draw(body_font);
+    return fits ? cap : draw(small_font).first;
+  }
+
+  // A lesson plot: the engine's lines, the closed form dashed over them, a marker at the tip
+  // of each measured line (where the lesson is now) and, with `notes`, the story's note there.
+  render::Image draw_lesson_plot(plots::FigureContext& font, const LessonPlot& plot,
+                                 const StoryState& state, int pw, int ph, bool notes) {
+    return font.raster(pw, ph, look.page, [&](Canvas& base) {
+      TipCanvas cv(base);
+      const float pad = font.font_size() * 0.4f;
+      plots::PlotOptions po;
+      po.title = fit(cv, plot.title, pw - 2 * pad - 10);
+      po.x_label = plot.x_label;
+      po.y_label = plot.y_label;
+      po.x_include_zero = po.y_include_zero = false;
+      std::vector<plots::PlotSeries> series;
+      std::vector<std::string> measured;
+      for (const LessonLine& l : plot.lines) {
+        plots::PlotSeries s;
+        s.label = l.label;
+        s.xs = l.x;
+        s.ys = l.y;
+        if (l.analytic) {
+          s.style = plots::SeriesStyle::DashedLine;
+          s.color = look.closed_form;
+          s.thickness = 1.8f;
+        } else {
+          s.color = look.series(static_cast<int>(measured.size()));
+          s.thickness = 2.4f;
+          measured.push_back(l.label);
+        }
+        series.push_back(s);
+      }
+      std::stable_partition(series.begin(), series.end(), [](const plots::PlotSeries& s) {
+        return s.style != plots::SeriesStyle::DashedLine;
+      });
+      plots::draw_plot(cv, {pad, pad, pw - pad, ph - pad}, po, series, nullptr, look.plot);
+      const float r = std::max(4.0f, font.font_size() * 0.32f);
+      for (size_t k = 0; k < measured.size(); ++k) {
+        const auto tip = cv.tips.find(measured[k]);
+        if (tip == cv.tips.end()) continue;
+        cv.circle(tip->second, r + 2, look.ink, 20, 2.0f);
+        cv.marker(tip->second, plots::MarkerShape::Circle, r, look.series(static_cast<int>(k)));
+        const std::string note = notes && story.line_note ? story.line_note(state, k) : "";
+        if (!note.empty()) {
+          // Above the line's highest point (the triaxial's peak, where phi is read), inside
+          // the panel.
+          const Pt top = cv.tops[measured[k]], ts = cv.text_size(note);
+          const float x = std::clamp(top.x - 0.5f * ts.x, pad, pw - pad - ts.x);
+          cv.text({x, top.y - ts.y - r}, look.series(static_cast<int>(k)), note);
+        }
+      }
+    });
   }
 };
 

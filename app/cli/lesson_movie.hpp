@@ -15,7 +15,6 @@
 
 #include "engine/lessons/lesson.hpp"
 #include "engine/lessons/lesson_story.hpp"
-#include "render/backend.hpp"
 #include "render/image.hpp"
 
 namespace triax {
@@ -28,7 +27,6 @@ struct LessonMovieOptions {
   std::string theme = "dark";  // dark | light
   int width = 1280, height = 720, fps = 30;
   double hold_s = 2.0;  // the last frame repeated (the checks to read)
-  render::BackendKind backend = render::BackendKind::OsMesa;
 };
 
 // "WIDTHxHEIGHT", each even (yuv420p), width 320..3840, height 240..2160; nullopt otherwise.

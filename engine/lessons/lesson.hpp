@@ -87,8 +87,6 @@ class Lesson {
   virtual bool finished() const = 0;
   virtual double fraction_done() const = 0;  // 0..1, for progress
   virtual Snapshot snapshot() const = 0;
-  // The scenes a movie shows side by side, in step (one by default: snapshot()).
-  virtual std::vector<Snapshot> views() const { return {snapshot()}; }
   virtual LessonTable table() const = 0;
   virtual LessonPlot plot() const = 0;
   // More plots of the same run, shown under the first (none by default).
@@ -100,6 +98,12 @@ class Lesson {
   // What the picture shows besides the snapshot's spheres at this step: the board, gravity,
   // forces and moments with their values, a label per body, paths, fits, the framing box.
   virtual LessonScene scene() const = 0;
+  // The pictures a movie shows side by side, in step (one by default: snapshot(), scene()).
+  struct View {
+    Snapshot snapshot;
+    LessonScene scene;
+  };
+  virtual std::vector<View> views() const { return {{snapshot(), scene()}}; }
   // Changes a live parameter from the next step on (a slider). Throws LessonError.
   virtual void set_live(const std::string& key, double value);
   virtual double simulated_time() const = 0;  // s

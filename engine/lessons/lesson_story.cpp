@@ -140,7 +140,10 @@ LessonStory incline(const Lesson& l) {
   const auto checks = l.checks();
   const double tilt = p.get("tilt_deg"), eta = p.get("eta");
   const double threshold = expected(checks, "threshold tilt (slow sweep) vs atan(eta R");
-  const double a0 = expected(checks, "frictionless"), a1 = expected(checks, "frictional: acc");
+  // The textbook accelerations at the set tilt (the checks' expected values are those at
+  // the tilt measured when the hold ends, known only then).
+  const double g = p.get("g");
+  const double a0 = g * std::sin(tilt * kDeg), a1 = 5.0 / 7.0 * a0;
   std::vector<StoryPhase> ph;
   ph.push_back({say("The board tilts to θ = %g° at %g°/s, like a board tilted by hand. Left to "
                     "right: a ball without friction, one with friction, one with friction and "
@@ -158,7 +161,7 @@ LessonStory incline(const Lesson& l) {
                  : say("the third rolls too: tan θ = %.3f is above η = %g.", std::tan(tilt * kDeg),
                        eta)
                        .c_str()),
-       {"frictionless", "frictional", "rolling resistance"},
+       {},
        [tilt](const StoryState& s) {
          return last(s.lesson.table(), "tilt_deg") >= tilt * (1 - 1e-12) ||
                 s.snapshot.test.stage == "tilt sweep";
@@ -166,7 +169,7 @@ LessonStory incline(const Lesson& l) {
   ph.push_back({say("Now the board under the third ball tilts slowly, %g°/s: its rolling moment "
                     "rises as M / Mpl = d tan θ / (η R) towards the cap.",
                     p.get("sweep_rate_deg_per_s")),
-                {},
+                {"frictionless", "frictional", "rolling resistance"},  // measured over the hold
                 stage_is("tilt sweep")});
   ph.push_back({say("The board passes atan η = %.1f°: the third ball starts to roll (the law's "
                     "threshold, with the arm d = R − Un: atan(η R / d) = %.2f°).",
@@ -229,8 +232,8 @@ LessonStory triaxial_rolling(const Lesson& l) {
                     "a higher peak friction angle φ (paper §6: β controls the peak)."),
                 {"peak friction angle"},
                 eps1_beyond(0.3 * e_max)});
-  ph.push_back({say("The dilatancy barely changes; with β = %g a fraction of the contacts rolls "
-                    "at the cap η r |Fn|, none without kr.",
+  ph.push_back({say("Both samples dilate (εv falls below zero: they swell as they shear). With "
+                    "β = %g some contacts roll at the cap η r |Fn|; without kr none do.",
                     p.get("beta")),
                 {"dilatancy", "largest fraction", "fraction of rolling"},
                 eps1_beyond(0.7 * e_max)});

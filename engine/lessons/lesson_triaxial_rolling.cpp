@@ -126,9 +126,15 @@ class TriaxialRollingLesson : public Lesson {
     if (runs_[1]) return runs_[1]->snapshot();
     return prep_->snapshot();
   }
-  std::vector<Snapshot> views() const override {  // beta = 0 beside beta > 0
-    if (runs_[1]) return {runs_[0]->snapshot(), runs_[1]->snapshot()};
-    return {prep_->snapshot()};
+  std::vector<View> views() const override {  // beta = 0 beside beta > 0
+    if (!runs_[1]) return {{prep_->snapshot(), scene()}};
+    std::vector<View> v;
+    for (int k = 0; k < 2; ++k) {
+      Snapshot s = runs_[k]->snapshot();
+      LessonScene sc = scene_of(s, k, true);
+      v.push_back({std::move(s), std::move(sc)});
+    }
+    return v;
   }
 
   LessonTable table() const override {
@@ -249,9 +255,13 @@ class TriaxialRollingLesson : public Lesson {
 
   // The sample shown (the run with rolling resistance): its two platens, sigma1 pressing on
   // them and sigma3 on the sides as arrows with their values, and what the sample is.
-  LessonScene scene() const override {
+  LessonScene scene() const override { return scene_of(snapshot(), 1, false); }
+
+ private:
+  // The picture of run k (0: beta = 0, 1: beta > 0; the sample while it is prepared);
+  // `beside`: half a view wide, the label short (the movie writes eps1 above each view).
+  LessonScene scene_of(const Snapshot& s, int k, bool beside) const {
     LessonScene sc;
-    const Snapshot s = snapshot();
     const Vec3 lo(s.walls[0].position, s.walls[2].position, s.walls[4].position);
     const Vec3 hi(s.walls[1].position, s.walls[3].position, s.walls[5].position);
     if (!(hi.x() > lo.x() && hi.y() > lo.y() && hi.z() > lo.z())) return sc;
@@ -271,7 +281,7 @@ class TriaxialRollingLesson : public Lesson {
       sc.surfaces.push_back(p);
     }
     const double arrow = 0.35 * size.y();
-    if (runs_[1]) {
+    if (runs_[k]) {
       LessonArrow s1;
       s1.origin = Vec3(mid.x(), hi.y() + arrow, mid.z());
       s1.vector = Vec3(0, -arrow, 0);
@@ -295,9 +305,14 @@ class TriaxialRollingLesson : public Lesson {
       }
     }
     char what[128];
-    if (runs_[1])
+    if (runs_[k] && beside)
+      std::snprintf(what, sizeof what, "beta %.3g", k == 1 ? params_.get("beta") : 0.0);
+    else if (runs_[k] && k == 1)
       std::snprintf(what, sizeof what, "rolling resistance: beta %.3g, eta %.3g, eps1 %.2f %%",
                     params_.get("beta"), params_.get("eta"), 100 * s.test.axial_strain);
+    else if (runs_[k])
+      std::snprintf(what, sizeof what, "no rolling resistance: beta 0, eps1 %.2f %%",
+                    100 * s.test.axial_strain);
     else
       std::snprintf(what, sizeof what, "preparing the sample");
     sc.labels.push_back({Vec3(mid.x(), lo.y(), hi.z()), what, kSceneBody[1], SceneRole::Body});
@@ -306,7 +321,6 @@ class TriaxialRollingLesson : public Lesson {
     return sc;
   }
 
- private:
   std::unique_ptr<TriaxialTest> prep_;
   std::unique_ptr<TriaxialTest> runs_[2];
   bool done_[2] = {false, false};

@@ -92,9 +92,9 @@ TEST(LessonStory, TriaxialRollingPreparesShearsInStep) {
     p.set(k, v);
   auto l = make_lesson("triaxial-rolling", p);
   while (l->advance(20)) {
-    const std::vector<Snapshot> v = l->views();
-    if (v.size() == 2 && v[1].test.stage == "shear") {
-      EXPECT_NEAR(v[0].test.axial_strain, v[1].test.axial_strain, 1.5e-4);
+    const std::vector<Lesson::View> v = l->views();
+    if (v.size() == 2 && v[1].snapshot.test.stage == "shear") {
+      EXPECT_NEAR(v[0].snapshot.test.axial_strain, v[1].snapshot.test.axial_strain, 1.5e-4);
     }
   }
   EXPECT_EQ(l->views().size(), 2u);
