@@ -68,6 +68,7 @@ for v in videos:
     assert os.path.getsize(os.path.join(d, v)) > 0, v
 for still in re.findall(r'<img[^>]*\ssrc="([^"]+)"', page):
     assert os.path.getsize(os.path.join(d, still)) > 0, still
+assert page.count('<ol class="captions">') == 5, "a lesson without its captions"
 text = html.unescape(page)
 n = 0
 for name in ("one-contact", "rolling-ball", "incline", "sandpile", "triaxial-rolling"):
