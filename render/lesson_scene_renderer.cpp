@@ -299,8 +299,10 @@ struct LessonSceneRenderer::Impl {
     const float aspect = static_cast<float>(vp.width) / vp.height;
     const float reach = scene.bounding_radius() + (scene.bounds_centre() - cam.target).norm();
     const Mat4f view = cam.view(), proj = cam.projection(aspect, reach);
-    const float s = opt.style.text_scale > 0 ? opt.style.text_scale
-                                             : std::clamp(vp.height / 360.0f, 1.0f, 3.0f);
+    // Text as the overlay's in a wide view, smaller in a narrow one (the studio's column).
+    const float s = opt.style.text_scale > 0
+                        ? opt.style.text_scale
+                        : std::clamp(std::min(vp.height / 360.0f, vp.width / 560.0f), 1.0f, 3.0f);
     const LessonViewStyle& st = opt.style;
 
     glViewport(vp.x, vp.y, vp.width, vp.height);
@@ -403,11 +405,34 @@ struct LessonSceneRenderer::Impl {
 
     // The 2-D layer: the colour bar, body labels, arrow values, the legend of boards and paths.
     std::vector<OverlayVertex> ov = build_overlay(overlay_part, vp.width, vp.height);
+    // Labels do not cover one another: one that would is moved up (then down) a line at a time.
+    struct Box {
+      float x0, y0, x1, y1;
+    };
+    std::vector<Box> placed;
     auto text_at = [&](float x, float y, const std::string& text, const Color& col) {
-      const float tw = text_width(text, s), th = 9 * s;
+      const float tw = text_width(text, s), th = 9 * s, pad = 2 * s;
       x = std::clamp(x, 2.0f, std::max(2.0f, vp.width - tw - 4 * s));
-      y = std::clamp(y, 2.0f, std::max(2.0f, vp.height - th - 2 * s));
-      append_rect(ov, x - 2 * s, y - 2 * s, x + tw + 2 * s, y + th, st.label_box);
+      const auto fits = [&](float yy) {
+        for (const Box& b : placed)
+          if (x - pad < b.x1 && x + tw + pad > b.x0 && yy - pad < b.y1 && yy + th > b.y0)
+            return false;
+        return true;
+      };
+      const auto inside = [&](float yy) {
+        return std::clamp(yy, 2.0f, std::max(2.0f, vp.height - th - 2 * s));
+      };
+      float best = inside(y);
+      for (int k = 1; k <= 12 && !fits(best); ++k) {
+        const float up = inside(y - k * (th + pad)), down = inside(y + k * (th + pad));
+        if (fits(up))
+          best = up;
+        else if (fits(down))
+          best = down;
+      }
+      y = best;
+      placed.push_back({x - pad, y - pad, x + tw + pad, y + th});
+      append_rect(ov, x - pad, y - pad, x + tw + pad, y + th, st.label_box);
       if (st.shadow) append_text(ov, x + 0.5f * s, y + 0.5f * s, text, s, st.text_shadow, false);
       append_text(ov, x, y, text, s, st.colored_labels ? col : st.text, false);
       labels.push_back({text, x, y});

@@ -127,6 +127,7 @@ void LessonThread::publish() {
     v->steps = lesson_->steps();
     v->status = lesson_->status_lines();
     v->snapshot = std::make_shared<const Snapshot>(lesson_->snapshot());
+    v->scene = std::make_shared<const LessonScene>(lesson_->scene());
     v->plot = std::make_shared<const LessonPlot>(lesson_->plot());
     v->extra_plots = lesson_->extra_plots();
     v->parameters = lesson_->parameters();

@@ -31,6 +31,7 @@ struct LessonView {
   int64_t steps = 0;
   std::vector<std::string> status;
   std::shared_ptr<const Snapshot> snapshot;
+  std::shared_ptr<const LessonScene> scene;  // what the 3D view draws over the spheres
   std::shared_ptr<const LessonPlot> plot;
   std::vector<LessonPlot> extra_plots;
   std::vector<LessonCheck> checks;  // once finished

@@ -78,6 +78,7 @@ void start_selected(StudioApp& app) {
   const LessonInfo& info = u.catalog[u.selected];
   app.lessons.start(info, u.edit, pace_for(info.name));
   app.view3d.set_reference(nullptr);
+  app.view3d.reset_lesson_view();
 }
 
 void draw_panel(StudioApp& app, ImVec2 pos, ImVec2 size) {
@@ -254,7 +255,7 @@ bool open_lesson(StudioApp& app, const std::string& name, bool start,
   u.selected = found;
   load_selected(app);
   app.view3d.show_hud = false;  // the standard HUD is the triaxial test's
-  app.view3d.zoom = 0.7f;       // the scenes are long boxes in a tall view
+  app.view3d.zoom = 1.0f;       // the lesson's scene frames its moving bodies
   for (const std::string& kv : sets) {
     const size_t eq = kv.find('=');
     try {
@@ -300,9 +301,12 @@ void draw_lessons_layout(StudioApp& app, ImVec2 d) {
   if (!u.active) return;  // left for the triaxial layout this frame
   place_window({left_w, 0}, {mid_w, h});
   if (ImGui::Begin("Lesson 3D view", nullptr, kTiledWindow)) {
-    app.view3d.draw_controls();
-    app.view3d_rect =
-        app.view3d.draw(u.view ? u.view->snapshot.get() : nullptr, ImGui::GetContentRegionAvail());
+    app.view3d.draw_lesson_controls();
+    // The board, gravity, the forces and moments with their values, the bodies' labels and
+    // paths, as the lesson movies show them (render/lesson_scene_renderer.hpp).
+    app.view3d_rect = app.view3d.draw_lesson(u.view ? u.view->snapshot.get() : nullptr,
+                                             u.view ? u.view->scene.get() : nullptr,
+                                             ImGui::GetContentRegionAvail());
   }
   ImGui::End();
   draw_plot_window(app, {left_w + mid_w, 0}, {rest - mid_w, h});

@@ -10,6 +10,7 @@
 
 #include "render/camera.hpp"
 #include "render/gl_renderer.hpp"
+#include "render/lesson_scene_renderer.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/scene.hpp"
 #endif
@@ -31,7 +32,28 @@ struct View3DPanel::Gl {
   float key_cut_offset = 0, key_threshold = 0, key_az = 0, key_el = 0, key_dist = 0;
   bool key_hud = true;
   std::string error;
+  // The lesson view: its renderer and camera (eased towards each scene's framing).
+  std::unique_ptr<render::LessonSceneRenderer> lesson;
+  render::OrbitCamera lesson_camera;
+  const LessonScene* key_scene = nullptr;
+  float key_lesson_az = 0, key_lesson_el = 0;
 };
+
+namespace {
+render::ColorMode to_render(ColorMode c) {
+  switch (c) {
+    case ColorMode::Radius:
+      return render::ColorMode::Radius;
+    case ColorMode::Displacement:
+      return render::ColorMode::Displacement;
+    case ColorMode::Rotation:
+      return render::ColorMode::Rotation;
+    case ColorMode::RollingMobilisation:
+      return render::ColorMode::Rolling;
+  }
+  return render::ColorMode::Radius;
+}
+}  // namespace
 #else
 struct View3DPanel::Gl {};
 #endif
@@ -100,6 +122,20 @@ void View3DPanel::draw_controls() {
     ImGui::SetNextItemWidth(120);
     ImGui::SliderFloat("cut plane", &cut, -1.0f, 1.0f, "%.2f");
   }
+}
+
+void View3DPanel::draw_lesson_controls() {
+  ImGui::SetNextItemWidth(150);
+  int mode = static_cast<int>(color);
+  if (ImGui::Combo("colour", &mode, "radius\0displacement\0rotation\0rolling mobilisation\0"))
+    color = static_cast<ColorMode>(mode);
+  ImGui::SameLine();
+  if (ImGui::Button("lesson's view")) {
+    reset_lesson_view();
+    zoom = 1;
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Back to the view the lesson frames (drag turns it, the wheel zooms)");
 }
 
 ImVec4 View3DPanel::draw_fallback(const Snapshot* snap, ImVec2 size) {
@@ -340,20 +376,7 @@ ImVec4 View3DPanel::draw(const Snapshot* snap, ImVec2 size) {
       so.view = view == 2   ? render::View::Both
                 : view == 1 ? render::View::Forces
                             : render::View::Spheres;
-      switch (color) {
-        case ColorMode::Radius:
-          so.color = render::ColorMode::Radius;
-          break;
-        case ColorMode::Displacement:
-          so.color = render::ColorMode::Displacement;
-          break;
-        case ColorMode::Rotation:
-          so.color = render::ColorMode::Rotation;
-          break;
-        case ColorMode::RollingMobilisation:
-          so.color = render::ColorMode::Rolling;
-          break;
-      }
+      so.color = to_render(color);
       so.chain_threshold = force_threshold;
       so.hud = show_hud;
       so.walls = render::WallStyle::Wire;
@@ -383,6 +406,7 @@ ImVec4 View3DPanel::draw(const Snapshot* snap, ImVec2 size) {
       g.key_el = elevation;
       g.key_dist = zoom;
       g.key_hud = show_hud;
+      g.key_scene = nullptr;  // a lesson view re-renders when it is shown again
       last_render_ms_ =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     }
@@ -399,6 +423,91 @@ ImVec4 View3DPanel::draw(const Snapshot* snap, ImVec2 size) {
   if (ImGui::IsItemHovered() && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
     azimuth -= io.MouseDelta.x * 0.01f;
     elevation = std::clamp(elevation + io.MouseDelta.y * 0.01f, -1.5f, 1.5f);
+  }
+  if (ImGui::IsItemHovered() && io.MouseWheel != 0)
+    zoom = std::clamp(zoom * std::pow(1.1f, io.MouseWheel), 0.2f, 8.0f);
+  return ImVec4(p0.x, p0.y, p0.x + size.x, p0.y + size.y);
+#endif
+}
+
+ImVec4 View3DPanel::draw_lesson(const Snapshot* snap, const LessonScene* scene, ImVec2 size) {
+#ifndef TRIAX_STUDIO_HAVE_RENDER
+  (void)scene;
+  return draw_fallback(snap, size);
+#else
+  if (!scene) return draw(snap, size);
+  last_render_ms_ = 0;
+  if (!gl_) gl_ = std::make_unique<Gl>();
+  Gl& g = *gl_;
+  if (!g.error.empty() || !snap || snap->positions.empty()) {
+    if (!g.error.empty()) ImGui::TextColored({1, 0.5f, 0.4f, 1}, "renderer: %s", g.error.c_str());
+    return draw_fallback(snap, size);
+  }
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  size.x = std::max(size.x, 50.0f);
+  size.y = std::max(size.y, 50.0f);
+  const ImVec2 fb_scale = ImGui::GetIO().DisplayFramebufferScale;
+  const int w = std::max(2, static_cast<int>(size.x * fb_scale.x));
+  const int h = std::max(2, static_cast<int>(size.y * fb_scale.y));
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (!g.renderer) {
+      render::load_gl(reinterpret_cast<render::GlProcLoader>(glfwGetProcAddress));
+      g.renderer = std::make_unique<render::Renderer>();
+      g.target = std::make_unique<render::OffscreenTarget>(w, h);
+    }
+    if (!g.lesson) g.lesson = std::make_unique<render::LessonSceneRenderer>();
+    const bool changed = g.snap != snap || g.key_scene != scene || g.ref != reference_.get() ||
+                         g.width != w || g.height != h || g.key_color != static_cast<int>(color) ||
+                         g.key_dist != zoom || g.key_lesson_az != lesson_az_deg_ ||
+                         g.key_lesson_el != lesson_el_deg_;
+    if (changed) {
+      render::OrbitCamera goal =
+          render::lesson_camera(*scene, static_cast<float>(w) / static_cast<float>(h));
+      goal.azimuth_deg += lesson_az_deg_;
+      goal.elevation_deg = std::clamp(goal.elevation_deg + lesson_el_deg_, -89.0f, 89.0f);
+      goal.distance /= std::max(zoom, 1e-3f);
+      // Follows the bodies between publications without jumps; the teacher's turn is at once.
+      const bool turned = g.key_lesson_az != lesson_az_deg_ || g.key_lesson_el != lesson_el_deg_ ||
+                          g.key_dist != zoom;
+      if (lesson_jump_ || turned)
+        g.lesson_camera = goal;
+      else
+        render::ease_camera(g.lesson_camera, goal, 0.3f);
+      lesson_jump_ = false;
+      render::LessonViewOptions o;
+      o.spheres.color = to_render(color);
+      g.target->resize(w, h);
+      g.target->bind();
+      g.lesson->draw(*snap, reference_.get(), *scene, g.lesson_camera, render::Viewport{0, 0, w, h},
+                     o);
+      render::OffscreenTarget::unbind();
+      g.snap = snap;
+      g.key_scene = scene;
+      g.ref = reference_.get();
+      g.width = w;
+      g.height = h;
+      g.key_color = static_cast<int>(color);
+      g.key_dist = zoom;
+      g.key_lesson_az = lesson_az_deg_;
+      g.key_lesson_el = lesson_el_deg_;
+      g.key_view = -1;  // the triaxial view re-renders when it is shown again
+      last_render_ms_ =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
+  } catch (const std::exception& e) {
+    g.error = e.what();
+    g.lesson.reset();
+    g.renderer.reset();
+    g.target.reset();
+    return draw_fallback(snap, size);
+  }
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(g.target->color_texture())),
+               size, ImVec2(0, 1), ImVec2(1, 0));
+  ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::IsItemHovered() && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+    lesson_az_deg_ -= io.MouseDelta.x * 0.5f;
+    lesson_el_deg_ = std::clamp(lesson_el_deg_ + io.MouseDelta.y * 0.5f, -80.0f, 80.0f);
   }
   if (ImGui::IsItemHovered() && io.MouseWheel != 0)
     zoom = std::clamp(zoom * std::pow(1.1f, io.MouseWheel), 0.2f, 8.0f);

@@ -12,6 +12,7 @@
 #include <memory>
 #include <vector>
 
+#include "engine/lessons/lesson_scene.hpp"
 #include "engine/snapshot.hpp"
 
 namespace triax::studio {
@@ -40,6 +41,15 @@ class View3DPanel {
   // Draws `snap` (may be null) into a region of `size` at the cursor; mouse: left drag
   // orbits, wheel zooms. Returns the region's screen-space rectangle (x0, y0, x1, y1).
   ImVec4 draw(const Snapshot* snap, ImVec2 size);
+  // A lesson's view: the snapshot and what the lesson's scene adds (its board, arrows, labels,
+  // paths), the camera framing the scene's box about its up (render/lesson_scene_renderer).
+  // Mouse: left drag turns the view from the lesson's suggestion, wheel zooms. Without the
+  // renderer, the plain view of the snapshot.
+  ImVec4 draw_lesson(const Snapshot* snap, const LessonScene* scene, ImVec2 size);
+  // The lesson view's widgets: the colour, back to the lesson's view.
+  void draw_lesson_controls();
+  // Back to the lesson's own view direction (a new lesson).
+  void reset_lesson_view() { lesson_az_deg_ = lesson_el_deg_ = 0, lesson_jump_ = true; }
   // GL resources go with the context: call before it is destroyed (main thread).
   void release_gl();
   ~View3DPanel();
@@ -51,6 +61,8 @@ class View3DPanel {
 
  private:
   ImVec4 draw_fallback(const Snapshot* snap, ImVec2 size);
+  float lesson_az_deg_ = 0, lesson_el_deg_ = 0;  // the teacher's turn of the lesson's view
+  bool lesson_jump_ = true;                      // frame at once (no easing) next time
   struct Gl;  // renderer state (off-screen target, camera, cached scene)
   std::unique_ptr<Gl> gl_;
   double last_render_ms_ = 0;

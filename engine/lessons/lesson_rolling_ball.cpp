@@ -206,7 +206,7 @@ class RollingBallLesson : public Lesson {
     va.label = scene_value("v", v.x(), "m/s");
     va.color = kSceneVelocity;
     va.role = SceneRole::Velocity;
-    if (v.norm() > 1e-3 * v0_) sc.arrows.push_back(va);
+    if (v.norm() > 0.03 * v0_) sc.arrows.push_back(va);  // not a dot at rest
     const FloorBall::Contact fc = ball_.floor_contact();
     if (fc.touching && resists_) {
       const double m_pl = params_.get("eta") * ball_.wall.r_mean * fc.fn;

@@ -226,12 +226,15 @@ class SandpileLesson : public Lesson {
       if (!wall.active || phase_ == 2) continue;
       LessonSurface side;
       const Vec3 n = Vec3::Unit(wall.axis);
-      const Vec3 along = Vec3::Unit(2 - wall.axis);  // x walls span z, z walls span x
-      const double x_half = 0.5 * w;
-      side.centre = wall.position * n + 0.5 * height0_ * Vec3::UnitY();
-      side.u = x_half * along;
+      // Across to the two walls beside it (x walls span z, z walls span x), as they open.
+      const int across = 2 - wall.axis;
+      const double lo = world_->walls()[2 * across].position,
+                   hi = world_->walls()[2 * across + 1].position;
+      side.centre =
+          wall.position * n + 0.5 * (lo + hi) * Vec3::Unit(across) + 0.5 * height0_ * Vec3::UnitY();
+      side.u = 0.5 * (hi - lo) * Vec3::Unit(across);
       side.v = 0.5 * height0_ * Vec3::UnitY();
-      side.color = {0.70f, 0.78f, 0.90f, 0.22f};
+      side.color = {0.70f, 0.78f, 0.90f, 0.14f};
       side.role = SceneRole::Other;
       sc.surfaces.push_back(side);
     }
