@@ -184,11 +184,11 @@ Scene build_scene(const Snapshot& s, const Snapshot* reference, const SceneOptio
       SphereInstance inst;
       inst.centre = c;
       inst.radius = scale * (i < s.radii.size() ? static_cast<float>(s.radii[i]) : 0.0f);
-      inst.color = sc.color(values[i]);
+      inst.color = opt.sphere_tint ? *opt.sphere_tint : sc.color(values[i]);
       inst.id = static_cast<uint32_t>(i);
       scene.spheres.push_back(inst);
     }
-    if (opt.color_bar) scene.color_bars.push_back(sc);
+    if (opt.color_bar && !opt.sphere_tint) scene.color_bars.push_back(sc);
   }
   if (opt.view != View::Spheres) add_chains(s, opt, mean_radius, scene);
 

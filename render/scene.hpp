@@ -41,6 +41,9 @@ struct SceneOptions {
   std::optional<double> color_min, color_max;
   // Spheres are shrunk in the "both" view so the chains between centres show.
   float both_sphere_scale = 0.45f;
+  // Every sphere in this one colour, no sphere colour bar (the force chains carry the
+  // colour: the run movie's look, theme.muted_sphere); unset: coloured by `color`.
+  std::optional<Color> sphere_tint;
   // Force chains: only contacts with fn >= chain_threshold * mean fn (and fn > 0) are drawn.
   double chain_threshold = 1.0;
   // Force at which a chain is chain_width wide; 0 = the largest fn in the snapshot.

@@ -42,6 +42,8 @@ struct Theme {
   // The part of the force-chain map (inferno) used: its near-black start vanishes on a
   // dark page, its pale-yellow end on a light one.
   float chain_map_from, chain_map_to;
+  // Spheres drawn in one quiet colour under the force chains (the run movie's look).
+  Color muted_sphere = Color{0.50f, 0.53f, 0.58f, 1.0f};
 };
 
 // Exactly the colours of the studio and of every picture made before themes existed.
@@ -96,7 +98,8 @@ inline constexpr Theme kLightTheme{
     Color{1, 1, 1, 0.80f},
     Color{0.25f, 0.25f, 0.28f, 1.0f},
     0.0f,
-    0.85f};
+    0.85f,
+    Color{0.80f, 0.82f, 0.85f, 1.0f}};
 
 inline constexpr std::array<const Theme*, 2> kThemes{&kDarkTheme, &kLightTheme};
 

@@ -1,6 +1,6 @@
-// `triax plot PATH --out FIG.png|FIG.svg [--what ...] [--size WxH]`: the studio's plots
-// of a run, a series, a sweep or a calibration as a figure file, drawn off-screen with the
-// studio's plot code (no display, no GL): PNG through the software rasteriser of
+// `triax plot PATH --out FIG.png|FIG.svg [--what ...] [--size WxH] [--theme light|dark]`: the
+// studio's plots of a run, a series, a sweep or a calibration as a figure file, drawn off-screen
+// with the studio's plot code (no display, no GL): PNG through the software rasteriser of
 // app/plots/figure_raster.hpp, SVG with one <polyline> per curve.
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -14,6 +14,7 @@
 #include "app/plots/figure_raster.hpp"
 #include "app/plots/figures.hpp"
 #include "render/image.hpp"
+#include "render/theme.hpp"
 
 namespace fs = std::filesystem;
 
@@ -21,7 +22,7 @@ namespace triax {
 namespace {
 
 struct PlotCommandOptions {
-  std::string path, out, what, size = "1600x1000", assets;
+  std::string path, out, what, size = "1600x1000", assets, theme = "dark";
 };
 
 int fail(int code, const std::string& msg) {
@@ -42,6 +43,8 @@ int run_plot(const PlotCommandOptions& o) {
     if (w < 200 || h < 150 || w > 8192 || h > 8192)
       return fail(2, "--size '" + o.size + "': width in 200..8192 and height in 150..8192");
   }
+  const render::Theme* theme = render::find_theme(o.theme);
+  if (!theme) return fail(2, "--theme '" + o.theme + "': expected one of " + render::theme_names());
   const std::string ext = fs::path(o.out).extension().string();
   if (ext != ".png" && ext != ".svg")
     return fail(2, "--out '" + o.out + "': the file name must end in .png or .svg");
@@ -95,16 +98,16 @@ int run_plot(const PlotCommandOptions& o) {
     const float m = fig.font_size();
     const Rect r{m * 0.6f, m * 0.6f, w - m * 0.6f, h - m * 0.6f};
     try {
-      if (what == "curves") draw_curves(cv, r, series, refs, sym);
-      if (what == "mohr") draw_mohr(cv, r, series, refs, sym);
-      if (what == "macro") draw_macro(cv, r, series, refs, sym);
-      if (what == "fabric") draw_fabric(cv, r, series, sym);
-      if (what == "sweep") draw_sweep(cv, r, tab, sym);
+      if (what == "curves") draw_curves(cv, r, series, refs, sym, {}, *theme);
+      if (what == "mohr") draw_mohr(cv, r, series, refs, sym, *theme);
+      if (what == "macro") draw_macro(cv, r, series, refs, sym, *theme);
+      if (what == "fabric") draw_fabric(cv, r, series, sym, *theme);
+      if (what == "sweep") draw_sweep(cv, r, tab, sym, *theme);
       if (what == "calibration") {
         if (cal)
-          draw_calibration(cv, r, *cal, refs, sym);
+          draw_calibration(cv, r, *cal, refs, sym, *theme);
         else
-          draw_calibration(cv, r, tab, sym);
+          draw_calibration(cv, r, tab, sym, *theme);
       }
     } catch (const std::exception& e) {
       error = e.what();
@@ -114,11 +117,11 @@ int run_plot(const PlotCommandOptions& o) {
     if (!fs::path(o.out).parent_path().empty())
       fs::create_directories(fs::path(o.out).parent_path());
     if (ext == ".png") {
-      const render::Image img = fig.raster(w, h, kWindowBackground, draw);
+      const render::Image img = fig.raster(w, h, packed(theme->background), draw);
       if (!error.empty()) return fail(2, error);
       render::write_png(o.out, img);
     } else {
-      const std::string doc = fig.svg(w, h, kWindowBackground, draw);
+      const std::string doc = fig.svg(w, h, packed(theme->background), draw);
       if (!error.empty()) return fail(2, error);
       write_text_file(o.out, doc);
     }
@@ -150,6 +153,9 @@ void add_plot_command(CLI::App& app) {
                   "phi, psi against sigma3) | fabric | sweep | calibration");
   sub->add_option("--size", opts->size, "figure size WxH in pixels (SVG: user units)")
       ->capture_default_str();
+  sub->add_option("--theme", opts->theme,
+                  "light (dark ink on white: papers, slides) | dark (the studio's)")
+      ->capture_default_str();
   sub->add_option("--assets", opts->assets,
                   "assets/ directory holding reference/*.csv (default: found)");
   sub->footer(
@@ -157,7 +163,8 @@ void add_plot_command(CLI::App& app) {
       "  triax plot out/quick --out fig/curves.png\n"
       "  triax plot out/series --what mohr --out fig/mohr.svg\n"
       "  triax plot out/series --what macro --out fig/macro.png --size 1600x1000\n"
-      "  triax plot out/sweep --out fig/sweep.png");
+      "  triax plot out/sweep --out fig/sweep.png\n"
+      "  triax plot out/quick --theme light --out fig/curves_light.svg");
   sub->callback([opts]() {
     const int code = run_plot(*opts);
     if (code != 0) throw CLI::RuntimeError(code);

@@ -71,6 +71,8 @@ int run_render_command(const RenderCommandOptions& o) {
   if (!o.second.empty() && !o.side_by_side) return fail(2, "two results files need --side-by-side");
   if (o.side_by_side && o.second.empty()) return fail(2, "--side-by-side needs A.h5 and B.h5");
   if (o.cut && (*o.cut < -1 || *o.cut > 1)) return fail(2, "--cut must be in -1..1");
+  const Theme* theme = find_theme(o.theme);
+  if (!theme) return fail(2, "unknown --theme '" + o.theme + "' (" + theme_names() + ")");
   if (o.with_plots || o.side_by_side) return run_render_panels(o);
 
   // Every read this command will make, first in a child process: a file that crashes the
@@ -107,6 +109,11 @@ int run_render_command(const RenderCommandOptions& o) {
   ro.out_dir = o.no_png ? std::string() : o.out_dir;
   ro.movie_path = o.movie;
   ro.backend = *backend;
+  ro.scene.theme = theme;
+  if (o.chains) {
+    apply_chains_look(ro.scene, *theme);
+    ro.view = View::Both;
+  }
   if (o.cut) ro.cut = static_cast<float>(*o.cut);
   ro.orbit_deg_per_frame =
       static_cast<float>(picks.size() > 1 ? o.orbit_deg / (picks.size() - 1) : 0.0);
@@ -200,6 +207,13 @@ void add_render_command(CLI::App& app) {
                   "camera, moved by F in -1..1 (0: through the centre)")
       ->expected(0, 1)
       ->default_str("0");
+  sub->add_flag("--chains", opts->chains,
+                "the look of `triax run --movie`: the spheres small and in one quiet colour "
+                "under wide force chains coloured by |Fn| (implies --view both)");
+  sub->add_option("--theme", opts->theme,
+                  "light (dark ink on white: papers, slides) | dark (the studio's): the view's "
+                  "background, its text and colour bars, and the plots of --with-plots")
+      ->capture_default_str();
   sub->callback([opts, inputs]() {
     opts->results = inputs->at(0);
     if (inputs->size() > 1) opts->second = inputs->at(1);

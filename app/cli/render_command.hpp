@@ -23,11 +23,23 @@ struct RenderCommandOptions {
   bool no_png = false;             // movie only
   std::string backend = "osmesa";  // osmesa | null (tests)
   // Movies that explain themselves (render_panels.cpp):
-  std::string second;         // B.h5 of --side-by-side
-  bool with_plots = false;    // q-eps1 and epsv-eps1 beside the view, a marker on the curve
-  bool side_by_side = false;  // two runs in step (by axial strain), each labelled
-  std::optional<double> cut;  // the studio's cut-away (-1..1, 0: through the centre)
+  std::string second;          // B.h5 of --side-by-side
+  bool with_plots = false;     // q-eps1 and epsv-eps1 beside the view, a marker on the curve
+  bool side_by_side = false;   // two runs in step (by axial strain), each labelled
+  std::optional<double> cut;   // the studio's cut-away (-1..1, 0: through the centre)
+  std::string theme = "dark";  // light | dark (render/theme.hpp): view, overlay and plots
+  // The look of `triax run --movie` (the "both" view): small spheres in the theme's quiet
+  // colour under wide force chains coloured by |Fn|, so the chains read at 1280x720.
+  bool chains = false;
+  bool quiet = false;  // no progress lines (the composed movies)
 };
+
+// The scene styling of RenderCommandOptions::chains (render_panels.cpp).
+namespace render {
+struct SceneOptions;
+struct Theme;
+}  // namespace render
+void apply_chains_look(render::SceneOptions& scene, const render::Theme& theme);
 
 // The composed movies (--with-plots, --side-by-side); same codes as run_render_command.
 int run_render_panels(const RenderCommandOptions& options);

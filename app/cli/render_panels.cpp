@@ -75,6 +75,14 @@ std::string run_label(const std::string& tag, const Input& in, double beta, bool
 
 }  // namespace
 
+void apply_chains_look(render::SceneOptions& sc, const render::Theme& theme) {
+  sc.both_sphere_scale = 0.35f;
+  sc.sphere_tint = theme.muted_sphere;
+  sc.chain_width = 1.0f;
+  sc.chain_min_width = 0.15f;
+  sc.chain_threshold = 1.0;
+}
+
 int run_render_panels(const RenderCommandOptions& o) {
   using namespace triax::render;
   const bool two = o.side_by_side;
@@ -82,6 +90,8 @@ int run_render_panels(const RenderCommandOptions& o) {
   in[0].path = o.results;
   if (two) in[1].path = o.second;
   std::vector<double> betas;
+  const render::Theme& theme = render::theme_by_name(o.theme);  // checked by the caller
+  const plots::Color page = plots::packed(theme.background);
   try {
     for (auto& x : in) {
       x.reader = std::make_unique<ResultsReader>(x.path);
@@ -118,7 +128,7 @@ int run_render_panels(const RenderCommandOptions& o) {
   try {
     for (size_t i = 0; i < in.size(); ++i) {
       RecorderOptions ro;
-      ro.view = *parse_view(o.view);
+      ro.view = o.chains ? View::Both : *parse_view(o.view);
       ro.color = *parse_color_mode(o.color);
       ro.width = W;
       ro.height = H;
@@ -126,6 +136,8 @@ int run_render_panels(const RenderCommandOptions& o) {
       ro.view_height = view_h - caption_h;
       ro.fps = o.fps;
       ro.backend = *parse_backend(o.backend);
+      ro.scene.theme = &theme;
+      if (o.chains) apply_chains_look(ro.scene, theme);
       ro.render_only = i > 0;  // the first recorder writes the composed frames
       ro.out_dir = i == 0 && !o.no_png ? o.out_dir : std::string();
       ro.movie_path = i == 0 ? o.movie : std::string();
@@ -147,10 +159,11 @@ int run_render_panels(const RenderCommandOptions& o) {
     return fail(2, e.what());
   }
   const bool tty = ::isatty(STDERR_FILENO);
-  std::fprintf(stderr, "triax render: %zu frames from %zu snapshots%s, %dx%d, %s%s%s\n",
-               picks.size(), in[0].n, two ? " (B in step by axial strain)" : "", W, H,
-               two ? "side by side" : "with plots", o.movie.empty() ? "" : ", movie ",
-               o.movie.c_str());
+  if (!o.quiet)
+    std::fprintf(stderr, "triax render: %zu frames from %zu snapshots%s, %dx%d, %s%s%s\n",
+                 picks.size(), in[0].n, two ? " (B in step by axial strain)" : "", W, H,
+                 two ? "side by side" : "with plots", o.movie.empty() ? "" : ", movie ",
+                 o.movie.c_str());
   const auto t0 = std::chrono::steady_clock::now();
   try {
     for (size_t f = 0; f < picks.size(); ++f) {
@@ -168,7 +181,7 @@ int run_render_panels(const RenderCommandOptions& o) {
         }
         snaps.push_back(in[1].reader->snapshot(best));
       }
-      Image frame = blank(W, H, plots::kWindowBackground);
+      Image frame = blank(W, H, page);
       std::vector<std::optional<plots::CurveMarker>> markers;
       for (size_t i = 0; i < snaps.size(); ++i) {
         const Image view = recs[i]->render(snaps[i]);
@@ -181,37 +194,37 @@ int run_render_panels(const RenderCommandOptions& o) {
       plots::CurvesOptions co;
       co.stacked = !two;
       co.markers = markers;
-      const Image panel = fig.raster(pw, ph, plots::kWindowBackground, [&](plots::Canvas& cv) {
+      const Image panel = fig.raster(pw, ph, page, [&](plots::Canvas& cv) {
         plots::draw_curves(cv, {lh * 0.4f, lh * 0.4f, pw - lh * 0.4f, ph - lh * 0.4f}, series, refs,
-                           sym, co);
+                           sym, co, theme);
       });
       blit(frame, panel, px, py);
       if (two) {  // the captions above the views
-        const Image cap =
-            fig.raster(W, caption_h, plots::kWindowBackground, [&](plots::Canvas& cv) {
-              for (size_t i = 0; i < 2; ++i) {
-                const std::string& s = series.runs[i].label;
-                const float x =
-                    static_cast<float>(i * view_w) + (view_w - cv.text_size(s).x) * 0.5f;
-                cv.text({x, lh * 0.3f}, plots::palette_color(static_cast<int>(i)), s);
-              }
-            });
+        const Image cap = fig.raster(W, caption_h, page, [&](plots::Canvas& cv) {
+          for (size_t i = 0; i < 2; ++i) {
+            const std::string& s = series.runs[i].label;
+            const float x = static_cast<float>(i * view_w) + (view_w - cv.text_size(s).x) * 0.5f;
+            cv.text({x, lh * 0.3f}, plots::palette_color(theme, static_cast<int>(i)), s);
+          }
+        });
         blit(frame, cap, 0, 0);
       }
       recs[0]->write(frame);
-      if (tty || f + 1 == picks.size() || f % 10 == 0)
+      if (!o.quiet && (tty || f + 1 == picks.size() || f % 10 == 0))
         std::fprintf(stderr, "%sframe %zu/%zu  eps1 %.2f %%%s", tty ? "\r" : "", f + 1,
                      picks.size(), 100 * snaps[0].test.axial_strain, tty ? "   " : "\n");
     }
-    if (tty) std::fprintf(stderr, "\n");
+    if (tty && !o.quiet) std::fprintf(stderr, "\n");
     recs[0]->finish();
   } catch (const std::exception& e) {
     return fail(1, e.what());
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::fprintf(stderr, "triax render: wrote %zu frames in %.1f s%s%s%s%s\n", recs[0]->frames(),
-               secs, o.out_dir.empty() || o.no_png ? "" : " to ", o.no_png ? "" : o.out_dir.c_str(),
-               o.movie.empty() ? "" : " and ", o.movie.c_str());
+  if (!o.quiet)
+    std::fprintf(stderr, "triax render: wrote %zu frames in %.1f s%s%s%s%s\n", recs[0]->frames(),
+                 secs, o.out_dir.empty() || o.no_png ? "" : " to ",
+                 o.no_png ? "" : o.out_dir.c_str(), o.movie.empty() ? "" : " and ",
+                 o.movie.c_str());
   return 0;
 }
 

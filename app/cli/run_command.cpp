@@ -2,16 +2,19 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "app/cli/checkpoint_options.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/config_options.hpp"
 #include "app/cli/interrupt_flag.hpp"
+#include "app/cli/render_command.hpp"
 #include "app/cli/run_session.hpp"
 #include "app/formats/results_file.hpp"
 #include "engine/packing_io.hpp"
 #include "render/movie_writer.hpp"
+#include "render/theme.hpp"
 
 namespace triax {
 
@@ -20,6 +23,7 @@ struct RunOptions {
   ConfigOptions config;
   std::string out;
   std::string movie;
+  std::string theme = "dark";
   bool quiet = false;
   std::string checkpoint_every;
 };
@@ -44,6 +48,22 @@ static void apply_movie_snapshot_interval(TriaxConfig& cfg) {
       std::max(cfg.test.record_interval, cfg.test.axial_strain_max / kMovieSnapshots);
   if (cfg.test.snapshot_interval <= 0 || cfg.test.snapshot_interval > want)
     cfg.test.snapshot_interval = want;
+}
+
+// The movie of `triax run --movie`: once the run has stored its snapshots, the composed
+// view of `triax render --with-plots --chains` (render_panels.cpp): the 3-D view beside
+// q-eps1 and epsv-eps1 with a marker at each frame's state and the lab's references.
+int write_run_movie(const std::string& out_dir, const std::string& movie, const std::string& theme,
+                    bool quiet) {
+  RenderCommandOptions ro;
+  ro.results = (std::filesystem::path(out_dir) / "results.h5").string();
+  ro.movie = movie;
+  ro.with_plots = true;
+  ro.chains = true;
+  ro.no_png = true;
+  ro.theme = theme;
+  ro.quiet = quiet;
+  return run_render_panels(ro);
 }
 
 int run_one(const TriaxConfig& cfg, const SessionOptions& so) {
@@ -84,19 +104,41 @@ void add_run_command(CLI::App& app) {
       "(results so far written), 1 other failure.");
   add_config_options(*cmd, opt->config);
   cmd->add_option("-o,--out", opt->out, "Output directory")->required();
-  cmd->add_option("--movie", opt->movie, "Also render an H.264 movie of the run (off-screen)");
+  cmd->add_option("--movie", opt->movie,
+                  "Also render an H.264 movie of the run (off-screen): the 3-D view with the "
+                  "force chains beside the q-eps1 and epsv-eps1 curves, a marker moving along "
+                  "them");
+  cmd->add_option("--theme", opt->theme, "the movie's look: light | dark")->capture_default_str();
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
   add_checkpoint_option(*cmd, opt->checkpoint_every);
   cmd->callback([opt]() {
     TriaxConfig cfg = load_config_or_exit(opt->config);
-    if (!opt->movie.empty()) apply_movie_snapshot_interval(cfg);
+    if (!render::find_theme(opt->theme)) {
+      std::fprintf(stderr, "triax run: error: unknown --theme '%s' (%s)\n", opt->theme.c_str(),
+                   render::theme_names().c_str());
+      throw CLI::RuntimeError(2);
+    }
+    if (!opt->movie.empty()) {
+      // Refused before the run, not after it: the movie is made from its snapshots.
+      if (!render::find_executable("ffmpeg")) {
+        std::fprintf(stderr,
+                     "triax run: error: --movie: 'ffmpeg' was not found on PATH; install ffmpeg "
+                     "(apt-get install ffmpeg)\n");
+        throw CLI::RuntimeError(2);
+      }
+      apply_movie_snapshot_interval(cfg);
+    }
     SessionOptions so;
     so.checkpoint = checkpoint_policy_or_exit(opt->checkpoint_every);
     so.out_dir = opt->out;
-    so.movie = opt->movie;
     so.quiet = opt->quiet;
     so.interrupted = &install_interrupt_flag();
-    const int code = run_one(cfg, so);
+    int code = run_one(cfg, so);
+    // A run stopped early (3) still gets the movie of what it recorded.
+    if (!opt->movie.empty() && (code == 0 || code == 3)) {
+      const int m = write_run_movie(opt->out, opt->movie, opt->theme, opt->quiet);
+      if (m != 0 && code == 0) code = m;
+    }
     if (code != 0) throw CLI::RuntimeError(code);
   });
 }

@@ -16,9 +16,16 @@
 
 namespace triax::plots::figure_parts {
 
-constexpr Color kLab = rgba(240, 150, 40);  // the studio's colours for the references
-constexpr Color kPaper = rgba(0, 200, 130);
-constexpr Color kGreyKey = rgba(190, 190, 190);
+// The references' colours: the lab's points, paper Table 3, the grey keys of the shapes.
+inline Color lab_color(const render::Theme& t) {
+  return packed(t.lab);
+}
+inline Color paper_color(const render::Theme& t) {
+  return packed(t.paper);
+}
+inline Color key_color(const render::Theme& t) {
+  return packed(t.reference_key);
+}
 
 // Storage the series' spans point into while a figure is drawn (deque: stable addresses).
 struct Columns {
@@ -35,8 +42,8 @@ inline std::string fmt(const char* f, double v) {
   return b;
 }
 
-inline Color run_color(const SeriesData& s, size_t i) {
-  return s.runs.size() == 1 ? palette_color(0) : palette_color(static_cast<int>(i));
+inline Color run_color(const SeriesData& s, size_t i, const render::Theme& t) {
+  return s.runs.size() == 1 ? palette_color(t, 0) : palette_color(t, static_cast<int>(i));
 }
 
 inline PlotSeries series(std::string label, std::span<const double> x, std::span<const double> y,

@@ -36,20 +36,27 @@ struct CurvesOptions {
   std::span<const std::optional<CurveMarker>> markers;
 };
 
+// Every figure takes the colours of `theme` (render/theme.hpp; the page itself is the
+// caller's: FigureContext::raster/svg with packed(theme.background)).
+using render::kDarkTheme;
+using render::Theme;
 void draw_curves(Canvas& cv, const Rect& r, const SeriesData& s, const References& refs,
-                 const Symbols& sym, const CurvesOptions& o = {});
+                 const Symbols& sym, const CurvesOptions& o = {}, const Theme& theme = kDarkTheme);
 void draw_mohr(Canvas& cv, const Rect& r, const SeriesData& s, const References& refs,
-               const Symbols& sym);
+               const Symbols& sym, const Theme& theme = kDarkTheme);
 void draw_macro(Canvas& cv, const Rect& r, const SeriesData& s, const References& refs,
-                const Symbols& sym);
-void draw_fabric(Canvas& cv, const Rect& r, const SeriesData& s, const Symbols& sym);
+                const Symbols& sym, const Theme& theme = kDarkTheme);
+void draw_fabric(Canvas& cv, const Rect& r, const SeriesData& s, const Symbols& sym,
+                 const Theme& theme = kDarkTheme);
 // The swept key: the first key column (a name with a '.', e.g. material.beta) whose values
 // differ; another varying key, if any, makes one line per value. Throws FigureDataError
 // when the table has no macro column or no varying key.
-void draw_sweep(Canvas& cv, const Rect& r, const Table& t, const Symbols& sym);
-void draw_calibration(Canvas& cv, const Rect& r, const Table& t, const Symbols& sym);
+void draw_sweep(Canvas& cv, const Rect& r, const Table& t, const Symbols& sym,
+                const Theme& theme = kDarkTheme);
+void draw_calibration(Canvas& cv, const Rect& r, const Table& t, const Symbols& sym,
+                      const Theme& theme = kDarkTheme);
 void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const References& refs,
-                      const Symbols& sym);
+                      const Symbols& sym, const Theme& theme = kDarkTheme);
 
 // The azimuth rose of contact normals (directions: bins over 0-180 deg are mirrored).
 // The first histogram is filled, the others outlined in their colours.
@@ -59,7 +66,8 @@ struct RoseSeries {
   std::string label;
 };
 void draw_rose(Canvas& cv, const Rect& r, std::span<const RoseSeries> series,
-               const std::string& title, const PlotTheme& theme = {});
+               const std::string& title, const PlotTheme& theme = {},
+               Color rings = rgba(255, 255, 255, 40));
 
 // Cells of a cols x rows grid inside r, `gap` pixels apart, row by row.
 std::vector<Rect> grid_cells(const Rect& r, int cols, int rows, float gap);

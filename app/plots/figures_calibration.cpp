@@ -22,7 +22,7 @@ void group_panel(
     Canvas& cv, const Rect& cell, const std::string& title, const std::string& x_label,
     const std::string& y_label,
     const std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>>& groups,
-    bool legend, const std::string& empty_note = "no completed test") {
+    bool legend, const Theme& th, const std::string& empty_note = "no completed test") {
   const Sizes sz(cv);
   Columns store;
   std::vector<PlotSeries> ser;
@@ -36,7 +36,7 @@ void group_panel(
       allx.push_back(a), ally.push_back(b);
     }
     ser.push_back(series(groups[g].first, store.add(std::move(xs)), store.add(std::move(ys)),
-                         palette_color(static_cast<int>(g)), SeriesStyle::LineMarkers,
+                         palette_color(th, static_cast<int>(g)), SeriesStyle::LineMarkers,
                          MarkerShape::Circle, sz.line(1.5f), sz.line(3.5f)));
   }
   PlotOptions o;
@@ -49,15 +49,15 @@ void group_panel(
     o.x_range = padded(data_range(allx, false), 0.08);
     o.y_range = padded(data_range(ally, false), 0.12);
   }
-  draw_plot(cv, cell, o, ser);
+  draw_plot(cv, cell, o, ser, nullptr, plot_theme(th));
 }
 
 }  // namespace
 
 void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const References& refs,
-                      const Symbols& sym) {
+                      const Symbols& sym, const Theme& th) {
   const float lh = cv.line_height();
-  cv.text({r.x0 + 4, r.y0}, rgba(255, 255, 255),
+  cv.text({r.x0 + 4, r.y0}, packed(th.text),
           "calibration " + d.dir + ": " + std::to_string(d.evaluations.rows.size()) + " DEM tests" +
               (d.candidates ? ", " + std::to_string(d.candidates->rows.size()) + " candidates"
                             : std::string()));
@@ -94,7 +94,7 @@ void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const
     }
     group_panel(cv, cells[0], "error against candidate", "candidate",
                 "log10 objective (0: at tolerance)", {{"candidate", all}, {"best so far", best}},
-                true);
+                true, th);
   }
   // 2-6. The paper's Fig. 11 at the result: one parameter moved alone (the sensitivity runs,
   // moved_key = that key, plus the centre), one line per sigma3.
@@ -157,7 +157,7 @@ void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const
     std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>> groups;
     for (auto& [s3, pts] : by_sigma3)
       groups.push_back({sym.sigma3() + fmt(" = %.0f kPa", s3), std::move(pts)});
-    group_panel(cv, cells[k + 1], f.title, f.x_label, f.y_label, groups, true,
+    group_panel(cv, cells[k + 1], f.title, f.x_label, f.y_label, groups, true, th,
                 d.sensitivity ? "no completed test" : "no sensitivity runs");
   }
   // 7. The verification series over the lab values (the studio's reference lines).
@@ -169,9 +169,9 @@ void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const
       over.lab = d.target_rows ? *d.target_rows : ReferenceSet{};
       over.lab.name = "target " + std::filesystem::path(d.target).filename().string();
     }
-    draw_curves(cv, bottom, d.verification, over, sym);
+    draw_curves(cv, bottom, d.verification, over, sym, {}, th);
   } else {
-    cv.text({bottom.x0 + 4, bottom.y0 + lh}, rgba(200, 200, 200),
+    cv.text({bottom.x0 + 4, bottom.y0 + lh}, packed(th.muted_text),
             "no verification series (the calibration was stopped before it)");
   }
 }

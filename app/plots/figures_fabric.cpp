@@ -15,17 +15,21 @@ namespace triax::plots {
 using namespace figure_parts;
 
 void draw_rose(Canvas& cv, const Rect& rc, std::span<const RoseSeries> ser,
-               const std::string& title, const PlotTheme& th) {
+               const std::string& title, const PlotTheme& th, Color rings) {
   const Pt p0{rc.x0, rc.y0};
   const Pt size{rc.width(), rc.height()};
   const float lh = cv.line_height();
-  const Pt c{p0.x + size.x * 0.5f, p0.y + size.y * 0.5f + lh * 0.5f};
-  const float R = std::min(size.x, size.y - lh * 1.6f) * 0.45f;
+  // The title wraps inside the cell (as a plot's); the rose sits below its lines.
+  const std::vector<std::string> lines = fit_title(cv, title, size.x - 4);
+  const float extra = lh * static_cast<float>(std::max<size_t>(lines.size(), 1) - 1);
+  const Pt c{p0.x + size.x * 0.5f, p0.y + (size.y + extra) * 0.5f + lh * 0.5f};
+  const float R = std::min(size.x, size.y - extra - lh * 1.6f) * 0.45f;
   cv.begin_group("rose", title);
-  cv.text({p0.x + 2, p0.y}, th.text, title);
-  for (float ring : {0.33f, 0.66f, 1.0f}) cv.circle(c, R * ring, rgba(255, 255, 255, 40), 48, 1.0f);
-  cv.line({c.x - R, c.y}, {c.x + R, c.y}, rgba(255, 255, 255, 40));
-  cv.line({c.x, c.y - R}, {c.x, c.y + R}, rgba(255, 255, 255, 40));
+  for (size_t k = 0; k < lines.size(); ++k)
+    cv.text({p0.x + 2, p0.y + lh * static_cast<float>(k)}, th.text, lines[k]);
+  for (float ring : {0.33f, 0.66f, 1.0f}) cv.circle(c, R * ring, rings, 48, 1.0f);
+  cv.line({c.x - R, c.y}, {c.x + R, c.y}, rings);
+  cv.line({c.x, c.y - R}, {c.x, c.y + R}, rings);
   double fmax = 1e-12;
   std::vector<std::vector<double>> fr;
   for (const auto& s : ser) {
@@ -70,7 +74,7 @@ void draw_rose(Canvas& cv, const Rect& rc, std::span<const RoseSeries> ser,
   cv.text({c.x - lh * 0.25f, c.y - R - lh * 1.1f}, th.text, "z");
   // Legend below the title when several are drawn.
   if (ser.size() > 1) {
-    float y = p0.y + lh * 1.2f;
+    float y = p0.y + lh * 1.2f + extra;
     for (const auto& s : ser) {
       cv.line({p0.x + 4, y + lh * 0.5f}, {p0.x + 4 + lh * 1.4f, y + lh * 0.5f}, s.color, 3);
       cv.text({p0.x + 8 + lh * 1.4f, y}, th.text, s.label);
@@ -80,7 +84,8 @@ void draw_rose(Canvas& cv, const Rect& rc, std::span<const RoseSeries> ser,
   cv.end_group();
 }
 
-void draw_fabric(Canvas& cv, const Rect& r, const SeriesData& s, const Symbols& sym) {
+void draw_fabric(Canvas& cv, const Rect& r, const SeriesData& s, const Symbols& sym,
+                 const Theme& th) {
   const Sizes sz(cv);
   const auto cells = grid_cells(r, 2, 2, cv.line_height());
   // Which fabrics: the final one of each run; a single run also shows its isotropic one.
@@ -94,17 +99,18 @@ void draw_fabric(Canvas& cv, const Rect& r, const SeriesData& s, const Symbols& 
   for (size_t i = 0; i < s.runs.size(); ++i) {
     const RunData& run = s.runs[i];
     if (run.fabric_final)
-      es.push_back(
-          {&*run.fabric_final, single ? "end of the test" : run.label + ", end", run_color(s, i)});
+      es.push_back({&*run.fabric_final, single ? "end of the test" : run.label + ", end",
+                    run_color(s, i, th)});
     if (single && run.fabric_isotropic)
-      es.push_back({&*run.fabric_isotropic, "end of isotropic compression", palette_color(1)});
+      es.push_back({&*run.fabric_isotropic, "end of isotropic compression", palette_color(th, 1)});
   }
   if (es.empty())
     throw FigureDataError("no /fabric in " + (s.runs.empty() ? std::string("?") : s.runs[0].path));
   std::vector<RoseSeries> rs;
   for (const auto& e : es) rs.push_back({&e.f->azimuth, e.color, e.label});
   rs[0].color = (rs[0].color & 0x00FFFFFFu) | (200u << 24);
-  draw_rose(cv, cells[0], rs, "azimuth of contact normals in the x-z plane (axial: y)");
+  draw_rose(cv, cells[0], rs, "azimuth of contact normals in the x-z plane (axial: y)",
+            plot_theme(th), packed(th.ink, 40));
   struct H {
     const Histogram Fabric::*h;
     double scale;
@@ -147,7 +153,7 @@ void draw_fabric(Canvas& cv, const Rect& r, const SeriesData& s, const Symbols& 
     o.legend = es.size() > 1 && k == 0;
     if (hs[k].fixed && first)
       o.x_range = AxisRange{first->lo * hs[k].scale, first->hi * hs[k].scale};
-    draw_plot(cv, cells[k + 1], o, ser);
+    draw_plot(cv, cells[k + 1], o, ser, nullptr, plot_theme(th));
   }
   (void)sym;
 }

@@ -68,7 +68,9 @@ std::vector<Rect> grid_cells(const Rect& r, int cols, int rows, float gap) {
 }
 
 void draw_curves(Canvas& cv, const Rect& r, const SeriesData& s, const References& refs,
-                 const Symbols& sym, const CurvesOptions& o) {
+                 const Symbols& sym, const CurvesOptions& o, const Theme& th) {
+  const Color kLab = lab_color(th), kPaper = paper_color(th), kGreyKey = key_color(th);
+  const Color ink = packed(th.ink);
   const Sizes sz(cv);
   Columns cols;
   std::vector<PlotSeries> q, v;
@@ -86,7 +88,7 @@ void draw_curves(Canvas& cv, const Rect& r, const SeriesData& s, const Reference
       yv.push_back(p.epsv);
     }
     const auto xs = cols.add(std::move(x));
-    const Color c = run_color(s, i);
+    const Color c = run_color(s, i, th);
     q.push_back(series(run.label, xs, cols.add(std::move(yq)), c, SeriesStyle::Line,
                        MarkerShape::Circle, sz.line(2.0f)));
     v.push_back(series(run.label, xs, cols.add(std::move(yv)), c, SeriesStyle::Line,
@@ -102,7 +104,7 @@ void draw_curves(Canvas& cv, const Rect& r, const SeriesData& s, const Reference
         xv.push_back(m.eps1[k]), yv.push_back(m.epsv[k]);
     }
     const std::string label = "measured " + fmt("%.0f kPa", s.runs[i].sigma3 / 1e3);
-    const Color c = single ? kLab : run_color(s, i);
+    const Color c = single ? kLab : run_color(s, i, th);
     if (!xq.empty())
       q.push_back(series(label, cols.add(std::move(xq)), cols.add(std::move(yq)), c,
                          SeriesStyle::Markers, MarkerShape::Diamond, 1, sz.line(4.0f)));
@@ -113,8 +115,8 @@ void draw_curves(Canvas& cv, const Rect& r, const SeriesData& s, const Reference
   if (o.references) {
     for (size_t i = 0; i < s.runs.size(); ++i) {
       const RunData& run = s.runs[i];
-      const Color cl = single ? kLab : run_color(s, i);
-      const Color cp = single ? kPaper : run_color(s, i);
+      const Color cl = single ? kLab : run_color(s, i, th);
+      const Color cp = single ? kPaper : run_color(s, i, th);
       reference_series(cols, refs.paper, run, x_end, cp, MarkerShape::Square,
                        single ? ref_label(refs.paper, run.sigma3) : "", sz, q, v);
       reference_series(cols, refs.lab, run, x_end, cl, MarkerShape::Diamond,
@@ -133,13 +135,13 @@ void draw_curves(Canvas& cv, const Rect& r, const SeriesData& s, const Reference
     if (!o.markers[i]) continue;
     const CurveMarker& m = *o.markers[i];
     const auto mx = cols.add({m.eps1});
-    q.push_back(series("", mx, cols.add({m.q}), rgba(255, 255, 255), SeriesStyle::Markers,
-                       MarkerShape::Circle, 1, sz.line(6.0f)));
-    q.push_back(series("", mx, cols.add({m.q}), run_color(s, i), SeriesStyle::Markers,
+    q.push_back(series("", mx, cols.add({m.q}), ink, SeriesStyle::Markers, MarkerShape::Circle, 1,
+                       sz.line(6.0f)));
+    q.push_back(series("", mx, cols.add({m.q}), run_color(s, i, th), SeriesStyle::Markers,
                        MarkerShape::Circle, 1, sz.line(4.0f)));
-    v.push_back(series("", mx, cols.add({m.epsv}), rgba(255, 255, 255), SeriesStyle::Markers,
-                       MarkerShape::Circle, 1, sz.line(6.0f)));
-    v.push_back(series("", mx, cols.add({m.epsv}), run_color(s, i), SeriesStyle::Markers,
+    v.push_back(series("", mx, cols.add({m.epsv}), ink, SeriesStyle::Markers, MarkerShape::Circle,
+                       1, sz.line(6.0f)));
+    v.push_back(series("", mx, cols.add({m.epsv}), run_color(s, i, th), SeriesStyle::Markers,
                        MarkerShape::Circle, 1, sz.line(4.0f)));
     if (!cursor) cursor = m.eps1;
   }
@@ -161,12 +163,13 @@ void draw_curves(Canvas& cv, const Rect& r, const SeriesData& s, const Reference
   ov.legend = false;
   const float gap = cv.line_height();
   const auto cells = o.stacked ? grid_cells(r, 1, 2, gap * 0.5f) : grid_cells(r, 2, 1, gap);
-  draw_plot(cv, cells[0], oq, q);
-  draw_plot(cv, cells[1], ov, v);
+  draw_plot(cv, cells[0], oq, q, nullptr, plot_theme(th));
+  draw_plot(cv, cells[1], ov, v, nullptr, plot_theme(th));
 }
 
 void draw_mohr(Canvas& cv, const Rect& r, const SeriesData& s, const References& refs,
-               const Symbols& sym) {
+               const Symbols& sym, const Theme& th) {
+  const Color kLab = lab_color(th), kPaper = paper_color(th);
   const Sizes sz(cv);
   Columns cols;
   std::vector<PlotSeries> ser;
@@ -188,7 +191,7 @@ void draw_mohr(Canvas& cv, const Rect& r, const SeriesData& s, const References&
     }
     xmax = std::max(xmax, s1);
     ser.push_back(series(run.label + fmt(", q_peak = %.0f kPa", pk->q / 1e3),
-                         cols.add(std::move(x)), cols.add(std::move(y)), run_color(s, i),
+                         cols.add(std::move(x)), cols.add(std::move(y)), run_color(s, i, th),
                          SeriesStyle::Line, MarkerShape::Circle, sz.line(2.0f)));
   }
   if (xmax <= 0) xmax = 1;
@@ -208,7 +211,7 @@ void draw_mohr(Canvas& cv, const Rect& r, const SeriesData& s, const References&
     return circles.empty() ? MacroParameters::nan : fit_envelope(circles).friction_angle_deg;
   };
   const double phi = s.envelope_phi_deg;
-  envelope(phi, rgba(255, 255, 255), SeriesStyle::Line,
+  envelope(phi, packed(th.ink), SeriesStyle::Line,
            "envelope through the origin: " + sym.phi() + " = " + fmt("%.1f", phi) + sym.deg());
   const double phi_lab = ref_envelope(refs.lab), phi_paper = ref_envelope(refs.paper);
   envelope(phi_lab, kLab, SeriesStyle::DashedLine,
@@ -222,9 +225,8 @@ void draw_mohr(Canvas& cv, const Rect& r, const SeriesData& s, const References&
       x.push_back(ra * std::cos(a1 * k / 24));
       y.push_back(ra * std::sin(a1 * k / 24));
     }
-    PlotSeries arc =
-        series("", cols.add(std::move(x)), cols.add(std::move(y)), rgba(255, 255, 255, 200),
-               SeriesStyle::Line, MarkerShape::Circle, sz.line(1.5f));
+    PlotSeries arc = series("", cols.add(std::move(x)), cols.add(std::move(y)), packed(th.ink, 200),
+                            SeriesStyle::Line, MarkerShape::Circle, sz.line(1.5f));
     arc.hoverable = false;
     ser.push_back(arc);
   }
@@ -236,11 +238,12 @@ void draw_mohr(Canvas& cv, const Rect& r, const SeriesData& s, const References&
   o.y_range = AxisRange{0, x_end * 0.3};
   o.equal_aspect = true;
   o.x_ticks = 8;
-  draw_plot(cv, r, o, ser);
+  draw_plot(cv, r, o, ser, nullptr, plot_theme(th));
 }
 
 void draw_macro(Canvas& cv, const Rect& r, const SeriesData& s, const References& refs,
-                const Symbols& sym) {
+                const Symbols& sym, const Theme& th) {
+  const Color kLab = lab_color(th), kPaper = paper_color(th);
   const Sizes sz(cv);
   struct Panel {
     std::string title, y_label;
@@ -285,9 +288,9 @@ void draw_macro(Canvas& cv, const Rect& r, const SeriesData& s, const References
     };
     ref_points(refs.lab, kLab, MarkerShape::Diamond);
     ref_points(refs.paper, kPaper, MarkerShape::Square);
-    ser.push_back(series("triax", cols.add(std::move(x)), cols.add(std::move(y)), palette_color(0),
-                         SeriesStyle::LineMarkers, MarkerShape::Circle, sz.line(2.0f),
-                         sz.line(5.0f)));
+    ser.push_back(series("triax", cols.add(std::move(x)), cols.add(std::move(y)),
+                         palette_color(th, 0), SeriesStyle::LineMarkers, MarkerShape::Circle,
+                         sz.line(2.0f), sz.line(5.0f)));
     PlotOptions o;
     o.title = panels[k].title + " against " + sym.sigma3();
     o.x_label = "confining pressure " + sym.sigma3() + " [kPa]";
@@ -304,7 +307,7 @@ void draw_macro(Canvas& cv, const Rect& r, const SeriesData& s, const References
     o.y_range = nice_ticks(yr, 5).lo < nice_ticks(yr, 5).hi
                     ? AxisRange{nice_ticks(yr, 5).lo, nice_ticks(yr, 5).hi}
                     : yr;
-    draw_plot(cv, cells[k], o, ser);
+    draw_plot(cv, cells[k], o, ser, nullptr, plot_theme(th));
   }
 }
 

@@ -55,13 +55,14 @@ std::vector<MacroColumn> macro_columns(const Table& t, const Symbols& sym) {
 void draw_columns_against(Canvas& cv, const Rect& r, const Table& t,
                           std::vector<MacroColumn> panels, const std::vector<double>& x,
                           const std::string& x_label, const std::vector<int>& group,
-                          const std::vector<std::string>& group_names, const std::string& title) {
+                          const std::vector<std::string>& group_names, const std::string& title,
+                          const Theme& th) {
   const Sizes sz(cv);
   const int n = static_cast<int>(panels.size());
   const int cols = n <= 1 ? 1 : n <= 4 ? 2 : 3;
   const int rows = (n + cols - 1) / cols;
   const float lh = cv.line_height();
-  cv.text({r.x0 + 4, r.y0}, rgba(255, 255, 255), title);
+  cv.text({r.x0 + 4, r.y0}, packed(th.text), title);
   const auto cells = grid_cells({r.x0, r.y0 + lh * 1.5f, r.x1, r.y1}, cols, rows, lh);
   const int groups = group_names.empty() ? 1 : static_cast<int>(group_names.size());
   for (int k = 0; k < n; ++k) {
@@ -80,7 +81,7 @@ void draw_columns_against(Canvas& cv, const Rect& r, const Table& t,
         ys.push_back(b);
       }
       ser.push_back(series(group_names.empty() ? "" : group_names[g], store.add(std::move(xs)),
-                           store.add(std::move(ys)), palette_color(g), SeriesStyle::LineMarkers,
+                           store.add(std::move(ys)), palette_color(th, g), SeriesStyle::LineMarkers,
                            MarkerShape::Circle, sz.line(2.0f), sz.line(4.5f)));
     }
     PlotOptions o;
@@ -96,13 +97,13 @@ void draw_columns_against(Canvas& cv, const Rect& r, const Table& t,
     std::vector<double> allx;
     for (const auto& se : ser) allx.insert(allx.end(), se.xs.begin(), se.xs.end());
     o.x_range = padded(data_range(allx, false), 0.05);
-    draw_plot(cv, cells[k], o, ser);
+    draw_plot(cv, cells[k], o, ser, nullptr, plot_theme(th));
   }
 }
 
 }  // namespace
 
-void draw_sweep(Canvas& cv, const Rect& r, const Table& t, const Symbols& sym) {
+void draw_sweep(Canvas& cv, const Rect& r, const Table& t, const Symbols& sym, const Theme& th) {
   auto panels = macro_columns(t, sym);
   if (panels.empty())
     throw FigureDataError(t.path + ": no macro column (E, nu, phi, psi, q_peak) in the header");
@@ -147,10 +148,11 @@ void draw_sweep(Canvas& cv, const Rect& r, const Table& t, const Symbols& sym) {
     for (double v : g) group.push_back(std::isfinite(v) ? ids[v] : -1);
   }
   draw_columns_against(cv, r, t, panels, t.numbers(kx), t.header[kx], group, names,
-                       "sweep " + t.path + ": " + std::to_string(t.rows.size()) + " rows");
+                       "sweep " + t.path + ": " + std::to_string(t.rows.size()) + " rows", th);
 }
 
-void draw_calibration(Canvas& cv, const Rect& r, const Table& t, const Symbols& sym) {
+void draw_calibration(Canvas& cv, const Rect& r, const Table& t, const Symbols& sym,
+                      const Theme& th) {
   std::vector<MacroColumn> panels;
   for (size_t c = 0; c < t.header.size(); ++c) {
     const std::string h = t.header[c];
@@ -183,7 +185,7 @@ void draw_calibration(Canvas& cv, const Rect& r, const Table& t, const Symbols& 
   }
   draw_columns_against(
       cv, r, t, panels, x, "evaluation", {}, {},
-      "calibration " + t.path + ": " + std::to_string(t.rows.size()) + " evaluations");
+      "calibration " + t.path + ": " + std::to_string(t.rows.size()) + " evaluations", th);
 }
 
 }  // namespace triax::plots

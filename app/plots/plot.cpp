@@ -5,12 +5,78 @@
 
 namespace triax::plots {
 
+Color packed(const render::Color& c) {
+  return rgba(render::to_byte(c.r), render::to_byte(c.g), render::to_byte(c.b),
+              render::to_byte(c.a));
+}
+
+Color packed(const render::Color& c, unsigned alpha) {
+  return (packed(c) & 0x00FFFFFFu) | (Color(alpha & 0xFF) << 24);
+}
+
+PlotTheme plot_theme(const render::Theme& t) {
+  PlotTheme p;
+  p.text = packed(t.text);
+  p.frame_bg = packed(t.panel);
+  p.grid = packed(t.grid);
+  p.axis = packed(t.axis);
+  p.legend_bg = packed(t.legend_bg);
+  p.cursor = packed(t.cursor);
+  return p;
+}
+
+Color palette_color(const render::Theme& t, int i, int alpha) {
+  return packed(t.series[static_cast<unsigned>(i) % t.series.size()], static_cast<unsigned>(alpha));
+}
+
 Color palette_color(int i, int alpha) {
-  static constexpr unsigned char rgb[][3] = {{86, 180, 233},  {230, 159, 0},   {0, 158, 115},
-                                             {240, 228, 66},  {204, 121, 167}, {213, 94, 0},
-                                             {160, 160, 255}, {180, 220, 120}};
-  const auto& c = rgb[static_cast<unsigned>(i) % 8];
-  return rgba(c[0], c[1], c[2], static_cast<unsigned>(alpha));
+  return palette_color(render::kDarkTheme, i, alpha);
+}
+
+std::vector<std::string> fit_title(const Canvas& cv, const std::string& title, float width,
+                                   int max_lines) {
+  std::vector<std::string> lines;
+  const auto fits = [&](const std::string& s) { return cv.text_size(s).x <= width; };
+  // `s` shortened (UTF-8: whole characters) until s + "…" fits.
+  const auto cut = [&](std::string s) {
+    static const std::string kEllipsis = "…";
+    while (!s.empty() && !fits(s + kEllipsis)) {
+      while (!s.empty() && (static_cast<unsigned char>(s.back()) & 0xC0) == 0x80) s.pop_back();
+      if (!s.empty()) s.pop_back();
+    }
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s.empty() ? std::string() : s + kEllipsis;
+  };
+  std::vector<std::string> words;
+  for (size_t i = 0; i < title.size();) {
+    const size_t j = std::min(title.find(' ', i), title.size());
+    if (j > i) words.push_back(title.substr(i, j - i));
+    i = j + 1;
+  }
+  std::string line;
+  for (size_t w = 0; w < words.size() && max_lines > 0;) {
+    const std::string joined = line.empty() ? words[w] : line + " " + words[w];
+    if (fits(joined)) {
+      line = joined;
+      ++w;
+      continue;
+    }
+    if (static_cast<int>(lines.size()) + 1 == max_lines) {  // the last line: cut the rest
+      std::string rest = joined;
+      for (size_t k = w + 1; k < words.size(); ++k) rest += " " + words[k];
+      lines.push_back(cut(rest));
+      return lines;
+    }
+    if (line.empty()) {  // one word wider than the frame on a line of its own
+      lines.push_back(cut(words[w]));
+      ++w;
+      continue;
+    }
+    lines.push_back(line);
+    line.clear();
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
 }
 
 namespace {
@@ -70,7 +136,10 @@ PlotHover draw_plot(Canvas& cv, const Rect& area, const PlotOptions& opt,
     return p0.x + widest_label(t) + 8 + (opt.y_label.empty() ? 0 : line_h + 4);
   };
   float left = frame_left(yt);
-  const float top = p0.y + (opt.title.empty() ? 4 : line_h + 6);
+  // The title wraps (two lines at most, then an ellipsis) inside the plot's area.
+  const std::vector<std::string> title_lines = fit_title(cv, opt.title, p1.x - p0.x - 4);
+  const float top =
+      p0.y + (title_lines.empty() ? 4 : line_h * static_cast<float>(title_lines.size()) + 6);
   const float right = p1.x - 8;
   const float bottom = p1.y - line_h - 6 - (opt.x_label.empty() ? 0 : line_h + 2);
   if (right - left < 20 || bottom - top < 20) return hover;
@@ -103,9 +172,12 @@ PlotHover draw_plot(Canvas& cv, const Rect& area, const PlotOptions& opt,
 
   cv.begin_group("plot", opt.title.empty() ? opt.y_label : opt.title);
   cv.rect_filled({left, top}, {right, bottom}, th.frame_bg);
-  if (!opt.title.empty()) {
-    const Pt ts = cv.text_size(opt.title);
-    cv.text({(left + right - ts.x) * 0.5f, p0.y + 2}, th.text, opt.title);
+  for (size_t k = 0; k < title_lines.size(); ++k) {
+    // Centred over the frame, moved in where it would pass the area's edges.
+    const float w = cv.text_size(title_lines[k]).x;
+    const float x =
+        std::clamp((left + right - w) * 0.5f, p0.x + 2, std::max(p0.x + 2, p1.x - 2 - w));
+    cv.text({x, p0.y + 2 + line_h * static_cast<float>(k)}, th.text, title_lines[k]);
   }
   for (double v : xt.values) {
     const float x = static_cast<float>(map_linear(v, xt.lo, xt.hi, left, right));

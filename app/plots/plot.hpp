@@ -10,6 +10,7 @@
 
 #include "app/plots/canvas.hpp"
 #include "app/plots/plot_axis.hpp"
+#include "render/theme.hpp"
 
 namespace triax::plots {
 
@@ -49,7 +50,7 @@ struct PlotHover {
   double x = 0, y = 0;  // displayed units
 };
 
-// The colours of the studio's dark theme that a plot uses.
+// The colours a plot uses; the defaults are the studio's (the dark theme).
 struct PlotTheme {
   Color text = rgba(255, 255, 255);
   Color frame_bg = rgba(20, 22, 28);
@@ -58,8 +59,14 @@ struct PlotTheme {
   Color legend_bg = rgba(10, 10, 14, 190);
   Color cursor = rgba(255, 255, 255, 160);
 };
-// The studio's window background (the figures' page colour).
+// The studio's window background (the figures' page colour in the dark theme).
 constexpr Color kWindowBackground = rgba(23, 26, 31);
+
+// A theme colour (render/theme.hpp) in the plots' packed layout.
+Color packed(const render::Color& c);
+Color packed(const render::Color& c, unsigned alpha);
+// The plot colours of a theme (plot_theme(kDarkTheme) is PlotTheme{}).
+PlotTheme plot_theme(const render::Theme& theme);
 
 // Draws the plot in `area`. With `mouse`, returns the series point nearest to it (within
 // 14 px); the caller shows it (the studio as a tooltip).
@@ -67,7 +74,15 @@ PlotHover draw_plot(Canvas& canvas, const Rect& area, const PlotOptions& opt,
                     std::span<const PlotSeries> series, const Pt* mouse = nullptr,
                     const PlotTheme& theme = {});
 
-// A qualitative palette that stays distinct on the dark theme.
+// A qualitative palette that stays distinct on the dark theme (the studio's), and the one
+// of a theme.
 Color palette_color(int i, int alpha = 255);
+Color palette_color(const render::Theme& theme, int i, int alpha = 255);
+
+// The lines of a title that fit `width` at the canvas' font: wrapped at spaces, at most
+// max_lines; a word wider than the width, or what is left after the last line, is cut
+// with an ellipsis so that every line fits.
+std::vector<std::string> fit_title(const Canvas& cv, const std::string& title, float width,
+                                   int max_lines = 2);
 
 }  // namespace triax::plots

@@ -6,3 +6,8 @@ add_test(NAME plots_figures_xdmf_movies
                  ${CMAKE_CURRENT_BINARY_DIR}/plots_figures)
 set_tests_properties(plots_figures_xdmf_movies PROPERTIES TIMEOUT 600
                      ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+
+# The plot layout (titles inside their area) and the figure themes, without a display.
+add_executable(plots_test_plot_layout test_plot_layout.cpp)
+target_link_libraries(plots_test_plot_layout PRIVATE triax_plots GTest::gtest_main)
+gtest_discover_tests(plots_test_plot_layout DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

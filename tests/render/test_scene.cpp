@@ -308,3 +308,54 @@ TEST(Overlay, TextStaysInsideTheFrame) {
   }
   EXPECT_GT(text_width("abc", 2), text_width("abc", 1));
 }
+
+// Wide labels (five significant characters and a sign) and a long title: the bar shrinks
+// or moves in, nothing is cut at the right edge, at a movie's size and a small view's.
+TEST(Overlay, ColorBarLabelsStayInsideTheFrame) {
+  for (const auto [w, h] : {std::pair{1280, 720}, std::pair{704, 720}, std::pair{160, 120}}) {
+    Scene sc;
+    ColorScale wide;
+    wide.title = "pile height above the floor (mm)";
+    wide.min = -0.0123;
+    wide.max = 12345.6;
+    ColorScale plain;
+    plain.title = "radius (mm)";
+    sc.color_bars = {wide, plain};
+    const std::vector<OverlayVertex> v = build_overlay(sc, w, h);
+    ASSERT_FALSE(v.empty());
+    float xmax = 0, ymax = 0;
+    for (const OverlayVertex& p : v) {
+      EXPECT_GE(p.x, 0) << w << "x" << h;
+      EXPECT_GE(p.y, 0) << w << "x" << h;
+      xmax = std::max(xmax, p.x);
+      ymax = std::max(ymax, p.y);
+    }
+    EXPECT_LE(xmax, w) << w << "x" << h;
+    EXPECT_LE(ymax, h) << w << "x" << h;
+    const auto layout = color_bar_layout(sc, w, h);
+    ASSERT_EQ(layout.size(), 2u);
+    for (const ColorBarLayout& b : layout) {
+      EXPECT_GE(b.block_x0, 0);
+      EXPECT_LE(b.block_x1, w);
+      EXPECT_LT(b.bar_x0, b.bar_x1);
+      EXPECT_LT(b.bar_y0, b.bar_y1);
+    }
+    EXPECT_LE(layout[0].block_y1, layout[1].block_y0);  // stacked, not overlapping
+  }
+}
+
+// The overlay's text takes the scene's theme: light ink for dark, dark ink for light.
+TEST(Overlay, TextTakesTheTheme) {
+  for (const Theme* t : {&kDarkTheme, &kLightTheme}) {
+    Snapshot s = four_spheres();
+    SceneOptions o;
+    o.theme = t;
+    const Scene sc = build_scene(s, nullptr, o);
+    EXPECT_EQ(sc.background, t->clear);
+    EXPECT_EQ(sc.box.edge, t->wall_edge);
+    const std::vector<OverlayVertex> v = build_overlay(sc, 640, 360);
+    size_t ink = 0;
+    for (const OverlayVertex& p : v) ink += p.color == t->overlay_text;
+    EXPECT_GT(ink, 100u) << t->name;
+  }
+}
