@@ -24,12 +24,7 @@ using plots::Pt;
 using plots::rgba;
 
 // The colours of a lesson page, from the theme (render/theme.hpp) that the 3-D view uses too.
-Color packed(render::Color c) {
-  auto b = [](float v) {
-    return static_cast<unsigned>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255));
-  };
-  return rgba(b(c.r), b(c.g), b(c.b), b(c.a));
-}
+using plots::packed;
 
 struct Look {
   const render::Theme* theme;
@@ -51,12 +46,7 @@ Look look_for(const std::string& name) {
   l.ok = light ? rgba(0, 130, 60) : rgba(100, 230, 130);
   l.fail = light ? rgba(200, 30, 30) : rgba(255, 100, 100);
   l.closed_form = light ? rgba(190, 110, 0, 240) : rgba(255, 225, 120, 235);  // the studio's
-  l.plot.text = l.text;
-  l.plot.frame_bg = packed(t.panel);
-  l.plot.grid = packed(t.grid);
-  l.plot.axis = packed(t.axis);
-  l.plot.legend_bg = packed(t.legend_bg);
-  l.plot.cursor = packed(t.cursor);
+  l.plot = plots::plot_theme(t);
   return l;
 }
 
@@ -353,7 +343,7 @@ struct LessonMovie::Impl {
       TipCanvas cv(base);
       const float pad = font.font_size() * 0.4f;
       plots::PlotOptions po;
-      po.title = fit(cv, plot.title, pw - 2 * pad - 10);
+      po.title = plot.title;  // draw_plot wraps it to the panel
       po.x_label = plot.x_label;
       po.y_label = plot.y_label;
       po.x_include_zero = po.y_include_zero = false;
