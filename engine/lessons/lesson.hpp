@@ -98,6 +98,12 @@ class Lesson {
   // What the picture shows besides the snapshot's spheres at this step: the board, gravity,
   // forces and moments with their values, a label per body, paths, fits, the framing box.
   virtual LessonScene scene() const = 0;
+  // The pictures a movie shows side by side, in step (one by default: snapshot(), scene()).
+  struct View {
+    Snapshot snapshot;
+    LessonScene scene;
+  };
+  virtual std::vector<View> views() const { return {{snapshot(), scene()}}; }
   // Changes a live parameter from the next step on (a slider). Throws LessonError.
   virtual void set_live(const std::string& key, double value);
   virtual double simulated_time() const = 0;  // s
