@@ -123,7 +123,7 @@ TEST(LessonSceneRender, RollingBallFrameShowsItsFloorAndIsNotBlank) {
   o.spheres.color = ColorMode::Rotation;
   LessonFrameRenderer fr(kW, kH, o);
   const Image img = fr.render(l->snapshot(), l->scene());
-  const Color bg = o.spheres.background;
+  const Color bg = o.spheres.theme->clear;
   int board = 0, not_bg = 0;
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x) {
