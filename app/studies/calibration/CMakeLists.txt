@@ -18,6 +18,7 @@ target_sources(triax_studies PRIVATE
   search/gauss_newton.cpp
   search/space_mapping.cpp
   search/refine.cpp
+  search/design.cpp
   # report
   report/tables.cpp
   report/verification.cpp
