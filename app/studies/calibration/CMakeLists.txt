@@ -19,6 +19,14 @@ target_sources(triax_studies PRIVATE
   search/space_mapping.cpp
   search/refine.cpp
   search/design.cpp
+  # reach: what the targets can be, before the search
+  reach/verdict.cpp
+  reach/response_surface.cpp
+  reach/reach.cpp
+  reach/reach_files.cpp
+  reach/reweight.cpp
+  reach/before_search.cpp
+  reach/study.cpp
   # report
   report/tables.cpp
   report/verification.cpp

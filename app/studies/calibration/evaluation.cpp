@@ -93,6 +93,16 @@ void Evaluation::consider_best(const Candidate& c) {
   if (decisive(c) && (best_any_.id < 0 || c.objective < best_any_.objective)) best_any_ = c;
 }
 
+void Evaluation::rescore() {
+  best_full_ = best_any_ = Candidate{};
+  for (size_t k = 0; k < candidates_.size(); ++k) {
+    std::vector<const TestRecord*> per_row;
+    for (int64_t t : candidate_tests_[k]) per_row.push_back(t >= 0 ? &tests_[t] : nullptr);
+    objective_.score(candidates_[k], per_row);
+    consider_best(candidates_[k]);
+  }
+}
+
 std::vector<Candidate> Evaluation::evaluate(const std::string& phase, const Level& L,
                                             const std::vector<std::vector<double>>& us) {
   const TargetTable& target = objective_.target();
@@ -223,6 +233,7 @@ std::vector<Candidate> Evaluation::evaluate(const std::string& phase, const Leve
   for (size_t k = 0; k < cands.size(); ++k) {
     Candidate& c = cands[k];
     std::vector<const TestRecord*> per_row(target.rows.size(), nullptr);
+    std::vector<int64_t> rows(target.rows.size(), -1);
     for (size_t r = 0; r < target.rows.size(); ++r) {
       int64_t t = test_of[k][r];
       if (t == -1) continue;
@@ -231,6 +242,7 @@ std::vector<Candidate> Evaluation::evaluate(const std::string& phase, const Leve
         t = test_of[js.first][js.second];
       }
       per_row[r] = &tests_[t];
+      rows[r] = t;
     }
     objective_.score(c, per_row);
     consider_best(c);
@@ -243,6 +255,7 @@ std::vector<Candidate> Evaluation::evaluate(const std::string& phase, const Leve
          (long long)c.id, phase.c_str(), L.name.c_str(), xs.c_str(), c.objective, c.max_term,
          b.id >= 0 ? b.objective : kNan, b.id >= 0 ? b.level.c_str() : "-");
     candidates_.push_back(c);
+    candidate_tests_.push_back(std::move(rows));
   }
   if (after_batch) after_batch();
   return cands;

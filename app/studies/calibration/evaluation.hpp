@@ -53,6 +53,9 @@ class Evaluation final : public SearchProblem {
   int64_t runs() const { return runs_; }
   int64_t replayed() const { return replayed_; }
   int64_t reused() const { return reused_; }
+  // Scores every candidate again with the objective as it is now (its weights changed: the
+  // reach lowers those of unreachable targets) and tracks the best anew.
+  void rescore();
   void add_runs(int64_t n) { runs_ += n; }     // tests run outside the batches (verification)
   double elapsed() const { return elapsed_; }  // of the last finished test, all sessions
   double now() const;                          // the calibration clock now
@@ -72,6 +75,7 @@ class Evaluation final : public SearchProblem {
   Log log_;
   std::vector<TestRecord> tests_;
   std::vector<Candidate> candidates_;
+  std::vector<std::vector<int64_t>> candidate_tests_;  // per candidate: tests_ index per row
   Candidate best_full_, best_any_;
   int64_t next_candidate_ = 0;
   int64_t runs_ = 0, replayed_ = 0, reused_ = 0;

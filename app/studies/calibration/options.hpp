@@ -26,6 +26,11 @@ struct CalibrationOptions {
   int refine_evaluations = 60;      // NLopt candidates at most
   bool sensitivity = true;          // after the verification: DIR/figures/sensitivity.csv
   std::vector<std::string> laws;    // --laws: one calibration per contact law, compared
+  // The reach first (app/studies/calibration/reach/): its verdicts before the search, and
+  // unreachable targets' weights lowered to what the model gives unless keep_weights.
+  bool reach = true;
+  bool keep_weights = false;
+  int reach_samples = 0;  // design size; 0: automatic
 
   // -- how this process runs it (not part of the journal's identity)
   int threads_per_test = 0;  // engine threads of each test (0: the config's)

@@ -1,4 +1,6 @@
 // The calibration procedure (paper §6), from the folder's parts; calibration.hpp lists them.
+//   0 reach      a space-filling design at the screen level: what the targets can be
+//                (reach/), unreachable targets' weights lowered before the search
 //   1 elastic    Gauss-Newton on the elastic keys (kn, alpha) against E, nu (screen_elastic)
 //   2 strength   Gauss-Newton on mu, beta, eta against phi, psi (screen)
 //   3 joint      Gauss-Newton on every free key against every measure (screen)
@@ -17,6 +19,7 @@
 #include "app/studies/calibration/levels.hpp"
 #include "app/studies/calibration/objective.hpp"
 #include "app/studies/calibration/parameter_space.hpp"
+#include "app/studies/calibration/reach/before_search.hpp"
 #include "app/studies/calibration/report/report.hpp"
 #include "app/studies/calibration/report/sensitivity.hpp"
 #include "app/studies/calibration/report/tables.hpp"
@@ -96,6 +99,7 @@ class Procedure {
   std::vector<int> elastic_p_, strength_p_, all_p_;
   std::vector<Measure> elastic_m_, strength_m_, all_m_;
   Eigen::MatrixXd jac_;  // the screen level's Jacobian, from the joint phase on
+  ReachBeforeSearch reach_;
 };
 
 TargetTable with_curve_pressures(const CalibrationTargets& t) {
@@ -176,6 +180,14 @@ void Procedure::open() {
   all_m_ = measures_at(levels_->full().elastic);
   if (!levels_->screening())
     log_("no screening level (packing file, or the sample is already small)");
+  // 0 reach: the verdicts before the search; the search's weights from them.
+  reach_ = reach_before_search(*ev_, *levels_, space_, objective_, opt_, dir_, log_);
+  if (reach_.lowered) {
+    objective_ =
+        Objective(*reach_.lowered, curves_, std::max(opt_.elastic_strain, base_.test.small_strain),
+                  base_.test.axial_strain_max);
+    ev_->rescore();
+  }
 }
 
 // 1 elastic: kn sets E nearly linearly, alpha sets nu (paper §6 step 1), at small strain.
@@ -298,6 +310,7 @@ CalibrationOutcome Procedure::finish() {
     // Something usable before the check.
     write_calibrated_toml(rc, space_, best);
     write_report_json(rc, *ev_, best, check.report, false, stopped_by);
+    add_reach_to_report(dir_, reach_);
     check =
         verify(space_.apply(best.x), best.x, objective_, dir_, opt_, evaluator_.workers(), log_);
     ev_->add_runs(check.tests);
@@ -307,6 +320,7 @@ CalibrationOutcome Procedure::finish() {
   write_tables(dir_, *ev_, base_, targets_.origin());
   write_calibrated_toml(rc, space_, best);
   write_report_json(rc, *ev_, best, check.report, check.completed, stopped_by);
+  add_reach_to_report(dir_, reach_);
   out.calibrated = best.x;
   out.runs = ev_->runs();
   out.replayed = ev_->replayed();
