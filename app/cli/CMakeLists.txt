@@ -16,6 +16,7 @@ add_executable(triax
   # many runs (app/studies)
   sweep_command.cpp
   calibrate_command.cpp
+  reach_command.cpp
   # pictures: off-screen frames and movies (a damaged results.h5 read in a child process),
   # figures
   render_command.cpp

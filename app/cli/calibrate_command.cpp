@@ -2,12 +2,14 @@
 // calibrated set with an independent series (app/studies/calibration/calibration.hpp).
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <thread>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/config_options.hpp"
 #include "app/cli/interrupt_flag.hpp"
 #include "app/formats/config_file.hpp"
+#include "app/plots/figures_reach.hpp"
 #include "app/studies/calibration/calibration.hpp"
 #include "app/studies/calibration/farm_evaluator.hpp"
 #include "app/studies/calibration/law_comparison.hpp"
@@ -23,7 +25,20 @@ struct CalibrateArgs {
   ConfigOptions config;
   studies::CalibrationOptions cal;
   bool no_sensitivity = false;
+  bool no_reach = false;
 };
+
+// Where a calibration's reach.json may be: DIR, or DIR/<law>/ for each law of --laws.
+std::vector<std::string> reach_dirs(const studies::CalibrationOptions& co) {
+  std::vector<std::string> out;
+  if (!co.reach) return out;
+  if (co.laws.empty()) out.push_back(co.out_dir);
+  for (const std::string& l : co.laws) out.push_back(co.out_dir + "/" + l);
+  std::erase_if(out, [](const std::string& d) {
+    return !std::filesystem::exists(std::filesystem::path(d) / "reach.json");
+  });
+  return out;
+}
 }  // namespace
 
 void add_calibrate_command(CLI::App& app) {
@@ -90,6 +105,16 @@ void add_calibrate_command(CLI::App& app) {
                   "laws.csv; DIR/calibrated.toml is the better law's). kn and alpha name "
                   "young and poisson for hertz_mindlin")
       ->delimiter(',');
+  cmd->add_flag("--no-reach", args->no_reach,
+                "Skip the reach (a space-filling design at the screen level whose verdicts "
+                "say which targets the free parameters can give; see `triax reach`)");
+  cmd->add_flag("--keep-weights", opt->keep_weights,
+                "Keep the table's weights for targets the reach finds unreachable (default: "
+                "lowered so the nearest attained value counts as one tolerance)");
+  cmd->add_option("--reach-samples", opt->reach_samples,
+                  "Parameter sets of the reach's design (0: 4 per free parameter + 4, at least 8)")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
   cmd->callback([args]() {
     studies::CalibrationOptions& co = args->cal;
@@ -103,6 +128,7 @@ void add_calibrate_command(CLI::App& app) {
     }
     co.config_origin = args->config.file;
     co.sensitivity = !args->no_sensitivity;
+    co.reach = !args->no_reach;
     // J tests at once share the cores: each gets cores/J engine threads unless -j says.
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     co.threads_per_test =
@@ -142,6 +168,11 @@ void add_calibrate_command(CLI::App& app) {
       std::fprintf(stderr, "triax: calibration failed: %s\n", e.what());
       throw CLI::RuntimeError(1);
     }
+    // The reach's figure (the calibration's first phase wrote reach.json), and per law.
+    for (const std::string& d : reach_dirs(co)) try {
+        plots::write_reach_figure(d);
+      } catch (const std::exception&) {
+      }
     std::printf(
         "calibrated set in %s/calibrated.toml (%lld DEM tests run, %lld replayed from "
         "the journal)%s\n",

@@ -16,5 +16,6 @@ void add_sweep_command(CLI::App& app);
 void add_plot_command(CLI::App& app);  // plot_command.cpp
 void add_lesson_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
+void add_reach_command(CLI::App& app);  // reach_command.cpp
 void add_resume_command(CLI::App& app);
 }  // namespace triax

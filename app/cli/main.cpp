@@ -25,6 +25,7 @@ const std::map<std::string, std::string>& summaries() {
       {"plot", "Figures (PNG/SVG) of a run, series, sweep or calibration"},
       {"lesson", "Teaching scenes of rolling resistance, checked against closed forms"},
       {"calibrate", "Fit micro parameters to a laboratory table, verify with a series"},
+      {"reach", "What a laboratory table's targets can be with these free parameters"},
       {"resume", "Continue a run from its checkpoint, bitwise"},
   };
   return s;
@@ -74,6 +75,7 @@ int main(int argc, char** argv) {
   triax::add_plot_command(app);
   triax::add_lesson_command(app);
   triax::add_calibrate_command(app);
+  triax::add_reach_command(app);
   triax::add_resume_command(app);
   // Set after the subcommands are added, so that their own help keeps CLI11's formatter.
   app.formatter(std::make_shared<SummaryFormatter>());

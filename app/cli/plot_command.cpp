@@ -13,6 +13,7 @@
 #include "app/formats/results_file.hpp"
 #include "app/plots/figure_raster.hpp"
 #include "app/plots/figures.hpp"
+#include "app/plots/figures_reach.hpp"
 #include "render/image.hpp"
 
 namespace fs = std::filesystem;
@@ -45,12 +46,24 @@ int run_plot(const PlotCommandOptions& o) {
   const std::string ext = fs::path(o.out).extension().string();
   if (ext != ".png" && ext != ".svg")
     return fail(2, "--out '" + o.out + "': the file name must end in .png or .svg");
+  // A reach folder (`triax reach`, or a calibration's reach.json): its own figure.
+  if (o.what == "reach") {
+    try {
+      const std::string out = write_reach_figure(o.path, o.out, w, h);
+      std::fprintf(stderr, "triax plot: wrote %s (%dx%d, reach)\n", out.c_str(), w, h);
+      return 0;
+    } catch (const FigureDataError& e) {
+      return fail(2, e.what());
+    } catch (const std::exception& e) {
+      return fail(1, std::string("cannot write ") + o.out + ": " + e.what());
+    }
+  }
   const auto kind = detect_path_kind(o.path);
   if (!kind)
     return fail(2, "'" + o.path +
                        "' is not a run (DIR/results.h5), a series (DIR/envelope.json, "
                        "DIR/sigma3_<P>kPa/), a sweep (DIR/sweep.csv) or a calibration "
-                       "(DIR/calibration.csv)");
+                       "(DIR/calibration.csv); for a reach, --what reach");
   std::string what = o.what;
   if (what.empty())
     what = *kind == PathKind::Sweep         ? "sweep"
@@ -147,7 +160,9 @@ void add_plot_command(CLI::App& app) {
   sub->add_option("--what", opts->what,
                   "curves (q-eps1 and epsv-eps1 with the lab/paper references; default for runs "
                   "and series) | mohr (peak circles, envelope through the origin) | macro (E, nu, "
-                  "phi, psi against sigma3) | fabric | sweep | calibration");
+                  "phi, psi against sigma3) | fabric | sweep | calibration | reach (a reach "
+                  "or calibration DIR with reach.json: attained E-nu per sigma3, phi-psi, the "
+                  "targets over them)");
   sub->add_option("--size", opts->size, "figure size WxH in pixels (SVG: user units)")
       ->capture_default_str();
   sub->add_option("--assets", opts->assets,

@@ -238,6 +238,14 @@ ReachResult run_reach_phase(Evaluation& ev, Levels& levels, const ParameterSpace
       tr.dem_min = std::isfinite(tr.dem_min) ? std::min(tr.dem_min, v) : v;
       tr.dem_max = std::isfinite(tr.dem_max) ? std::max(tr.dem_max, v) : v;
     }
+    // No point within the tolerance, but tests on both sides of the target: the measure
+    // is continuous over the (connected) box, so some set between them gives it. Alone,
+    // that is: too coarse a design to say more.
+    if (tr.verdict == Verdict::Outside && tr.dem_min < targets[j].value &&
+        targets[j].value < tr.dem_max) {
+      tr.verdict = Verdict::Reachable;
+      tr.basis = "dem: between attained values (alone; more --samples to judge it with the others)";
+    }
     if (a_dem.nearest[j] >= 0) {
       const ReachPoint& p = dem[size_t(a_dem.nearest[j])];
       tr.nearest_dem = p.value[j];

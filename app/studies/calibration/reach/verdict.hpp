@@ -7,6 +7,8 @@
 //                point meets it and one of them (a pair the model cannot make), or no
 //                point meets it with all the targets that hold together
 //   reachable    a point meets it together with every target that is not in such a pair
+// (The reach adds one rule that needs no point within the tolerance: tests on both sides of
+// a target show it reachable alone, the measures being continuous in the parameters.)
 #pragma once
 #include <cstdint>
 #include <string>
