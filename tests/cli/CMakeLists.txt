@@ -29,6 +29,14 @@ foreach(t calibrate_kn calibrate_resume calibrate_bad_input calibrate_mpi calibr
                    ${CMAKE_CURRENT_BINARY_DIR}/${t})
   set_tests_properties(cli_${t} PROPERTIES TIMEOUT 600 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endforeach()
+# `triax reach`: verdicts (reachable, outside, conflicting) on the fixed tiny packing, and
+# calibrate's use of them; resume after a kill; bad tables and bounds.
+foreach(t reach_verdicts reach_resume reach_bad_input)
+  add_test(NAME cli_${t}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/${t})
+  set_tests_properties(cli_${t} PROPERTIES TIMEOUT 600 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+endforeach()
 # Sweep rows resume from their checkpoints after a kill.
 add_test(NAME cli_sweep_checkpoint
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_checkpoint.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}

@@ -25,7 +25,9 @@ v = r["verification"]["per_target"][0]
 # E(kn) on 300 spheres is rough at the 1 % level (measured: 32.48..32.99 MPa for kn =
 # 1.98..2.01e9, not monotonic), so a kn within 0.5 % may miss the target E by ~1 %.
 assert abs(v["young_modulus_MPa"] / E - 1) < 0.02, v
-assert r["runs"]["by_level"]["full_elastic"] >= 2 and r["runs"]["total"] <= 18, r["runs"]
+# The search's tests (the reach's design, run first, aside: one test per point here).
+reach = r["reach"]["design_size"] if r.get("reach") else 0
+assert r["runs"]["by_level"]["full_elastic"] >= 2 + reach and r["runs"]["total"] - reach <= 18, r["runs"]
 PY
 # Fig. 11 data around the result: E rises with kn (E ~ kn for the linear law)
 $py - "$work/cal/figures/sensitivity.csv" <<'PY' || fail "sensitivity.csv: $(cat "$work/cal/figures/sensitivity.csv")"
