@@ -1,7 +1,7 @@
 # triax reach resumes from its journal: a reach killed (SIGKILL) once its journal holds some
 # DEM tests and rerun with the same arguments runs no finished test again (every journal
 # key once), replays exactly the tests it had, and gives the verdicts of an uninterrupted
-# reach.
+# reach; under mpirun, the local reach's tests.
 source "$(dirname "$0")/common.sh"
 py=/usr/bin/python3
 printf "sigma3_kPa,young_modulus_MPa,poisson_ratio\n100,50,0.35\n300,80,0.3\n" >"$work/target.csv"
@@ -39,4 +39,13 @@ for a, b in zip(ref["targets"], res["targets"]):
     assert (a["verdict"], a["conflicts_with"], a["nearest_dem"]["candidate"]) == \
            (b["verdict"], b["conflicts_with"], b["nearest_dem"]["candidate"]), (a, b)
 PY
+# Under mpirun the tests go to the MPI ranks, with the local farm's results.
+if command -v mpirun >/dev/null && [ -z "${TRIAX_TEST_NO_MPIRUN:-}" ]; then
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+  timeout 300 mpirun -n 3 --oversubscribe "$triax" "${args[@]}" --out "$work/mpi" >/dev/null 2>"$work/mpi.err" \
+    || fail "mpirun reach exit $?: $(tail -5 "$work/mpi.err")"
+  grep -q "evaluator: MPI, 3 ranks" "$work/mpi.err" || fail "not on the MPI farm: $(grep evaluator "$work/mpi.err")"
+  cmp -s <(cut -d, -f1-4,6- "$work/ref/reach.csv") <(cut -d, -f1-4,6- "$work/mpi/reach.csv") \
+    || fail "mpirun reach.csv differs from the local one"
+fi
 echo "cli reach resume: ok"
