@@ -122,20 +122,21 @@ void draw_reach(Canvas& cv, const Rect& r, const ReachData& d, const Symbols& sy
     const ReachData::Target* te = target_of(p, "E");
     const ReachData::Target* tn = target_of(p, "nu");
     if (te || tn) {
-      // A target without the other measure sits on the data's middle in that direction.
-      const double mx = xs.empty() ? 0.3 : (data_range(xs).lo + data_range(xs).hi) / 2;
-      const double my = ys.empty() ? 50 : (data_range(ys).lo + data_range(ys).hi) / 2;
-      const double tx = tn ? tn->value : mx, ty = te ? te->value : my;
+      // A target without the other measure is a band across the data in that direction.
+      const AxisRange xr = data_range(xs), yr = data_range(ys);
+      const double tx = tn ? tn->value : (xr.lo + xr.hi) / 2;
+      const double ty = te ? te->value : (yr.lo + yr.hi) / 2;
+      const double dx = tn ? 0.1 * std::abs(tx) : (xr.hi - xr.lo) / 2;
+      const double dy = te ? 0.1 * ty : (yr.hi - yr.lo) / 2;
       const Color c = verdict_color(
           te && te->verdict != "reachable" ? te->verdict : (tn ? tn->verdict : te->verdict));
-      ser.push_back(series("target", store.add({tx}), store.add({ty}), kLab, SeriesStyle::Markers,
-                           MarkerShape::Diamond, sz.line(2), sz.line(7)));
-      ser.push_back(
-          box(store, tx, tn ? 0.1 * std::abs(tx) : 0, ty, te ? 0.1 * ty : 0, c, sz.line(1.5f)));
-      allx.push_back(tx + (tn ? 0.1 * std::abs(tx) : 0));
-      allx.push_back(tx - (tn ? 0.1 * std::abs(tx) : 0));
-      ally.push_back(ty * (te ? 1.1 : 1));
-      ally.push_back(ty * (te ? 0.9 : 1));
+      if (te && tn)
+        ser.push_back(series("target", store.add({tx}), store.add({ty}), kLab, SeriesStyle::Markers,
+                             MarkerShape::Diamond, sz.line(2), sz.line(7)));
+      ser.push_back(box(store, tx, dx, ty, dy, c, sz.line(1.5f)));
+      ser.back().label = "target ± tolerance";
+      allx.push_back(tx - dx), allx.push_back(tx + dx);
+      ally.push_back(ty - dy), ally.push_back(ty + dy);
     }
     PlotOptions o;
     std::string v = verdict_words(te, "E");

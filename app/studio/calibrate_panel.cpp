@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <deque>
 
+#include "app/plots/figures_reach.hpp"
+#include "app/plots/imgui_canvas.hpp"
 #include "app/studio/calibrate_curves.hpp"
 #include "app/studio/calibrate_session.hpp"
 #include "app/studio/calibrate_state.hpp"
@@ -499,6 +501,32 @@ void draw_macro_plots(const CalibrationProgress& v, const studies::TargetTable& 
   }
 }
 
+// The best candidate's curves over the lab values, and E, nu, phi, psi against sigma3.
+void draw_best(CalibratePanelState& s, const CalibrationProgress& v, const ImGuiStyle& st) {
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float rest_h = ImGui::GetContentRegionAvail().y;
+  const float curves_w = std::floor(avail.x * 0.58f);
+  ImGui::BeginGroup();
+  draw_curves(v, s.session ? s.session->target() : s.target,
+              s.session ? s.session->curves() : s.curves, ImVec2(curves_w, rest_h));
+  ImGui::EndGroup();
+  ImGui::SameLine();
+  ImGui::BeginGroup();
+  draw_macro_plots(v, s.session ? s.session->target() : s.target,
+                   ImVec2(avail.x - curves_w - st.ItemSpacing.x, rest_h));
+  ImGui::EndGroup();
+}
+
+// The reach's figure (as `triax plot --what reach` draws it) in the space given.
+void draw_reach_figure(const plots::ReachData& r, ImVec2 size) {
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  ImGui::Dummy(size);
+  plots::ImDrawListCanvas canvas(ImGui::GetWindowDrawList());
+  plots::Symbols sym;
+  sym.greek = false;  // the studio's font is ASCII
+  plots::draw_reach(canvas, {p0.x, p0.y, p0.x + size.x, p0.y + size.y}, r, sym);
+}
+
 }  // namespace
 
 void draw_calibrate_tab(StudioApp& app) {
@@ -512,6 +540,22 @@ void draw_calibrate_tab(StudioApp& app) {
   ImGui::SameLine();
   draw_buttons(app, s);
   draw_status(s);
+  // The reach's verdicts (written before the search): what the targets can be.
+  if (s.reach) {
+    ImGui::Separator();
+    ImGui::TextUnformatted("Reach (before the search): what the targets can be");
+    for (const plots::ReachData::Target& t : s.reach->targets) {
+      const ImVec4 c = t.verdict == "reachable"     ? ImVec4(0.35f, 0.8f, 0.45f, 1)
+                       : t.verdict == "conflicting" ? ImVec4(0.95f, 0.8f, 0.25f, 1)
+                                                    : ImVec4(0.95f, 0.35f, 0.35f, 1);
+      std::string with;
+      for (const std::string& o : t.conflicts) with += (with.empty() ? " with " : ", ") + o;
+      ImGui::TextColored(c, "%-16s %s%s", t.label.c_str(), t.verdict.c_str(), with.c_str());
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("target %.4g, nearest attained %.4g (%s)", t.value, t.nearest,
+                          t.basis.c_str());
+    }
+  }
 }
 
 void draw_calibrate_window(StudioApp& app, ImVec2 pos, ImVec2 size) {
@@ -548,18 +592,27 @@ void draw_calibrate_window(StudioApp& app, ImVec2 pos, ImVec2 size) {
   ImGui::EndGroup();
   // -- every DEM test
   draw_tests_table(s, v, ImVec2(avail.x, table_h));
-  // -- the best candidate's curves over the lab values, and E, nu, phi, psi against sigma3
-  const float rest_h = ImGui::GetContentRegionAvail().y;
-  const float curves_w = std::floor(avail.x * 0.58f);
-  ImGui::BeginGroup();
-  draw_curves(v, s.session ? s.session->target() : s.target,
-              s.session ? s.session->curves() : s.curves, ImVec2(curves_w, rest_h));
-  ImGui::EndGroup();
-  ImGui::SameLine();
-  ImGui::BeginGroup();
-  draw_macro_plots(v, s.session ? s.session->target() : s.target,
-                   ImVec2(avail.x - curves_w - st.ItemSpacing.x, rest_h));
-  ImGui::EndGroup();
+  // -- the reach (its figure and verdicts, before the search), then the best candidate
+  if (s.reach && ImGui::BeginTabBar("cal-bottom")) {
+    const plots::ReachData& r = *s.reach;
+    int n[3] = {0, 0, 0};
+    for (const auto& t : r.targets)
+      ++n[t.verdict == "reachable" ? 0 : (t.verdict == "conflicting" ? 1 : 2)];
+    char title[128];
+    std::snprintf(title, sizeof title, "Reach: %d reachable, %d conflicting, %d outside###reach",
+                  n[0], n[1], n[2]);
+    if (ImGui::BeginTabItem(title)) {
+      draw_reach_figure(r, ImGui::GetContentRegionAvail());
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Best candidate")) {
+      draw_best(s, v, st);
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
+  } else {
+    draw_best(s, v, st);
+  }
   ImGui::End();
 }
 

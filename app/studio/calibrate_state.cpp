@@ -161,6 +161,8 @@ bool launch_calibration(StudioApp& app, CalibrationSetup setup) {
     return false;
   }
   s.session.reset();
+  s.reach.reset();  // the next calibration's reach, when it has written one
+  s.reach_time = {};
   ++s.serial;
   if (setup.out_dir.empty()) setup.out_dir = new_out_dir(app, s.serial);
   try {
@@ -210,6 +212,21 @@ void poll_calibration(StudioApp& app) {
   CalibratePanelState& s = *app.calibrate;
   const bool finished = s.session->finished();  // first: the progress then holds the end
   s.view = s.session->progress();
+  // The reach's verdicts, once its files are there (before the search starts).
+  {
+    const std::filesystem::path rj =
+        std::filesystem::path(s.session->setup().out_dir) / "reach.json";
+    std::error_code ec;
+    const auto t = std::filesystem::last_write_time(rj, ec);
+    if (!ec && t != s.reach_time) {
+      try {
+        s.reach = plots::read_reach(s.session->setup().out_dir);
+        s.reach_time = t;
+      } catch (const std::exception&) {
+        // reach.csv not written yet: next frame
+      }
+    }
+  }
   const bool ended = finished && !s.finished_seen;
   if (ended) {
     s.finished_seen = true;

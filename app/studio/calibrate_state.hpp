@@ -6,12 +6,15 @@
 #pragma once
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "app/plots/figures_reach.hpp"
 #include "app/studies/calibration/options.hpp"
 #include "app/studies/calibration/target_curves.hpp"
 #include "app/studies/calibration/target_table.hpp"
@@ -59,6 +62,10 @@ struct CalibratePanelState {
   std::vector<std::pair<std::string, double>> applied_values;  // key, value
   std::vector<std::pair<std::string, double>> before_values;   // key, value before
   size_t shown_rows = 0;  // the table's row count last frame (follow the end)
+  // The calibration's reach (DIR/reach.json, written before the search): its figure and
+  // verdicts, read again when the file changes.
+  std::optional<plots::ReachData> reach;
+  std::filesystem::file_time_type reach_time{};
   // Called by poll_calibration each frame while a session exists (`ended`: it has just
   // ended); the scripted mode's Stop-after and Apply-when-done.
   std::function<void(StudioApp&, bool ended)> on_poll;
