@@ -77,7 +77,7 @@ void add_reach_command(CLI::App& app) {
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
   cmd->footer(
       "Examples:\n"
-      "  triax reach --config assets/configs/labenne_sand.toml --target "
+      "  triax reach --config assets/configs/labenne.toml --target "
       "assets/reference/labenne_sand_experiment.csv --out out/reach --free kn,alpha,mu,beta,eta "
       "--jobs 2\n"
       "  triax reach --config assets/configs/quick.toml --target lab.csv --out out/reach_nu "
