@@ -42,6 +42,7 @@ class Evaluation final : public SearchProblem {
   std::function<void()> after_batch;
 
   const ParameterSpace& space() const { return space_; }
+  int workers() const { return ev_.workers(); }  // DEM tests the evaluator runs at once
   const std::vector<TestRecord>& tests() const { return tests_; }
   const std::vector<Candidate>& candidates() const { return candidates_; }
   // What the calibration would return now: the best on the full sample, else at any level.

@@ -116,6 +116,7 @@ ReachResult run_reach_phase(Evaluation& ev, Levels& levels, const ParameterSpace
   out.level = L.name;
   out.seed = s.seed;
   out.tolerances = tol;
+  out.complete = true;
   std::vector<ReachTarget> targets = reach_targets(table, L.elastic);
   out.identity = reach_identity(space, L, targets, s, elastic_strain);
   out.design_size = s.samples > 0 ? s.samples : reach_design_size(space.size());
@@ -130,7 +131,18 @@ ReachResult run_reach_phase(Evaluation& ev, Levels& levels, const ParameterSpace
       space_filling_design(size_t(out.design_size), d, s.seed);
   const int64_t runs0 = ev.runs(), replayed0 = ev.replayed();
   const size_t first_test = ev.tests().size();
-  const std::vector<Candidate> cands = ev.evaluate("reach", L, design);
+  // In batches of two candidates per worker: a stop (Ctrl-C, the studio's Stop) keeps the
+  // batches already done as whole candidates, at the cost of a short wait at each batch's
+  // end.
+  std::vector<Candidate> cands;
+  const size_t batch = size_t(std::max(1, 2 * ev.workers()));
+  for (size_t k = 0; k < design.size(); k += batch) {
+    if (k > 0 && ev.out_of_time()) break;
+    const std::vector<std::vector<double>> part(
+        design.begin() + k, design.begin() + std::min(design.size(), k + batch));
+    for (Candidate& c : ev.evaluate("reach", L, part)) cands.push_back(std::move(c));
+  }
+  if (cands.size() < design.size()) out.complete = false;
   out.runs = ev.runs() - runs0;
   out.replayed = ev.replayed() - replayed0;
 
@@ -139,7 +151,6 @@ ReachResult run_reach_phase(Evaluation& ev, Levels& levels, const ParameterSpace
   for (size_t k = 0; k < cands.size(); ++k) index_of[cands[k].id] = k;
   std::vector<std::vector<const ReachTest*>> by_cand(
       cands.size(), std::vector<const ReachTest*>(table.rows.size()));
-  out.complete = true;
   const std::vector<TestRecord>& recs = ev.tests();
   out.tests.reserve(recs.size() - first_test);
   for (size_t i = first_test; i < recs.size(); ++i) {
