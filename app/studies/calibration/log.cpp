@@ -14,7 +14,7 @@ void Log::operator()(const char* fmt, ...) const {
   std::vsnprintf(line, sizeof line, fmt, ap);
   va_end(ap);
   if (observed) events_->on_message(line);
-  if (!quiet_) std::fprintf(stderr, "calibrate: %s\n", line);
+  if (!quiet_) std::fprintf(stderr, "%s: %s\n", prefix_, line);
 }
 
 }  // namespace triax::studies::calibration

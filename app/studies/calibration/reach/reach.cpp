@@ -291,7 +291,8 @@ ReachResult run_reach_phase(Evaluation& ev, Levels& levels, const ParameterSpace
 }
 
 void log_reach(const ReachResult& r, const Log& log) {
-  log("reach: %zu targets at the %s level over %d design points (%lld tests run, %lld "
+  log("the reach's verdicts: %zu targets at the %s level over %d design points (%lld tests run, "
+      "%lld "
       "replayed): %d reachable, %d conflicting, %d outside",
       r.targets.size(), r.level.c_str(), r.design_size, (long long)r.runs, (long long)r.replayed,
       r.reachable(), r.conflicting(), r.outside());

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 ReachOutcome run_reach(const TriaxConfig& base, const CalibrationTargets& targets,
                        const CalibrationOptions& opt, Evaluator& evaluator) {
-  const Log log(opt.quiet, opt.events);
+  const Log log(opt.quiet, opt.events, "reach");
   const ParameterSpace space(base, opt.free, opt.bounds);
   const Objective objective(targets.table, nullptr,
                             std::max(opt.elastic_strain, base.test.small_strain),
