@@ -82,6 +82,12 @@ void add_calibrate_command(CLI::App& app) {
                   "Candidates of the derivative-free refinement at most (0: none)")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
+  cmd->add_option("--strategy", opt->strategy,
+                  "Search: staged (Gauss-Newton phases, space mapping, BOBYQA to the budget) or "
+                  "surrogate (a screen design, then a least-squares trust region on modelled "
+                  "residuals, screen then full; ends when it converges)")
+      ->check(CLI::IsMember({"staged", "surrogate"}))
+      ->capture_default_str();
   cmd->add_flag("--no-sensitivity", args->no_sensitivity,
                 "Skip the one-at-a-time runs around the result (DIR/figures/sensitivity.csv)");
   cmd->add_option("--laws", opt->laws,

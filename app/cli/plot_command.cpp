@@ -22,6 +22,7 @@ namespace {
 
 struct PlotCommandOptions {
   std::string path, out, what, size = "1600x1000", assets;
+  std::vector<std::string> with;  // --what progress: more calibration folders on the figure
 };
 
 int fail(int code, const std::string& msg) {
@@ -56,13 +57,35 @@ int run_plot(const PlotCommandOptions& o) {
     what = *kind == PathKind::Sweep         ? "sweep"
            : *kind == PathKind::Calibration ? "calibration"
                                             : "curves";
-  static const char* kinds[] = {"curves", "mohr", "macro", "fabric", "sweep", "calibration"};
+  static const char* kinds[] = {"curves", "mohr",        "macro",   "fabric",
+                                "sweep",  "calibration", "progress"};
   if (std::find(std::begin(kinds), std::end(kinds), what) == std::end(kinds))
-    return fail(2, "--what '" + what + "' (curves, mohr, macro, fabric, sweep, calibration)");
-  const bool table = what == "sweep" || what == "calibration";
+    return fail(
+        2, "--what '" + what + "' (curves, mohr, macro, fabric, sweep, calibration, progress)");
+  if (!o.with.empty() && what != "progress") return fail(2, "--with needs --what progress");
+  // The best objective against wall time of this calibration and those of --with.
+  std::vector<ProgressRun> progress;
+  if (what == "progress") {
+    if (*kind != PathKind::Calibration)
+      return fail(2, "--what progress does not apply to a " + std::string(path_kind_name(*kind)) +
+                         " ('" + o.path + "')");
+    std::vector<std::string> dirs{o.path};
+    dirs.insert(dirs.end(), o.with.begin(), o.with.end());
+    for (const std::string& d : dirs) {
+      const fs::path c = fs::path(d) / "candidates.csv";
+      if (!fs::is_regular_file(c))
+        return fail(2, "'" + d + "' is not a calibration directory (no candidates.csv)");
+      try {
+        progress.push_back({fs::path(d).lexically_normal().string(), read_table(c.string())});
+      } catch (const std::exception& e) {
+        return fail(2, e.what());
+      }
+    }
+  }
+  const bool table = what == "sweep" || what == "calibration" || what == "progress";
   const bool table_path = *kind == PathKind::Sweep || *kind == PathKind::Calibration;
   if (table != table_path || (what == "sweep" && *kind != PathKind::Sweep) ||
-      (what == "calibration" && *kind != PathKind::Calibration))
+      ((what == "calibration" || what == "progress") && *kind != PathKind::Calibration))
     return fail(2, "--what " + what + " does not apply to a " + path_kind_name(*kind) + " ('" +
                        o.path + "')");
 
@@ -72,7 +95,7 @@ int run_plot(const PlotCommandOptions& o) {
   try {
     if (*kind == PathKind::Run) series = as_series(read_run(o.path));
     if (*kind == PathKind::Series) series = read_series(o.path);
-    if (table) {
+    if (table && what != "progress") {
       const fs::path p(o.path);
       if (what == "calibration" && fs::is_directory(p))
         cal = read_calibration(p.string());
@@ -100,6 +123,7 @@ int run_plot(const PlotCommandOptions& o) {
       if (what == "macro") draw_macro(cv, r, series, refs, sym);
       if (what == "fabric") draw_fabric(cv, r, series, sym);
       if (what == "sweep") draw_sweep(cv, r, tab, sym);
+      if (what == "progress") draw_progress(cv, r, progress, sym);
       if (what == "calibration") {
         if (cal)
           draw_calibration(cv, r, *cal, refs, sym);
@@ -147,7 +171,11 @@ void add_plot_command(CLI::App& app) {
   sub->add_option("--what", opts->what,
                   "curves (q-eps1 and epsv-eps1 with the lab/paper references; default for runs "
                   "and series) | mohr (peak circles, envelope through the origin) | macro (E, nu, "
-                  "phi, psi against sigma3) | fabric | sweep | calibration");
+                  "phi, psi against sigma3) | fabric | sweep | calibration | progress (the best "
+                  "objective against wall time of a calibration DIR and those of --with)");
+  sub->add_option("--with", opts->with,
+                  "--what progress: more calibration directories drawn on the same figure")
+      ->check(CLI::ExistingDirectory);
   sub->add_option("--size", opts->size, "figure size WxH in pixels (SVG: user units)")
       ->capture_default_str();
   sub->add_option("--assets", opts->assets,
@@ -157,7 +185,9 @@ void add_plot_command(CLI::App& app) {
       "  triax plot out/quick --out fig/curves.png\n"
       "  triax plot out/series --what mohr --out fig/mohr.svg\n"
       "  triax plot out/series --what macro --out fig/macro.png --size 1600x1000\n"
-      "  triax plot out/sweep --out fig/sweep.png");
+      "  triax plot out/sweep --out fig/sweep.png\n"
+      "  triax plot out/cal_staged --what progress --with out/cal_surrogate --out "
+      "fig/progress.png");
   sub->callback([opts]() {
     const int code = run_plot(*opts);
     if (code != 0) throw CLI::RuntimeError(code);

@@ -16,7 +16,8 @@ add_library(triax_plots STATIC
   figures_run.cpp
   figures_fabric.cpp
   figures_table.cpp
-  figures_calibration.cpp)
+  figures_calibration.cpp
+  figures_progress.cpp)
 target_include_directories(triax_plots PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(triax_plots PUBLIC triax_engine triax_render PkgConfig::IMGUI
   PRIVATE triax_formats nlohmann_json::nlohmann_json)

@@ -12,6 +12,8 @@
 //                against beta and mu, from the sensitivity runs) and the verification's
 //                q-eps1 / epsv-eps1 curves over the lab values; a bare calibration.csv:
 //                its macro results and parameters against the evaluation
+//   progress     one or more calibration directories: the best objective so far against
+//                the wall time (candidates.csv), one line each
 #pragma once
 #include <optional>
 #include <span>
@@ -50,6 +52,15 @@ void draw_sweep(Canvas& cv, const Rect& r, const Table& t, const Symbols& sym);
 void draw_calibration(Canvas& cv, const Rect& r, const Table& t, const Symbols& sym);
 void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const References& refs,
                       const Symbols& sym);
+
+// One calibration's candidates.csv and the name its line gets.
+struct ProgressRun {
+  std::string label;
+  Table candidates;
+};
+// Throws FigureDataError when a table lacks elapsed_s or best_so_far.
+void draw_progress(Canvas& cv, const Rect& r, const std::vector<ProgressRun>& runs,
+                   const Symbols& sym);
 
 // The azimuth rose of contact normals (directions: bins over 0-180 deg are mirrored).
 // The first histogram is filled, the others outlined in their colours.

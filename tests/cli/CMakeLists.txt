@@ -23,7 +23,7 @@ set_tests_properties(cli_lessons PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION
 # journal after a kill, bad target files and bounds, the MPI farm, the sample's porosity,
 # measured curves as targets.
 foreach(t calibrate_kn calibrate_resume calibrate_bad_input calibrate_mpi calibrate_laws
-          calibrate_porosity calibrate_curves)
+          calibrate_porosity calibrate_curves calibrate_strategy)
   add_test(NAME cli_${t}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/${t})

@@ -6,8 +6,11 @@
 // (points in [0, 1], never worse than its start, the same points on the same problem).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,6 +18,7 @@
 #include "app/studies/calibration/search/gauss_newton.hpp"
 #include "app/studies/calibration/search/refine.hpp"
 #include "app/studies/calibration/search/space_mapping.hpp"
+#include "app/studies/calibration/search/surrogate.hpp"
 
 using namespace triax;
 using namespace triax::studies;
@@ -205,5 +209,232 @@ TEST(CalibrationSearch, EveryStrategyKeepsTheContract) {
       else
         EXPECT_EQ(p.points, first_points);
     }
+  }
+}
+
+// The surrogate trust region (search/surrogate.hpp) on the two-parameter problem: the
+// design on the biased screen level, the trust region there, then on the full level with
+// the screen model corrected by the full points. It recovers the known parameters, and
+// never needs more full candidates than the staged strategy (Gauss-Newton on the screen,
+// output space mapping), which is exact here: both residuals are linear in u.
+TEST(CalibrationSearch, SurrogateRecoversTheKnownPoint) {
+  SurrogateSearch s;
+  s.screen = &kScreen;
+  s.full = &kFull;
+  s.measures = kElastic;
+  s.batch = 1;
+  ClosedForm p;
+  const Candidate c = surrogate_search(p, s, start_at(0.25, 0.3));
+  expect_true_point(c, 0.02);
+  EXPECT_EQ(c.level, "full_elastic");
+  EXPECT_LE(c.max_term, 1.0);
+  for (const auto& u : p.points)
+    for (double v : u) {
+      EXPECT_GE(v, 0.0);
+      EXPECT_LE(v, 1.0);
+    }
+
+  ClosedForm q;
+  Eigen::MatrixXd jac;
+  GaussNewtonStep step;
+  step.phase = "joint";
+  step.level = &kScreen;
+  step.params = {0, 1};
+  step.measures = kElastic;
+  step.max_iterations = 8;
+  step.jacobian = &jac;
+  const Candidate screen_opt = gauss_newton(q, step, start_at(0.25, 0.3));
+  SpaceMapping m;
+  m.screen = &kScreen;
+  m.full = &kFull;
+  m.params = {0, 1};
+  m.measures = kElastic;
+  m.jacobian = &jac;
+  space_mapping(q, m, screen_opt);
+  EXPECT_LE(p.full_evaluations, q.full_evaluations);
+
+  // The same problem gives the same points.
+  ClosedForm again;
+  surrogate_search(again, s, start_at(0.25, 0.3));
+  EXPECT_EQ(again.points, p.points);
+}
+
+namespace {
+
+// Five parameters against E, nu, phi and psi at three pressures, coupled and nonlinear as
+// the DEM's are (beta raises E, mu lowers nu, eta sets how phi and psi fall with sigma3,
+// psi saturates in beta), the screen level biased as the small Labenne sample is (E +45 %,
+// nu +0.03, phi +2 deg, psi +4.5 deg). The targets are the full level's at kTrue.
+constexpr double kTrue[5] = {2.0e9, 0.10, 25.0, 0.40, 0.8};
+std::array<double, 4> strength_model(const std::vector<double>& x, double s3, bool screen) {
+  const double kn = x[0], a = x[1], mu = x[2], beta = x[3], eta = x[4], s = s3 / 100e3;
+  const double e = 40e6 * (kn / 1e9) * std::sqrt(s) * std::pow(a / 0.04, 0.15) * (1 + 0.4 * beta);
+  const double nu = 0.30 - 0.06 * std::log(a / 0.04) + 0.01 * s - 0.002 * (mu - 20);
+  const double phi =
+      18 + 0.55 * mu + 8 * beta * (1 + eta) / (1 + beta * eta) - (0.6 + 0.8 * eta) * std::log(s);
+  const double psi =
+      0.3 * mu + 14 * std::sqrt(beta) - 2 * eta * eta - 0.4 * (1 + eta) * std::log(s);
+  return {e * (screen ? 1.45 : 1.0), nu + (screen ? 0.03 : 0), phi + (screen ? 2 : 0),
+          psi + (screen ? 4.5 : 0)};
+}
+std::vector<double> strength_x(const std::vector<double>& u) {
+  return {1e8 * std::pow(400.0, u[0]), 0.005 * std::pow(200.0, u[1]), 5 + 55 * u[2], u[3],
+          3 * u[4]};
+}
+TargetTable strength_target() {
+  std::ostringstream csv;
+  csv << "sigma3_kPa,young_modulus_MPa,poisson_ratio,peak_friction_angle_deg,"
+         "dilatancy_angle_deg\n";
+  const std::vector<double> x(std::begin(kTrue), std::end(kTrue));
+  for (double s3 : {100e3, 200e3, 300e3}) {
+    const auto m = strength_model(x, s3, false);
+    csv << s3 / 1e3 << ',' << m[0] / 1e6 << ',' << m[1] << ',' << m[2] << ',' << m[3] << '\n';
+  }
+  return parse_target_table(csv.str(), "strength.csv");
+}
+
+// A DEM test's scatter between neighbouring parameter sets: a fixed pseudo-random function of
+// the point (the same point gives the same value, as the DEM's common random numbers do),
+// E and nu relative, phi and psi in degrees.
+double scatter(const std::vector<double>& u, double s3, int measure) {
+  uint64_t h = 1469598103934665603ull ^ uint64_t(measure * 7919 + int(s3 / 1e3));
+  for (double v : u) {
+    h ^= uint64_t(std::llround(v * 1e9));
+    h *= 1099511628211ull;
+  }
+  h ^= h >> 29;
+  return double(h % 2000001) / 1e6 - 1;  // in [-1, 1]
+}
+
+class StrengthProblem final : public SearchProblem {
+ public:
+  // `noise`: the scatter's amplitude (1: E 2 %, nu 0.005, phi and psi 0.3 deg).
+  explicit StrengthProblem(double noise = 0)
+      : obj_(strength_target(), nullptr, 0.01, 0.15), noise_(noise) {}
+  std::vector<Candidate> evaluate(const std::string& phase, const Level& L,
+                                  const std::vector<std::vector<double>>& us) override {
+    std::vector<Candidate> out;
+    for (const std::vector<double>& u0 : us) {
+      Candidate c;
+      c.id = next_++;
+      c.phase = phase;
+      c.level = L.name;
+      c.full = L.full;
+      c.u = u0;
+      for (double& v : c.u) v = std::clamp(v, 0.0, 1.0);
+      c.x = strength_x(c.u);
+      std::vector<TestRecord> tests(obj_.target().rows.size());
+      std::vector<const TestRecord*> per_row;
+      for (size_t r = 0; r < tests.size(); ++r) {
+        const double s3 = obj_.target().rows[r].sigma3;
+        const auto m = strength_model(c.x, s3, !L.full);
+        tests[r].result.ok = true;
+        MacroParameters& mp = tests[r].result.summary.macro;
+        mp.young_modulus = m[0] * (1 + 0.02 * noise_ * scatter(c.u, s3, 0));
+        mp.poisson_ratio = m[1] + 0.005 * noise_ * scatter(c.u, s3, 1);
+        mp.peak_friction_deg = m[2] + 0.3 * noise_ * scatter(c.u, s3, 2);
+        mp.dilatancy_deg = m[3] + 0.3 * noise_ * scatter(c.u, s3, 3);
+        per_row.push_back(&tests[r]);
+      }
+      obj_.score(c, per_row);
+      if (L.full) {
+        ++full_evaluations;
+        best_full = std::min(best_full, c.objective);
+        full_trace.push_back(best_full);
+        if (c.max_term <= 1 && within_at < 0) {
+          within_at = screen_evaluations + full_evaluations;
+          within_full_at = full_evaluations;
+        }
+      } else {
+        ++screen_evaluations;
+      }
+      out.push_back(c);
+    }
+    return out;
+  }
+  bool out_of_time() const override { return false; }
+  size_t dimensions() const override { return 5; }
+  const Objective& objective() const override { return obj_; }
+  const Log& log() const override { return log_; }
+  void enter_phase(const std::string&, const std::string&) override {}
+  int full_evaluations = 0, screen_evaluations = 0;
+  // Candidates (both levels, and full ones) until a full one had every term in tolerance.
+  int within_at = -1, within_full_at = -1;
+  double best_full = kInf;
+  std::vector<double> full_trace;  // the best full objective after each full candidate
+
+ private:
+  Objective obj_;
+  double noise_ = 0;
+  Log log_{true, nullptr};
+  int64_t next_ = 0;
+};
+
+const Level kScreenS{"screen", false, false, "screen.txt", "screen", {}};
+const Level kFullS{"full", false, true, "full.txt", "full", {}};
+const std::vector<Measure> kAll{Measure::E, Measure::Nu, Measure::Phi, Measure::Psi};
+
+}  // namespace
+
+// The staged strategy as run.cpp runs it (elastic, strength and joint Gauss-Newton on the
+// screen, the space mapping, BOBYQA on the full level) against the surrogate from the same
+// start, without and with a DEM-like scatter: the surrogate has a full candidate with every
+// term within its tolerance after fewer candidates in all, and no more full ones.
+TEST(CalibrationSearch, SurrogateMeetsTheTolerancesInFewerCandidatesThanStaged) {
+  for (double noise : {0.0, 1.0}) {
+    SCOPED_TRACE(noise);
+    Candidate start;
+    start.u = {0.3, 0.35, 0.45, 0.12, 0.33};  // quick.toml's set, roughly
+    StrengthProblem staged(noise);
+    {
+      Eigen::MatrixXd jac;
+      Candidate cur = start;
+      auto gn = [&](std::vector<int> P, std::vector<Measure> M, int it, Eigen::MatrixXd* j) {
+        GaussNewtonStep st;
+        st.phase = "staged";
+        st.level = &kScreenS;
+        st.params = std::move(P);
+        st.measures = std::move(M);
+        st.max_iterations = it;
+        st.jacobian = j;
+        const Candidate c = gauss_newton(staged, st, cur);
+        if (c.ok) cur = c;
+      };
+      gn({0, 1}, {Measure::E, Measure::Nu}, 6, nullptr);
+      cur.id = -1;  // the elastic phase ran on its own level in run.cpp
+      gn({2, 3, 4}, {Measure::Phi, Measure::Psi}, 4, nullptr);
+      gn({0, 1, 2, 3, 4}, kAll, 3, &jac);
+      SpaceMapping m;
+      m.screen = &kScreenS;
+      m.full = &kFullS;
+      m.params = {0, 1, 2, 3, 4};
+      m.measures = kAll;
+      m.jacobian = &jac;
+      const Candidate f = space_mapping(staged, m, cur);
+      ASSERT_TRUE(f.ok);
+      refine(staged, kFullS, f, 60);
+    }
+    StrengthProblem sur(noise);
+    SurrogateSearch s;
+    s.screen = &kScreenS;
+    s.full = &kFullS;
+    s.measures = kAll;
+    const Candidate c = surrogate_search(sur, s, start);
+    ASSERT_TRUE(c.ok);
+    EXPECT_TRUE(c.full);
+    std::printf(
+        "noise %g: staged %d screen + %d full candidates, best full objective %.3g, within "
+        "tolerance after %d (%d full); surrogate %d + %d, %.3g, after %d (%d full)\n",
+        noise, staged.screen_evaluations, staged.full_evaluations, staged.best_full,
+        staged.within_at, staged.within_full_at, sur.screen_evaluations, sur.full_evaluations,
+        sur.best_full, sur.within_at, sur.within_full_at);
+    // To a full candidate with every term within its tolerance (the known E, nu, phi and psi
+    // met): fewer candidates in all, and no more full ones.
+    ASSERT_GT(staged.within_at, 0);
+    ASSERT_GT(sur.within_at, 0);
+    EXPECT_LT(sur.within_at, staged.within_at);
+    EXPECT_LE(sur.within_full_at, staged.within_full_at);
+    // Every term within its tolerance: the known E, nu, phi and psi are met.
+    EXPECT_LE(c.max_term, 1.0);
   }
 }

@@ -18,6 +18,8 @@ target_sources(triax_studies PRIVATE
   search/gauss_newton.cpp
   search/space_mapping.cpp
   search/refine.cpp
+  search/residual_model.cpp
+  search/surrogate.cpp
   # report
   report/tables.cpp
   report/verification.cpp

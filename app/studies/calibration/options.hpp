@@ -24,8 +24,11 @@ struct CalibrationOptions {
   int64_t screen_count = -1;        // -1: automatic (count / 5 when >= 1000), 0: none
   double elastic_strain = 0.01;     // shear strain of the elastic levels
   int refine_evaluations = 60;      // NLopt candidates at most
-  bool sensitivity = true;          // after the verification: DIR/figures/sensitivity.csv
-  std::vector<std::string> laws;    // --laws: one calibration per contact law, compared
+  // staged: the paper's phases (Gauss-Newton, space mapping, BOBYQA); surrogate: a design and
+  // a least-squares trust region on modelled residuals, screen then full (search/surrogate.hpp)
+  std::string strategy = "staged";
+  bool sensitivity = true;        // after the verification: DIR/figures/sensitivity.csv
+  std::vector<std::string> laws;  // --laws: one calibration per contact law, compared
 
   // -- how this process runs it (not part of the journal's identity)
   int threads_per_test = 0;  // engine threads of each test (0: the config's)

@@ -4,6 +4,7 @@
 //   3 joint      Gauss-Newton on every free key against every measure (screen)
 //   4 full       output space mapping from the screen optimum to the full sample
 //   5 refine     NLopt BOBYQA on the full level, until --budget-minutes or the evaluation limit
+//   (--strategy surrogate: 1-5 are a design and a surrogate trust region, search/surrogate.hpp)
 //   verify       `triax series` of the calibrated set on a freshly prepared full sample
 //   sensitivity  each free key alone around the result (paper Fig. 11), screen level
 #include <filesystem>
@@ -24,6 +25,7 @@
 #include "app/studies/calibration/search/gauss_newton.hpp"
 #include "app/studies/calibration/search/refine.hpp"
 #include "app/studies/calibration/search/space_mapping.hpp"
+#include "app/studies/calibration/search/surrogate.hpp"
 #include "engine/error.hpp"
 
 namespace triax::studies {
@@ -76,7 +78,8 @@ class Procedure {
   Candidate joint(Candidate cur);
   Candidate map_to_full(Candidate cur);
   void refine_on_full(const Candidate& cur);
-  CalibrationOutcome finish();  // verification, sensitivity, calibrated.toml, report.json
+  void surrogate(const Candidate& cur);  // the whole search, --strategy surrogate
+  CalibrationOutcome finish();           // verification, sensitivity, calibrated.toml, report.json
 
   const TriaxConfig& base_;
   const CalibrationTargets& targets_;
@@ -252,10 +255,26 @@ void Procedure::refine_on_full(const Candidate& cur) {
   refine(*ev_, full, start, opt_.refine_evaluations);
 }
 
+// The surrogate strategy: every candidate the farm has measured trains the models.
+void Procedure::surrogate(const Candidate& cur) {
+  const bool strength = objective_.need_strength();
+  SurrogateSearch s;
+  s.screen = strength ? &levels_->screen() : &levels_->screen_elastic();
+  s.full = strength ? &levels_->full() : &levels_->full_elastic();
+  s.measures = all_m_;
+  s.batch = std::max(1, evaluator_.workers());
+  s.history = ev_->candidates();
+  surrogate_search(*ev_, s, cur);
+}
+
 CalibrationOutcome Procedure::run() {
   open();
   Candidate cur;
   cur.u = space_.to_unit(space_.start());
+  if (opt_.strategy == "surrogate") {
+    surrogate(cur);
+    return finish();
+  }
   cur = elastic(cur);      // kn, alpha against E, nu at small strain
   cur = strength(cur);     // mu, beta, eta against phi, psi on the same assembly
   cur = joint(cur);        // every key against every measure

@@ -1,0 +1,45 @@
+// The surrogate strategy (`--strategy surrogate`): a least-squares trust region on modelled
+// residuals (POUNDERS / DFO-LS style) over every candidate a level has measured, in two
+// fidelities.
+//   design   a space-filling set on the screen level (skipped for the points the farm has
+//            already measured there: a reach design, a resumed run)
+//   screen   the trust region on the screen level: each residual modelled by
+//            ResidualModel around the best point, the modelled sum of squares minimised in
+//            the box of half-width delta, the point run with (batch - 1) space-filling
+//            points in the same box (the farm's other workers), delta doubled after a step
+//            the model predicted well, halved after one that gained nothing
+//   full     the same on the full sample, its residuals modelled as the screen model plus
+//            a discrepancy fitted to (full - screen model) at the full points (constant,
+//            then linear): the screen data shape the model, the few full points correct it
+// Each stage ends when delta falls below its floor, after two steps that gain < 2 %, or at
+// its candidate budget; the screen stage also once every term is within its tolerance there
+// (its optimum is only the full stage's start).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "app/studies/calibration/search/problem.hpp"
+
+namespace triax::studies::calibration {
+
+struct SurrogateSearch {
+  const Level* screen = nullptr;  // the design and first trust region; may be the full one
+  const Level* full = nullptr;
+  std::vector<Measure> measures;   // the table measures that count
+  int batch = 2;                   // candidates per batch (the evaluator's workers)
+  int design_points = 0;           // screen candidates of the design at least (0: 2n + 2)
+  int screen_candidates = 0;       // trust-region candidates on the screen (0: 3n + 4)
+  int full_candidates = 0;         // on the full level (0: n + 4)
+  uint64_t seed = 1;               // the design and the space-filling points
+  std::vector<Candidate> history;  // candidates already measured (any level)
+};
+
+// From `start` (its u: the base config's point, part of the design). Returns the best
+// candidate at the full level (the screen's when the full level never completed a test).
+Candidate surrogate_search(SearchProblem& problem, const SurrogateSearch& s, Candidate start);
+
+// A maximin Latin hypercube of n points in [0, 1]^dims (the best of a few seeded draws).
+std::vector<std::vector<double>> latin_hypercube(int n, int dims, uint64_t seed);
+
+}  // namespace triax::studies::calibration
