@@ -1,19 +1,25 @@
 #!/usr/bin/env bash
 # The two search strategies of `triax calibrate` on one small real problem, one after the
-# other on the same machine: quick.toml at 1,000 spheres (screen level 200), the shear to
-# 5 %, kn, alpha and mu free from quick.toml's values; the target is what `triax series`
-# gives with kn = 2e9, alpha = 0.1, mu = 25 (a known set: the recovery is checked too).
-# Prints DEM tests by level, wall time, objective and calibrated values of each, and draws
-# the best objective against wall time of both on one figure.
-#   bench/calibrate_strategies.sh [OUT_DIR] [BUDGET_MINUTES]
+# other on the same machine: quick.toml at COUNT spheres (default 1,000, porosity 0.41, the
+# box scaled to it), the shear to 5 %, kn, alpha and mu free from quick.toml's values, a
+# screening level of SCREEN spheres when SCREEN is set (default: none); the target is what
+# `triax series` gives with kn = 2e9, alpha = 0.1, mu = 25 (a known set). Prints DEM tests by
+# level, wall time, the objective on the calibration's sample and of the verification series,
+# the calibrated values, and draws the best objective against wall time of both on one
+# figure (OUT_DIR/progress.png).
+#   [COUNT=1500 SCREEN=300] bench/calibrate_strategies.sh [OUT_DIR] [BUDGET_MINUTES]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 triax=${TRIAX:-$here/build/bin/triax}
 out=${1:-out/strategies}
 budget=${2:-10}
 mkdir -p "$out"
-small=(--config "$here/assets/configs/quick.toml" --set sample.count=1000
-       --set "sample.size_m=[0.921,1.842,0.921]" --set sample.porosity=0.41
+count=${COUNT:-1000}
+# The box for COUNT spheres at porosity 0.41 (quick.toml: mean sphere volume 9.37e-4 m^3).
+d=$(python3 -c "print(f'{($count * 9.37e-4 / 0.59 / 2) ** (1 / 3):.4f}')")
+h=$(python3 -c "print(2 * $d)")
+small=(--config "$here/assets/configs/quick.toml" --set sample.count=$count
+       --set "sample.size_m=[$d,$h,$d]" --set sample.porosity=0.41
        --set test.axial_strain_max=0.05 --set test.snapshot_interval=0)
 if [ ! -s "$out/target.csv" ]; then
   "$triax" series "${small[@]}" --set material.kn_pa=2e9 --set material.alpha=0.1 \
@@ -30,7 +36,7 @@ fi
 for s in staged surrogate; do
   rm -rf "$out/$s"
   /usr/bin/time -f "%e" -o "$out/$s.wall" "$triax" calibrate "${small[@]}" --target "$out/target.csv" \
-    --free kn,alpha,mu --jobs 2 --budget-minutes "$budget" --no-sensitivity --strategy "$s" \
+    ${SCREEN:+--screen-count $SCREEN} --free kn,alpha,mu --jobs 2 --budget-minutes "$budget" --no-sensitivity --strategy "$s" \
     --out "$out/$s" >"$out/$s.out" 2>"$out/$s.err" || echo "$s: exit $?"
 done
 python3 - "$out" <<'PY'

@@ -264,6 +264,9 @@ void Procedure::surrogate(const Candidate& cur) {
   s.measures = all_m_;
   s.batch = std::max(1, evaluator_.workers());
   s.history = ev_->candidates();
+  // A sample key's values on a grid of 1/100 of its range: each distinct value grows a sample.
+  for (const FreeParameter& p : space_.params())
+    s.grid.push_back(p.key.rfind("sample.", 0) == 0 ? 0.01 : 0.0);
   surrogate_search(*ev_, s, cur);
 }
 

@@ -43,6 +43,12 @@ std::vector<std::vector<double>> latin_hypercube(int n, int dims, uint64_t seed)
 
 namespace {
 
+std::vector<double> snapped(const SurrogateSearch& s, std::vector<double> u) {
+  for (size_t d = 0; d < u.size() && d < s.grid.size(); ++d)
+    if (s.grid[d] > 0) u[d] = std::clamp(std::round(u[d] / s.grid[d]) * s.grid[d], 0.0, 1.0);
+  return u;
+}
+
 Eigen::VectorXd vec(const std::vector<double>& u) {
   return Eigen::Map<const Eigen::VectorXd>(u.data(), Eigen::Index(u.size()));
 }
@@ -81,7 +87,8 @@ class TrustRegion {
     return out;
   }
 
-  std::vector<Candidate> evaluate(const std::vector<std::vector<double>>& us) {
+  std::vector<Candidate> evaluate(std::vector<std::vector<double>> us) {
+    for (auto& u : us) u = snapped(s_, u);
     std::vector<Candidate> res = p_.evaluate(phase_, L_, us);
     data.insert(data.end(), res.begin(), res.end());
     return res;
@@ -209,10 +216,19 @@ Candidate surrogate_search(SearchProblem& problem, const SurrogateSearch& s, Can
     bool start_known = false;
     for (const Candidate& c : low.data) start_known = start_known || c.u == start.u;
     if (!start_known) pts.push_back(start.u);
-    for (const auto& u : latin_hypercube(want - have - int(pts.size()), n, s.seed))
+    // Around the start, not over the whole box: the bounds' corners hold the costly tests
+    // (kn x20 is a 4.5 times shorter time step) and rarely the answer.
+    const double width = std::clamp(2 * s.design_radius, 0.0, 1.0);
+    for (auto u : latin_hypercube(want - have - int(pts.size()), n, s.seed)) {
+      for (int d = 0; d < n; ++d) {
+        const double lo = std::clamp(start.u[size_t(d)] - width / 2, 0.0, 1.0 - width);
+        u[size_t(d)] = lo + u[size_t(d)] * width;
+      }
       pts.push_back(u);
+    }
     problem.log()("design: %zu space-filling candidates on the %s level (%d measured already)",
                   pts.size(), screen.name.c_str(), have);
+    for (auto& u : pts) u = snapped(s, u);
     const std::vector<Candidate> res = problem.evaluate("design", screen, pts);
     low.data.insert(low.data.end(), res.begin(), res.end());
   }
