@@ -15,8 +15,8 @@ out=${1:-out/strategies}
 budget=${2:-10}
 mkdir -p "$out"
 count=${COUNT:-1000}
-# The box for COUNT spheres at porosity 0.41 (quick.toml: mean sphere volume 9.37e-4 m^3).
-d=$(python3 -c "print(f'{($count * 9.37e-4 / 0.59 / 2) ** (1 / 3):.4f}')")
+# The box for COUNT spheres as quick.toml sizes it (mean sphere volume 9.37e-4 m^3, n = 0.40).
+d=$(python3 -c "print(f'{($count * 9.37e-4 / 0.6 / 2) ** (1 / 3):.3f}')")
 h=$(python3 -c "print(2 * $d)")
 small=(--config "$here/assets/configs/quick.toml" --set sample.count=$count
        --set "sample.size_m=[$d,$h,$d]" --set sample.porosity=0.41
@@ -35,7 +35,7 @@ PY
 fi
 for s in staged surrogate; do
   rm -rf "$out/$s"
-  /usr/bin/time -f "%e" -o "$out/$s.wall" "$triax" calibrate "${small[@]}" --target "$out/target.csv" \
+  /usr/bin/time -f "%e %U %S" -o "$out/$s.wall" "$triax" calibrate "${small[@]}" --target "$out/target.csv" \
     ${SCREEN:+--screen-count $SCREEN} --free kn,alpha,mu --jobs 2 --budget-minutes "$budget" --no-sensitivity --strategy "$s" \
     --out "$out/$s" >"$out/$s.out" 2>"$out/$s.err" || echo "$s: exit $?"
 done
@@ -54,15 +54,15 @@ known = {"material.kn_pa": 2e9, "material.alpha": 0.1, "material.mu_deg": 25}
 rows = {}
 for s in ("staged", "surrogate"):
     r = json.load(open(os.path.join(out, s, "report.json")))
-    wall = float(open(os.path.join(out, s + ".wall")).read().split()[-1])
+    wall, user, system = map(float, open(os.path.join(out, s + ".wall")).read().split()[-3:])
     v = r.get("verification", {})
     cal = {f["key"]: f["calibrated"] for f in r["free"]}
-    rows[s] = (wall, r["runs"]["total"])
-    print(f"{s:9s} wall {wall:6.0f} s  DEM tests {r['runs']['total']:3d} by level {r['runs']['by_level']}"
+    rows[s] = (wall, r["runs"]["total"], user + system)
+    print(f"{s:9s} wall {wall:6.0f} s  CPU {user + system:6.0f} s  DEM tests {r['runs']['total']:3d} by level {r['runs']['by_level']}"
           f"  objective {r['calibration_sample']['objective']:.4g}  verification {vobj(v):.4g}")
     print("          " + "  ".join(f"{k.split('.')[1]} {cal[k]:.4g} (known {known[k]:.4g})" for k in known))
-(ws, ts), (wu, tu) = rows["staged"], rows["surrogate"]
-print(f"surrogate / staged: wall {wu / ws:.2f}, DEM tests {tu / ts:.2f}")
+(ws, ts, cs), (wu, tu, cu) = rows["staged"], rows["surrogate"]
+print(f"surrogate / staged: wall {wu / ws:.2f}, CPU {cu / cs:.2f}, DEM tests {tu / ts:.2f}")
 PY
 "$triax" plot "$out/staged" --what progress --with "$out/surrogate" --out "$out/progress.png" \
   --size 1200x800
