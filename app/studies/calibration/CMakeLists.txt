@@ -20,6 +20,7 @@ target_sources(triax_studies PRIVATE
   search/refine.cpp
   search/residual_model.cpp
   search/surrogate.cpp
+  search/design.cpp
   # report
   report/tables.cpp
   report/verification.cpp
