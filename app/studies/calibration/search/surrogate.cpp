@@ -6,40 +6,10 @@
 #include <limits>
 #include <random>
 
+#include "app/studies/calibration/search/design.hpp"
 #include "app/studies/calibration/search/residual_model.hpp"
 
 namespace triax::studies::calibration {
-
-std::vector<std::vector<double>> latin_hypercube(int n, int dims, uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> unit(0, 1);
-  std::vector<std::vector<double>> best;
-  double best_gap = -1;
-  for (int draw = 0; draw < 24; ++draw) {
-    const size_t count = static_cast<size_t>(n), dim = static_cast<size_t>(dims);
-    std::vector<std::vector<double>> pts(count, std::vector<double>(dim));
-    for (int d = 0; d < dims; ++d) {
-      std::vector<int> perm(count);
-      for (int i = 0; i < n; ++i) perm[size_t(i)] = i;
-      std::shuffle(perm.begin(), perm.end(), rng);
-      for (int i = 0; i < n; ++i) pts[size_t(i)][size_t(d)] = (perm[size_t(i)] + unit(rng)) / n;
-    }
-    double gap = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < n; ++i)
-      for (int j = i + 1; j < n; ++j) {
-        double s = 0;
-        for (int d = 0; d < dims; ++d)
-          s += (pts[size_t(i)][size_t(d)] - pts[size_t(j)][size_t(d)]) *
-               (pts[size_t(i)][size_t(d)] - pts[size_t(j)][size_t(d)]);
-        gap = std::min(gap, s);
-      }
-    if (gap > best_gap) {
-      best_gap = gap;
-      best = pts;
-    }
-  }
-  return best;
-}
 
 namespace {
 
@@ -206,7 +176,7 @@ Candidate surrogate_search(SearchProblem& problem, const SurrogateSearch& s, Can
     if (two_levels && c.level == full.name) high.data.push_back(c);
   }
 
-  // design: the start and a Latin hypercube, up to design_points measured on the screen.
+  // design: the start and a maximin Latin hypercube, up to design_points on the screen.
   const int want = s.design_points > 0 ? s.design_points : 2 * n + 2;
   int have = 0;
   for (const Candidate& c : low.data) have += c.ok;
@@ -219,7 +189,7 @@ Candidate surrogate_search(SearchProblem& problem, const SurrogateSearch& s, Can
     // Around the start, not over the whole box: the bounds' corners hold the costly tests
     // (kn x20 is a 4.5 times shorter time step) and rarely the answer.
     const double width = std::clamp(2 * s.design_radius, 0.0, 1.0);
-    for (auto u : latin_hypercube(want - have - int(pts.size()), n, s.seed)) {
+    for (auto u : space_filling_design(size_t(want - have - int(pts.size())), size_t(n), s.seed)) {
       for (int d = 0; d < n; ++d) {
         const double lo = std::clamp(start.u[size_t(d)] - width / 2, 0.0, 1.0 - width);
         u[size_t(d)] = lo + u[size_t(d)] * width;

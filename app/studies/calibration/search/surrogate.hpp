@@ -1,9 +1,9 @@
 // The surrogate strategy (`--strategy surrogate`): a least-squares trust region on modelled
 // residuals (POUNDERS / DFO-LS style) over every candidate a level has measured, in two
 // fidelities.
-//   design   a space-filling set on the screen level in a box around the start (skipped
-//            for the points the farm has already measured there: a reach design, a resumed
-//            run)
+//   design   a maximin Latin hypercube (search/design.hpp) on the screen level in a box
+//            around the start (less the points the farm has already measured there: a
+//            reach design, a resumed run)
 //   screen   the trust region on the screen level: each residual modelled by
 //            ResidualModel around the best point, the modelled sum of squares minimised in
 //            the box of half-width delta, the point run with (batch - 1) space-filling
@@ -43,8 +43,5 @@ struct SurrogateSearch {
 // From `start` (its u: the base config's point, part of the design). Returns the best
 // candidate at the full level (the screen's when the full level never completed a test).
 Candidate surrogate_search(SearchProblem& problem, const SurrogateSearch& s, Candidate start);
-
-// A maximin Latin hypercube of n points in [0, 1]^dims (the best of a few seeded draws).
-std::vector<std::vector<double>> latin_hypercube(int n, int dims, uint64_t seed);
 
 }  // namespace triax::studies::calibration
