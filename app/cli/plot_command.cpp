@@ -24,6 +24,7 @@ namespace {
 
 struct PlotCommandOptions {
   std::string path, out, what, size = "1600x1000", assets, theme = "dark";
+  std::vector<std::string> with;  // --what progress: more calibration folders on the figure
 };
 
 int fail(int code, const std::string& msg) {
@@ -72,16 +73,39 @@ int run_plot(const PlotCommandOptions& o) {
     what = *kind == PathKind::Sweep         ? "sweep"
            : *kind == PathKind::Calibration ? "calibration"
                                             : "curves";
-  static const char* kinds[] = {"curves", "mohr",        "macro",          "fabric",
-                                "sweep",  "calibration", "identifiability"};
+  static const char* kinds[] = {"curves", "mohr",        "macro",    "fabric",
+                                "sweep",  "calibration", "progress", "identifiability"};
   if (std::find(std::begin(kinds), std::end(kinds), what) == std::end(kinds))
     return fail(2, "--what '" + what +
-                       "' (curves, mohr, macro, fabric, sweep, calibration, identifiability)");
+                       "' (curves, mohr, macro, fabric, sweep, calibration, progress, "
+                       "identifiability)");
   const bool identifiability = what == "identifiability";
-  const bool table = what == "sweep" || what == "calibration" || identifiability;
+  if (!o.with.empty() && what != "progress") return fail(2, "--with needs --what progress");
+  // The best objective against wall time of this calibration and those of --with.
+  std::vector<ProgressRun> progress;
+  if (what == "progress") {
+    if (*kind != PathKind::Calibration)
+      return fail(2, "--what progress does not apply to a " + std::string(path_kind_name(*kind)) +
+                         " ('" + o.path + "')");
+    std::vector<std::string> dirs{o.path};
+    dirs.insert(dirs.end(), o.with.begin(), o.with.end());
+    for (const std::string& d : dirs) {
+      const fs::path c = fs::path(d) / "candidates.csv";
+      if (!fs::is_regular_file(c))
+        return fail(2, "'" + d + "' is not a calibration directory (no candidates.csv)");
+      try {
+        progress.push_back({fs::path(d).lexically_normal().string(), read_table(c.string())});
+      } catch (const std::exception& e) {
+        return fail(2, e.what());
+      }
+    }
+  }
+  const bool table =
+      what == "sweep" || what == "calibration" || what == "progress" || identifiability;
   const bool table_path = *kind == PathKind::Sweep || *kind == PathKind::Calibration;
   if (table != table_path || (what == "sweep" && *kind != PathKind::Sweep) ||
-      ((what == "calibration" || identifiability) && *kind != PathKind::Calibration))
+      ((what == "calibration" || what == "progress" || identifiability) &&
+       *kind != PathKind::Calibration))
     return fail(2, "--what " + what + " does not apply to a " + path_kind_name(*kind) + " ('" +
                        o.path + "')");
 
@@ -93,7 +117,7 @@ int run_plot(const PlotCommandOptions& o) {
     if (identifiability) ident = read_identifiability(o.path);
     if (*kind == PathKind::Run) series = as_series(read_run(o.path));
     if (*kind == PathKind::Series) series = read_series(o.path);
-    if (table && !identifiability) {
+    if (table && what != "progress" && !identifiability) {
       const fs::path p(o.path);
       if (what == "calibration" && fs::is_directory(p))
         cal = read_calibration(p.string());
@@ -122,6 +146,7 @@ int run_plot(const PlotCommandOptions& o) {
       if (what == "fabric") draw_fabric(cv, r, series, sym, *theme);
       if (what == "sweep") draw_sweep(cv, r, tab, sym, *theme);
       if (identifiability) draw_identifiability(cv, r, ident, *theme);
+      if (what == "progress") draw_progress(cv, r, progress, sym, *theme);
       if (what == "calibration") {
         if (cal)
           draw_calibration(cv, r, *cal, refs, sym, *theme);
@@ -166,13 +191,18 @@ void add_plot_command(CLI::App& app) {
                   "(sweep.csv) or calibration DIR (calibration.csv)")
       ->required();
   sub->add_option("--out", opts->out, "FIG.png or FIG.svg")->required();
-  sub->add_option("--what", opts->what,
-                  "curves (q-eps1 and epsv-eps1 with the lab/paper references; default for runs "
-                  "and series) | mohr (peak circles, envelope through the origin) | macro (E, nu, "
-                  "phi, psi against sigma3) | fabric | sweep | calibration | identifiability (a "
-                  "calibration DIR: singular values and directions of its targets' Jacobian) | "
-                  "reach (a reach or calibration DIR with reach.json: attained E-nu per sigma3, "
-                  "phi-psi, the targets over them)");
+  sub->add_option(
+      "--what", opts->what,
+      "curves (q-eps1 and epsv-eps1 with the lab/paper references; default for runs "
+      "and series) | mohr (peak circles, envelope through the origin) | macro (E, nu, "
+      "phi, psi against sigma3) | fabric | sweep | calibration | identifiability (a "
+      "calibration DIR: singular values and directions of its targets' Jacobian) | "
+      "reach (a reach or calibration DIR with reach.json: attained E-nu per sigma3, "
+      "phi-psi, the targets over them) | progress (the best objective against wall time of a "
+      "calibration DIR and those of --with)");
+  sub->add_option("--with", opts->with,
+                  "--what progress: more calibration directories drawn on the same figure")
+      ->check(CLI::ExistingDirectory);
   sub->add_option("--size", opts->size, "figure size WxH in pixels (SVG: user units)")
       ->capture_default_str();
   sub->add_option("--theme", opts->theme,
@@ -186,7 +216,10 @@ void add_plot_command(CLI::App& app) {
       "  triax plot out/series --what mohr --out fig/mohr.svg\n"
       "  triax plot out/series --what macro --out fig/macro.png --size 1600x1000\n"
       "  triax plot out/sweep --out fig/sweep.png\n"
-      "  triax plot out/quick --theme light --out fig/curves_light.svg");
+      "  triax plot out/quick --theme light --out fig/curves_light.svg\n"
+
+      "  triax plot out/cal_staged --what progress --with out/cal_surrogate --out "
+      "fig/progress.png");
   sub->callback([opts]() {
     const int code = run_plot(*opts);
     if (code != 0) throw CLI::RuntimeError(code);

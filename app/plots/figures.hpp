@@ -14,6 +14,8 @@
 //                its macro results and parameters against the evaluation
 //   identifiability  a calibration directory's report.json: the singular values of its
 //                targets' Jacobian at the result and each direction's parameter loadings
+//   progress     one or more calibration directories: the best objective so far against
+//                the wall time (candidates.csv), one line each
 #pragma once
 #include <optional>
 #include <span>
@@ -75,6 +77,15 @@ struct IdentifiabilityData {
 IdentifiabilityData read_identifiability(const std::string& dir);
 void draw_identifiability(Canvas& cv, const Rect& r, const IdentifiabilityData& d,
                           const Theme& theme = kDarkTheme);
+
+// One calibration's candidates.csv and the name its line gets.
+struct ProgressRun {
+  std::string label;
+  Table candidates;
+};
+// Throws FigureDataError when a table lacks elapsed_s or best_so_far.
+void draw_progress(Canvas& cv, const Rect& r, const std::vector<ProgressRun>& runs,
+                   const Symbols& sym, const Theme& theme = kDarkTheme);
 
 // The azimuth rose of contact normals (directions: bins over 0-180 deg are mirrored).
 // The first histogram is filled, the others outlined in their colours.

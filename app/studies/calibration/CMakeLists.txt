@@ -18,7 +18,6 @@ target_sources(triax_studies PRIVATE
   search/gauss_newton.cpp
   search/space_mapping.cpp
   search/refine.cpp
-  search/design.cpp
   # reach: what the targets can be, before the search
   reach/verdict.cpp
   reach/response_surface.cpp
@@ -27,6 +26,9 @@ target_sources(triax_studies PRIVATE
   reach/reweight.cpp
   reach/before_search.cpp
   reach/study.cpp
+  search/residual_model.cpp
+  search/surrogate.cpp
+  search/design.cpp
   # report
   report/tables.cpp
   report/verification.cpp
