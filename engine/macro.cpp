@@ -1,11 +1,18 @@
 // Macro parameters of a drained triaxial test (paper §5, Fig. 6), compression positive.
 //
 // Definitions (the curve starts at the beginning of shear, eps1 increasing from ~0):
-// - young_modulus: least-squares slope (with intercept) of q vs eps1 over the points with
-//   eps1 <= small_strain; with fewer than 3 such points, the first 3 points with eps1 > 0;
-//   NaN when even those are missing.
+// - the modulus window (modulus_window.hpp), the points E and nu are fitted over:
+//   - rule elastic: q_peak the largest q; the first point with q >= q_from q_peak starts it
+//     (before it: the start-up transient, q jumping as the platens set off), and it runs on
+//     while q <= q_to q_peak, never past the epsv turning point (the first largest epsv)
+//     nor the peak. With fewer than 3 points it is widened to the 3 points from its start
+//     (a note says so); a curve with no positive q or fewer points gives NaN.
+//   - rule small_strain: the points with eps1 <= small_strain; with fewer than 3 such
+//     points, the first 3 points with eps1 > 0; NaN when even those are missing.
+// - young_modulus: least-squares slope (with intercept) of q vs eps1 over the window.
 // - poisson_ratio: nu = (1 - s) / 2, s the least-squares slope of epsv vs eps1 over the same
-//   points (drained elasticity: d(epsv)/d(eps1) = 1 - 2 nu).
+//   points (drained elasticity: d(epsv)/d(eps1) = 1 - 2 nu). A value >= 0.5 (s <= 0: the
+//   window does not contract) is kept, with a note that it is not a Poisson ratio.
 // - secant_modulus_1pct: q at eps1 = 1 % (linear interpolation) / 0.01; NaN if the curve
 //   never reaches 1 %.
 // - peak_deviator / axial_strain_at_peak: the point of largest q (first one on ties).
@@ -23,7 +30,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <numbers>
+#include <string>
 
 namespace triax {
 namespace {
@@ -74,17 +83,63 @@ double ls_slope_range(const std::vector<CurvePoint>& c, std::size_t i0, std::siz
   return sxx > 0 ? sxy / sxx : kNaN;
 }
 
-std::vector<std::size_t> elastic_points(const std::vector<CurvePoint>& c, double small_strain) {
+std::vector<std::size_t> small_strain_points(const std::vector<CurvePoint>& c, double small_strain,
+                                             ModulusFit& fit) {
   std::vector<std::size_t> idx;
   for (std::size_t i = 0; i < c.size(); ++i)
     if (c[i].eps1 <= small_strain) idx.push_back(i);
-  if (idx.size() >= 3) return idx;
+  if (idx.size() >= kModulusMinPoints) return idx;
   // Coarse recording: too few points in the small-strain range, use the first three.
   idx.clear();
-  for (std::size_t i = 0; i < c.size() && idx.size() < 3; ++i)
+  for (std::size_t i = 0; i < c.size() && idx.size() < kModulusMinPoints; ++i)
     if (c[i].eps1 > 0) idx.push_back(i);
-  if (idx.size() < 3) idx.clear();
+  fit.note = ModulusNote::FirstThree;
+  if (idx.size() < kModulusMinPoints) {
+    idx.clear();
+    fit.note = ModulusNote::TooFewPoints;
+  }
   return idx;
+}
+
+std::vector<std::size_t> elastic_points(const std::vector<CurvePoint>& c, const ModulusWindow& w,
+                                        ModulusFit& fit) {
+  std::size_t ipk = 0, ich = 0;
+  for (std::size_t i = 1; i < c.size(); ++i) {
+    if (c[i].q > c[ipk].q) ipk = i;
+    if (c[i].epsv > c[ich].epsv) ich = i;
+  }
+  fit.turning_eps1 = c[ich].eps1;
+  const double qpk = c[ipk].q;
+  if (!(qpk > 0)) {
+    fit.note = ModulusNote::NoPositiveQ;
+    return {};
+  }
+  const std::size_t last = std::min(ipk, ich);  // neither past the turning point nor the peak
+  std::size_t i0 = 0;
+  while (i0 < c.size() && !(c[i0].q >= w.q_from * qpk)) ++i0;
+  std::size_t i1 = i0;
+  while (i1 + 1 <= last && c[i1 + 1].q <= w.q_to * qpk) ++i1;
+  const std::size_t have = i0 <= last ? i1 - i0 + 1 : 0;
+  if (have >= kModulusMinPoints) {
+    if (ipk + 1 == c.size()) fit.note = ModulusNote::PeakNotReached;
+  } else {
+    fit.note = ModulusNote::Widened;
+    fit.points_in_rule = static_cast<int64_t>(have);
+    i1 = i0 + kModulusMinPoints - 1;
+    if (i1 >= c.size()) {
+      fit.note = ModulusNote::TooFewPoints;
+      return {};
+    }
+  }
+  std::vector<std::size_t> idx;
+  for (std::size_t i = i0; i <= i1; ++i) idx.push_back(i);
+  return idx;
+}
+
+std::string percent(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g %%", 100 * x);
+  return buf;
 }
 
 double secant_at(const std::vector<CurvePoint>& c, double strain) {
@@ -120,15 +175,65 @@ double steepest_dilatant_slope(const std::vector<CurvePoint>& c, std::size_t ic)
 
 }  // namespace
 
-MacroParameters extract_macro(const std::vector<CurvePoint>& curve, double small_strain) {
+const char* modulus_rule_name(ModulusRule r) {
+  return r == ModulusRule::SmallStrain ? "small_strain" : "elastic";
+}
+
+std::string modulus_note_text(const ModulusFit& f) {
+  switch (f.note) {
+    case ModulusNote::None:
+      return {};
+    case ModulusNote::Widened:
+      return std::to_string(f.points_in_rule) +
+             " point(s) between q_from and q_to of q_peak before the epsv turning point "
+             "(eps1 = " +
+             percent(f.turning_eps1) +
+             "): widened to 3 from its start; a finer test.record_interval resolves the "
+             "elastic part";
+    case ModulusNote::PeakNotReached:
+      return "the curve ends before its peak: q_peak is the last q recorded";
+    case ModulusNote::FirstThree:
+      return "fewer than 3 points with eps1 <= small_strain: the first 3 with eps1 > 0";
+    case ModulusNote::TooFewPoints:
+      return "too few points recorded: no fit";
+    case ModulusNote::NoPositiveQ:
+      return "q never rises above 0: no elastic part";
+  }
+  return {};
+}
+
+std::string poisson_note_text(double nu) {
+  if (!(nu >= 0.5)) return {};
+  char buf[160];
+  const double s = 1 - 2 * nu;  // d epsv / d eps1 over the window
+  std::snprintf(buf, sizeof buf,
+                "nu >= 0.5 is not a Poisson ratio: d epsv/d eps1 = %.3g over the window, %s", s,
+                s < 0 ? "the window dilates" : "no volume change");
+  return buf;
+}
+
+MacroParameters extract_macro(const std::vector<CurvePoint>& curve, const ModulusWindow& w) {
   MacroParameters m;
+  m.modulus.window = w;
   if (curve.empty()) return m;
 
-  const auto idx = elastic_points(curve, small_strain);
+  ModulusFit& fit = m.modulus;
+  const auto idx = w.rule == ModulusRule::SmallStrain
+                       ? small_strain_points(curve, w.small_strain, fit)
+                       : elastic_points(curve, w, fit);
   if (!idx.empty()) {
     m.young_modulus = ls_slope(curve, idx, [](const CurvePoint& p) { return p.q; });
     const double s = ls_slope(curve, idx, [](const CurvePoint& p) { return p.epsv; });
     m.poisson_ratio = (1 - s) / 2;
+    double qpk = curve[0].q;
+    for (const auto& p : curve) qpk = std::max(qpk, p.q);
+    fit.points = static_cast<int64_t>(idx.size());
+    fit.eps1_from = curve[idx.front()].eps1;
+    fit.eps1_to = curve[idx.back()].eps1;
+    if (qpk > 0) {
+      fit.q_from_fraction = curve[idx.front()].q / qpk;
+      fit.q_to_fraction = curve[idx.back()].q / qpk;
+    }
   }
   m.secant_modulus_1pct = secant_at(curve, 0.01);
 

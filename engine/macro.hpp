@@ -4,24 +4,26 @@
 #include <vector>
 
 #include "engine/curve.hpp"
+#include "engine/modulus_window.hpp"
 
 namespace triax {
 
 struct MacroParameters {
   static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  double young_modulus = nan;        // Pa, least-squares slope of q-eps1 for eps1 <= small
+  double young_modulus = nan;        // Pa, least-squares slope of q-eps1 over `modulus`
   double secant_modulus_1pct = nan;  // Pa, q(1 %) / 1 %
-  double poisson_ratio = nan;        // from d(epsv)/d(eps1) = 1 - 2 nu over the same range
+  double poisson_ratio = nan;        // from d(epsv)/d(eps1) = 1 - 2 nu over the same points
   double peak_friction_deg = nan;    // sin(phi) = (s1 - s3) / (s1 + s3) at peak
   double dilatancy_deg = nan;        // sin(psi) = -d / (2 - d), d the steepest dilatant slope
   double peak_deviator = nan;        // Pa
   double axial_strain_at_peak = nan;
   double characteristic_strain = nan;  // eps1 at minimum volume (largest epsv)
   double characteristic_epsv = nan;
+  ModulusFit modulus;  // the points E and nu were fitted over
 };
 
-// `small_strain` is the upper end of the elastic fit range (default 0.5 %).
-MacroParameters extract_macro(const std::vector<CurvePoint>& curve, double small_strain = 0.005);
+// E and nu over the window `w` picks (modulus_window.hpp); the rest does not depend on it.
+MacroParameters extract_macro(const std::vector<CurvePoint>& curve, const ModulusWindow& w = {});
 
 struct MohrCircle {
   double sigma1 = 0, sigma3 = 0;  // Pa at peak

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "engine/material.hpp"
+#include "engine/modulus_window.hpp"
 #include "engine/vec.hpp"
 
 namespace triax {
@@ -30,8 +31,13 @@ struct TestConfig {
   double strain_rate = 0;           // 1/s; if > 0 it overrides the inertial number
   double record_interval = 1e-3;    // axial strain between curve points
   double snapshot_interval = 0.01;  // axial strain between stored full snapshots (0: none)
-  double small_strain = 0.005;      // E and nu fit range
-  double stress_tolerance = 0.01;   // isotropic stage: |sigma - sigma3| / sigma3
+  double small_strain = 0.005;      // E and nu fit range of the small_strain rule
+  // The points E and nu are fitted over (modulus_window.hpp). A reading of the curve, not of
+  // the run: a checkpoint does not keep it, the config it is resumed with says it.
+  ModulusRule modulus_rule = ModulusRule::Elastic;
+  double modulus_q_from = 0.1;     // rule elastic: from this fraction of q_peak ...
+  double modulus_q_to = 0.3;       // ... up to this one
+  double stress_tolerance = 0.01;  // isotropic stage: |sigma - sigma3| / sigma3
   // Friction during isotropic compression (deg), the test's mu restored for shear; < 0: the
   // material's mu throughout. Lower friction packs denser with more contacts (YADE's
   // compFricDegree): the state at the start of shear, not the shear law, changes.
@@ -43,6 +49,10 @@ struct TestConfig {
   int64_t max_isotropic_steps = 400000;
   int threads = 0;  // engine threads, 0: all cores
 };
+
+inline ModulusWindow modulus_window(const TestConfig& t) {
+  return {t.modulus_rule, t.small_strain, t.modulus_q_from, t.modulus_q_to};
+}
 
 struct TriaxConfig {
   Material material;

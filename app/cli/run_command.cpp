@@ -10,6 +10,7 @@
 #include "app/cli/interrupt_flag.hpp"
 #include "app/cli/run_session.hpp"
 #include "app/formats/results_file.hpp"
+#include "app/formats/summary_fields.hpp"
 #include "engine/packing_io.hpp"
 #include "render/movie_writer.hpp"
 
@@ -26,12 +27,18 @@ struct RunOptions {
 
 void print_summary(const TestSummary& s) {
   const MacroParameters& m = s.macro;
+  // A nu >= 0.5 is not a Poisson ratio: the line says so where the number stands.
+  const char* nu_flag = !(m.poisson_ratio >= 0.5) ? ""
+                        : m.poisson_ratio > 0.5
+                            ? " (>= 0.5, not a Poisson ratio: the window dilates)"
+                            : " (= 0.5: no volume change over the window)";
   std::printf(
-      "sigma3 %.0f kPa: E = %.1f MPa, nu = %.3f, phi_peak = %.2f deg, psi = %.2f deg, "
+      "sigma3 %.0f kPa: E = %.1f MPa, nu = %.3f%s, phi_peak = %.2f deg, psi = %.2f deg, "
       "q_peak = %.1f kPa at eps1 = %.2f %%, n0 = %.3f, %lld steps in %.1f s\n",
-      s.sigma3 / 1e3, m.young_modulus / 1e6, m.poisson_ratio, m.peak_friction_deg, m.dilatancy_deg,
-      m.peak_deviator / 1e3, 100 * m.axial_strain_at_peak, s.initial_porosity,
+      s.sigma3 / 1e3, m.young_modulus / 1e6, m.poisson_ratio, nu_flag, m.peak_friction_deg,
+      m.dilatancy_deg, m.peak_deviator / 1e3, 100 * m.axial_strain_at_peak, s.initial_porosity,
       static_cast<long long>(s.steps), s.wall_seconds);
+  std::printf("  %s\n", modulus_window_text(m.modulus).c_str());
 }
 }  // namespace
 

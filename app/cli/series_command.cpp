@@ -12,6 +12,7 @@
 #include "app/cli/run_session.hpp"
 #include "app/formats/checkpoint_file.hpp"
 #include "app/formats/results_file.hpp"
+#include "app/formats/summary_fields.hpp"
 #include "app/session/run_directory.hpp"
 #include "engine/error.hpp"
 #include "engine/macro.hpp"
@@ -123,6 +124,8 @@ void add_series_command(CLI::App& app) {
       std::printf("%10.0f %10.2f %8.3f %10.2f %10.2f %12.1f\n", s.sigma3 / 1e3,
                   s.macro.young_modulus / 1e6, s.macro.poisson_ratio, s.macro.peak_friction_deg,
                   s.macro.dilatancy_deg, s.macro.peak_deviator / 1e3);
+    for (const TestSummary& s : summaries)
+      std::printf("%10.0f kPa: %s\n", s.sigma3 / 1e3, modulus_window_text(s.macro.modulus).c_str());
     std::printf("envelope through the origin: phi = %.2f deg; series wall time %.1f s\n",
                 env.friction_angle_deg, wall);
     if (!all_done) throw CLI::RuntimeError(3);

@@ -100,6 +100,15 @@ constexpr Access contact_law{
                                    ? ContactLaw::HertzMindlin
                                    : ContactLaw::Linear;
     }};
+constexpr Access modulus_window_rule{
+    Kind::String,
+    [](const TriaxConfig& c) {
+      return ConfigValue(std::string(modulus_rule_name(c.test.modulus_rule)));
+    },
+    [](TriaxConfig& c, const ConfigValue& v) {
+      c.test.modulus_rule = std::get<std::string>(v) == "small_strain" ? ModulusRule::SmallStrain
+                                                                       : ModulusRule::Elastic;
+    }};
 constexpr Access size_m{Kind::Vec3,
                         [](const TriaxConfig& c) {
                           const Vec3& s = c.sample.size;
@@ -200,7 +209,15 @@ const std::vector<KeySpec>& key_specs() {
     {"test.snapshot_interval", field<kTest, &TestConfig::snapshot_interval>(), ge(0), "",
      "axial strain between full snapshots (0: none)"},
     {"test.small_strain", field<kTest, &TestConfig::small_strain>(), open(0, 0.05), "",
-     "upper end of the E and nu fit range"},
+     "upper end of the E and nu fit range of test.modulus_window = \"small_strain\""},
+    {"test.modulus_window", modulus_window_rule, any(), "",
+     "points E and nu are fitted over: \"elastic\" (q from modulus_q_from to modulus_q_to "
+     "of q_peak, not past the epsv turning point) or \"small_strain\" (eps1 <= small_strain, "
+     "the rule before 2026-12)", {"elastic", "small_strain"}},
+    {"test.modulus_q_from", field<kTest, &TestConfig::modulus_q_from>(), closed_open(0, 0.5), "",
+     "elastic window: starts at this fraction of q_peak (the start-up transient before it)"},
+    {"test.modulus_q_to", field<kTest, &TestConfig::modulus_q_to>(), open_closed(0, 1), "",
+     "elastic window: ends at this fraction of q_peak (> modulus_q_from)"},
     {"test.stress_tolerance", field<kTest, &TestConfig::stress_tolerance>(), gt(0), "",
      "isotropic stage: |sigma - sigma3| / sigma3"},
     {"test.compaction_mu_deg", field<kTest, &TestConfig::compaction_mu_deg>(), closed(-1, 89), "deg",
@@ -604,6 +621,10 @@ void validate_config(const TriaxConfig& cfg) {
   if (!(cfg.sample.r_max > cfg.sample.r_min))
     throw ConfigError("sample.r_max = " + format_number(cfg.sample.r_max) +
                       ": must be > sample.r_min = " + format_number(cfg.sample.r_min) + " (m)");
+  if (!(cfg.test.modulus_q_to > cfg.test.modulus_q_from))
+    throw ConfigError(
+        "test.modulus_q_to = " + format_number(cfg.test.modulus_q_to) +
+        ": must be > test.modulus_q_from = " + format_number(cfg.test.modulus_q_from));
 }
 
 std::string config_key_help(const std::string& key) {

@@ -59,6 +59,17 @@ void write_summary(h5::Group& g, const TestSummary& s) {
   g.set_attribute("young_modulus_mpa", m.young_modulus / 1e6);
   g.set_attribute("secant_modulus_1pct_mpa", m.secant_modulus_1pct / 1e6);
   g.set_attribute("poisson_ratio", m.poisson_ratio);
+  if (const std::string why = poisson_note_text(m.poisson_ratio); !why.empty())
+    g.set_attribute("poisson_ratio_note", why);
+  g.set_attribute("modulus_window_rule", std::string(modulus_rule_name(m.modulus.window.rule)));
+  g.set_attribute("modulus_window_eps1_from", m.modulus.eps1_from);
+  g.set_attribute("modulus_window_eps1_to", m.modulus.eps1_to);
+  g.set_attribute("modulus_window_q_from_fraction", m.modulus.q_from_fraction);
+  g.set_attribute("modulus_window_q_to_fraction", m.modulus.q_to_fraction);
+  g.set_attribute("modulus_window_points", m.modulus.points);
+  // In words for the reader; read_summary does not take it back (it is made from the fit).
+  if (const std::string note = modulus_note_text(m.modulus); !note.empty())
+    g.set_attribute("modulus_window_note", note);
   g.set_attribute("peak_friction_angle_deg", m.peak_friction_deg);
   g.set_attribute("dilatancy_angle_deg", m.dilatancy_deg);
   g.set_attribute("peak_deviator_kpa", m.peak_deviator / 1e3);
@@ -81,6 +92,15 @@ TestSummary read_summary(const h5::Group& g) {
   m.young_modulus = attribute_or(g, "young_modulus_mpa", kNaN) * 1e6;
   m.secant_modulus_1pct = attribute_or(g, "secant_modulus_1pct_mpa", kNaN) * 1e6;
   m.poisson_ratio = attribute_or(g, "poisson_ratio", kNaN);
+  // Files from before the rule existed have none of these: their rule was small_strain.
+  m.modulus.window.rule = text_attribute_or_empty(g, "modulus_window_rule") == "elastic"
+                              ? ModulusRule::Elastic
+                              : ModulusRule::SmallStrain;
+  m.modulus.eps1_from = attribute_or(g, "modulus_window_eps1_from", kNaN);
+  m.modulus.eps1_to = attribute_or(g, "modulus_window_eps1_to", kNaN);
+  m.modulus.q_from_fraction = attribute_or(g, "modulus_window_q_from_fraction", kNaN);
+  m.modulus.q_to_fraction = attribute_or(g, "modulus_window_q_to_fraction", kNaN);
+  m.modulus.points = attribute_or(g, "modulus_window_points", int64_t{0});
   m.peak_friction_deg = attribute_or(g, "peak_friction_angle_deg", kNaN);
   m.dilatancy_deg = attribute_or(g, "dilatancy_angle_deg", kNaN);
   m.peak_deviator = attribute_or(g, "peak_deviator_kpa", kNaN) * 1e3;

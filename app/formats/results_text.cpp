@@ -2,6 +2,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -26,6 +27,38 @@ nlohmann::ordered_json number_or_null(double x) {
 
 }  // namespace
 
+nlohmann::ordered_json modulus_window_fields(const ModulusFit& f) {
+  nlohmann::ordered_json j;
+  j["rule"] = modulus_rule_name(f.window.rule);
+  if (f.window.rule == ModulusRule::SmallStrain) {
+    j["small_strain"] = f.window.small_strain;
+  } else {
+    j["q_from"] = f.window.q_from;
+    j["q_to"] = f.window.q_to;
+  }
+  j["eps1_from"] = number_or_null(f.eps1_from);
+  j["eps1_to"] = number_or_null(f.eps1_to);
+  j["q_from_fraction"] = number_or_null(f.q_from_fraction);
+  j["q_to_fraction"] = number_or_null(f.q_to_fraction);
+  j["points"] = f.points;
+  if (const std::string note = modulus_note_text(f); !note.empty()) j["note"] = note;
+  return j;
+}
+
+std::string modulus_window_text(const ModulusFit& f) {
+  if (f.points == 0)
+    return std::string("E, nu: no fit (rule ") + modulus_rule_name(f.window.rule) + ")" +
+           (f.note == ModulusNote::None ? "" : ": " + modulus_note_text(f));
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "E, nu over eps1 %.3g-%.3g %% (q %.2f-%.2f q_peak, %lld points, rule %s)",
+                100 * f.eps1_from, 100 * f.eps1_to, f.q_from_fraction, f.q_to_fraction,
+                static_cast<long long>(f.points), modulus_rule_name(f.window.rule));
+  std::string s = buf;
+  if (f.note != ModulusNote::None) s += "; " + modulus_note_text(f);
+  return s;
+}
+
 void write_curve_csv(const std::string& path, const std::vector<CurvePoint>& curve) {
   std::string out =
       "step,time_s,eps1,epsv,eps3,sigma1_kpa,sigma3_kpa,q_kpa,p_kpa,porosity,coordination,"
@@ -48,6 +81,9 @@ nlohmann::ordered_json summary_fields(const TestSummary& s) {
   j["young_modulus_mpa"] = number_or_null(m.young_modulus / 1e6);
   j["secant_modulus_1pct_mpa"] = number_or_null(m.secant_modulus_1pct / 1e6);
   j["poisson_ratio"] = number_or_null(m.poisson_ratio);
+  if (const std::string why = poisson_note_text(m.poisson_ratio); !why.empty())
+    j["poisson_ratio_note"] = why;
+  j["modulus_window"] = modulus_window_fields(m.modulus);
   j["peak_friction_angle_deg"] = number_or_null(m.peak_friction_deg);
   j["dilatancy_angle_deg"] = number_or_null(m.dilatancy_deg);
   j["peak_deviator_kpa"] = number_or_null(m.peak_deviator / 1e3);

@@ -137,7 +137,7 @@ RunData read_run(const std::string& path) {
       r.macro = summary->macro;
     } else {
       r.sigma3 = rd.config().test.sigma3;
-      r.macro = extract_macro(r.curve, rd.config().test.small_strain);
+      r.macro = extract_macro(r.curve, modulus_window(rd.config().test));
     }
     r.fabric_final = rd.fabric("final");
     r.fabric_isotropic = rd.fabric("isotropic");

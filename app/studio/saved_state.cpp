@@ -56,7 +56,7 @@ std::string write_saved_results(const std::string& dir, const RunRecord& rec,
     } else {
       // Still running: summarise what has been recorded so far.
       summary.sigma3 = rec.config.test.sigma3;
-      summary.macro = extract_macro(rec.curve, rec.config.test.small_strain);
+      summary.macro = extract_macro(rec.curve, modulus_window(rec.config.test));
       summary.particles = rec.config.sample.count;
       summary.steps = st.progress.step;
       summary.status = "in progress (saved from the studio)";

@@ -84,7 +84,7 @@ void StudioApp::poll_simulation() {
   }
   live.fabric = u.fabric;
   if (live.curve.size() != live.macro_points) {
-    live.macro = extract_macro(live.curve, live.config.test.small_strain);
+    live.macro = extract_macro(live.curve, modulus_window(live.config.test));
     live.macro_points = live.curve.size();
   }
 }
@@ -219,7 +219,7 @@ void StudioApp::poll_replay() {
     } catch (const std::exception&) {
       // An older or foreign config: the curve is still worth showing.
     }
-    k.macro = extract_macro(k.curve, k.config.test.small_strain);
+    k.macro = extract_macro(k.curve, modulus_window(k.config.test));
     const auto dir = std::filesystem::path(src->path()).parent_path().filename().string();
     k.name = (dir.empty() ? std::string("file") : dir) + ": " + describe_config(k.config);
     k.color = static_cast<int>(kept.size()) + 1;

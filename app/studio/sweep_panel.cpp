@@ -235,7 +235,7 @@ void poll_sweep(StudioApp& app) {
       KeptRun* k = find_kept(app, s.overlays[r]);
       if (!k || k->curve.size() == v.curve.size()) continue;  // removed by the user, or as is
       k->curve = v.curve;
-      k->macro = extract_macro(k->curve, v.config.test.small_strain);
+      k->macro = extract_macro(k->curve, modulus_window(v.config.test));
     }
   }
   if (finished && !s.finished_seen) {

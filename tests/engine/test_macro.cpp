@@ -3,8 +3,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "engine/macro.hpp"
@@ -12,12 +14,23 @@
 using triax::CurvePoint;
 using triax::extract_macro;
 using triax::fit_envelope;
+using triax::ModulusNote;
+using triax::ModulusRule;
+using triax::ModulusWindow;
 using triax::MohrCircle;
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = 180.0 / kPi;
+
+// The rule from before the elastic window: eps1 <= small.
+ModulusWindow small_strain(double small = 0.005) {
+  ModulusWindow w;
+  w.rule = ModulusRule::SmallStrain;
+  w.small_strain = small;
+  return w;
+}
 
 // Portable deterministic noise: std::normal_distribution differs between standard
 // libraries, so Box-Muller on raw mt19937 output.
@@ -125,9 +138,17 @@ TEST(Macro, RecoversParametersForOtherValues) {
   s.sigma3 = 500e3;
   s.phi_deg = 41.0;
   s.d = -0.35;
-  const auto m = extract_macro(s.curve());
+  // The linear segment ends at 0.6 %, where q is 0.19 q_peak here: eps1 <= 0.5 % and an
+  // elastic window up to 0.18 q_peak lie inside it (the default 0.3 q_peak would reach into
+  // this curve's hardening branch, which is stiffer than E: no real sand does that).
+  const auto m = extract_macro(s.curve(), small_strain());
   EXPECT_NEAR(m.young_modulus, s.E, 0.02 * s.E);
   EXPECT_NEAR(m.poisson_ratio, s.nu, 0.01);
+  ModulusWindow w;
+  w.q_to = 0.18;
+  const auto e = extract_macro(s.curve(), w);
+  EXPECT_NEAR(e.young_modulus, s.E, 1e-6 * s.E);
+  EXPECT_NEAR(e.poisson_ratio, s.nu, 1e-9);
   EXPECT_NEAR(m.peak_friction_deg, s.phi_deg, 0.1);
   EXPECT_NEAR(m.dilatancy_deg, s.psi_deg(), 0.3);
   // psi values well apart from the first test, so the test can tell them apart.
@@ -180,13 +201,13 @@ TEST(Macro, HyperbolicCurveSecantAndInitialModulus) {
   }
   const double q1 = E0 * 0.01 / (1 + E0 * 0.01 / qa);
   // Fit over a range small against qa / E0 = 0.4 %: the LS slope is E0 (1 - E0 h / qa).
-  const auto m = extract_macro(c, 5e-5);
+  const auto m = extract_macro(c, small_strain(5e-5));
   EXPECT_NEAR(m.young_modulus, E0, 0.02 * E0);
   EXPECT_LT(m.young_modulus, E0);  // concave curve: the chord fit lies below the tangent
   EXPECT_NEAR(m.secant_modulus_1pct, q1 / 0.01, 1e-6 * q1 / 0.01);
   EXPECT_NEAR(m.poisson_ratio, 0.275, 1e-9);
-  // With the default 0.5 % range the fit sees the curvature: E well below E0.
-  const auto m2 = extract_macro(c);
+  // With the 0.5 % range the fit sees the curvature: E well below E0.
+  const auto m2 = extract_macro(c, small_strain());
   EXPECT_LT(m2.young_modulus, 0.6 * E0);
   // Monotonic hardening: the peak is the last point; never dilates.
   EXPECT_DOUBLE_EQ(m.axial_strain_at_peak, c.back().eps1);
@@ -221,11 +242,23 @@ TEST(Macro, CoarseRecordingFallsBackToFirstThreePoints) {
     p.epsv = 0.4 * p.eps1;
     c.push_back(p);
   }
-  const auto m = extract_macro(c);
+  const auto m = extract_macro(c, small_strain());
   EXPECT_NEAR(m.young_modulus, 50e6, 1e-6 * 50e6);
   EXPECT_NEAR(m.poisson_ratio, 0.3, 1e-9);
+  EXPECT_EQ(m.modulus.note, ModulusNote::FirstThree);
+  EXPECT_EQ(m.modulus.points, 3);
   // 1 % lies between grid points 0.8 % and 1.2 %: linear interpolation.
   EXPECT_NEAR(m.secant_modulus_1pct, (50e6 * 0.01 + 1e3) / 0.01, 1e-9 * 50e6);
+  // The elastic window (0.1-0.3 of the last q: the curve never peaks) holds 0.4 and 0.8 %
+  // (q(1.2 %) is just past 0.3 q_peak): widened to 3 points.
+  const auto e = extract_macro(c);
+  EXPECT_NEAR(e.young_modulus, 50e6, 1e-6 * 50e6);
+  EXPECT_NEAR(e.poisson_ratio, 0.3, 1e-9);
+  EXPECT_EQ(e.modulus.note, ModulusNote::Widened);
+  EXPECT_EQ(e.modulus.points_in_rule, 2);
+  EXPECT_EQ(e.modulus.points, 3);
+  EXPECT_DOUBLE_EQ(e.modulus.eps1_from, 0.004);
+  EXPECT_DOUBLE_EQ(e.modulus.eps1_to, 0.012);
 }
 
 TEST(Macro, DegenerateCurves) {
@@ -283,6 +316,123 @@ TEST(Macro, ShortDilatantTailIsFittedAsOneWindow) {
   const auto m = extract_macro(c);
   EXPECT_NEAR(m.characteristic_strain, 0.004, 1e-12);
   EXPECT_NEAR(m.dilatancy_deg, std::asin(0.5 / 2.5) * kDeg, 1e-9);
+}
+
+// A stiff sample's start of shear, as DEM gives it at lab-like stiffness: a start-up
+// transient (q jumps as the platens set off, the lateral walls lag), a linear elastic
+// segment (E, nu), then dilation from an early epsv turning point while q still hardens
+// to its peak, then softening.
+struct StiffStart {
+  double E = 150e6, nu = 0.3;
+  double q_pk = 500e3, e_turn = 0.0016, e_pk = 0.0122;
+  double d = -0.5;   // dilatant slope after the turning point
+  double de = 1e-4;  // recording interval
+  double e_max = 0.05;
+  static constexpr int kTransient = 3;  // points 1..3
+  double q(int i, double e) const {
+    const double transient[] = {0.0, 45e3, 40e3, 42e3};
+    if (i <= kTransient) return transient[i];
+    const double e3 = kTransient * 1e-4, q_turn = 40e3 + E * (e_turn - e3);
+    if (e <= e_turn) return 40e3 + E * (e - e3);
+    if (e <= e_pk) return q_turn + (q_pk - q_turn) * (e - e_turn) / (e_pk - e_turn);
+    return q_pk - 5e6 * (e - e_pk);
+  }
+  double epsv(double e) const {
+    const double e3 = kTransient * 1e-4, v3 = 0.8 * e3;
+    if (e <= e3) return 0.8 * e;  // the lateral walls lag: nearly no lateral strain
+    if (e <= e_turn) return v3 + (1 - 2 * nu) * (e - e3);
+    return v3 + (1 - 2 * nu) * (e_turn - e3) + d * (e - e_turn);
+  }
+  std::vector<CurvePoint> curve() const {
+    std::vector<CurvePoint> c;
+    const int n = int(std::lround(e_max / de));
+    const int stride = int(std::lround(de / 1e-4));
+    for (int i = 0; i <= n; ++i) {
+      const double e = i * de;
+      CurvePoint p;
+      p.eps1 = e;
+      p.epsv = epsv(e);
+      p.q = q(i * stride, e);
+      p.sigma3 = 100e3;
+      p.sigma1 = p.sigma3 + p.q;
+      c.push_back(p);
+    }
+    return c;
+  }
+};
+
+TEST(Macro, ElasticWindowRecoversEAndNuBetweenTransientAndDilation) {
+  const StiffStart s;
+  const auto c = s.curve();
+  const auto m = extract_macro(c);  // the default: elastic, q from 0.1 to 0.3 q_peak
+  EXPECT_EQ(m.modulus.window.rule, ModulusRule::Elastic);
+  EXPECT_NEAR(m.young_modulus, s.E, 1e-6 * s.E);
+  EXPECT_NEAR(m.poisson_ratio, s.nu, 1e-9);
+  EXPECT_EQ(triax::poisson_note_text(m.poisson_ratio), "");
+  // The transient (q 40-45 kPa < 0.1 q_peak) is out: the first point is 0.04 %, q 55 kPa.
+  EXPECT_DOUBLE_EQ(m.modulus.eps1_from, 4e-4);
+  EXPECT_NEAR(m.modulus.q_from_fraction, 55e3 / s.q_pk, 1e-9);
+  // q <= 0.3 q_peak = 150 kPa ends it at 0.1 % (q 145 kPa).
+  EXPECT_NEAR(m.modulus.eps1_to, 1e-3, 1e-12);
+  EXPECT_NEAR(m.modulus.q_to_fraction, 145e3 / s.q_pk, 1e-9);
+  EXPECT_EQ(m.modulus.points, 7);
+  EXPECT_EQ(m.modulus.note, ModulusNote::None);
+  EXPECT_NEAR(m.modulus.turning_eps1, s.e_turn, 1e-12);
+  // The rest of the reading does not depend on the window.
+  EXPECT_NEAR(m.peak_deviator, s.q_pk, 1e-6 * s.q_pk);
+  EXPECT_NEAR(m.characteristic_strain, s.e_turn, 1e-12);
+
+  // The eps1 <= 0.5 % range takes in the transient and the dilation: nu past 0.5, flagged.
+  const auto old = extract_macro(c, small_strain());
+  EXPECT_EQ(old.modulus.window.rule, ModulusRule::SmallStrain);
+  EXPECT_GT(old.poisson_ratio, 0.5);
+  EXPECT_EQ(old.modulus.points, 51);
+  EXPECT_NE(triax::poisson_note_text(old.poisson_ratio).find("the window dilates"),
+            std::string::npos)
+      << triax::poisson_note_text(old.poisson_ratio);
+}
+
+TEST(Macro, ElasticWindowStopsAtTheVolumetricTurningPoint) {
+  const StiffStart s;
+  ModulusWindow w;
+  w.q_to = 0.9;  // the q bound alone would run into the dilation
+  const auto m = extract_macro(s.curve(), w);
+  EXPECT_NEAR(m.modulus.eps1_to, s.e_turn, 1e-12);
+  EXPECT_EQ(m.modulus.points, 13);  // 0.04 % to 0.16 %
+  EXPECT_NEAR(m.young_modulus, s.E, 1e-6 * s.E);
+  EXPECT_NEAR(m.poisson_ratio, s.nu, 1e-9);
+  // Monotonic hardening to the end: q_peak is the last q, and the fit says so.
+  auto rising = s.curve();
+  rising.resize(60);  // ends at 0.59 %, before the peak
+  EXPECT_EQ(extract_macro(rising).modulus.note, ModulusNote::PeakNotReached);
+  // Without a start bound the transient comes in and the fit is off.
+  w.q_from = 0;
+  const auto t = extract_macro(s.curve(), w);
+  EXPECT_DOUBLE_EQ(t.modulus.eps1_from, 0.0);
+  EXPECT_GT(std::abs(t.poisson_ratio - s.nu), 0.02);
+}
+
+TEST(Macro, ElasticWindowWidenedOnACoarseCurveSaysSo) {
+  StiffStart s;
+  s.de = 1e-3;  // only q(0.1 %) = 145 kPa lies inside 0.1-0.3 q_peak
+  const auto m = extract_macro(s.curve());
+  EXPECT_EQ(m.modulus.note, ModulusNote::Widened);
+  EXPECT_EQ(m.modulus.points_in_rule, 1);
+  EXPECT_EQ(m.modulus.points, 3);
+  EXPECT_DOUBLE_EQ(m.modulus.eps1_from, 1e-3);
+  EXPECT_DOUBLE_EQ(m.modulus.eps1_to, 3e-3);
+  EXPECT_NE(triax::modulus_note_text(m.modulus).find("widened to 3"), std::string::npos)
+      << triax::modulus_note_text(m.modulus);
+  EXPECT_TRUE(std::isfinite(m.young_modulus));
+}
+
+TEST(Macro, PoissonNoteOnlyAtOrPastOneHalf) {
+  EXPECT_EQ(triax::poisson_note_text(0.3), "");
+  EXPECT_EQ(triax::poisson_note_text(0.4999), "");
+  EXPECT_EQ(triax::poisson_note_text(std::numeric_limits<double>::quiet_NaN()), "");
+  EXPECT_NE(triax::poisson_note_text(0.54).find("not a Poisson ratio"), std::string::npos);
+  EXPECT_NE(triax::poisson_note_text(0.54).find("dilates"), std::string::npos);
+  EXPECT_NE(triax::poisson_note_text(0.5).find("no volume change"), std::string::npos);
 }
 
 TEST(Envelope, RecoversExactFrictionAngle) {

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 
+#include "engine/macro.hpp"
 #include "engine/triaxial_test.hpp"
 #include "engine/world.hpp"
 
@@ -119,6 +120,42 @@ TEST_F(TriaxialTrends, PoissonRatioFallsAsAlphaRises) {
   const double nu_low = base().macro.poisson_ratio;
   const double nu_high = run([](TriaxConfig& c) { c.material.alpha = 0.3; }).macro.poisson_ratio;
   EXPECT_LT(nu_high, nu_low - 0.03) << "alpha 0.04: " << nu_low << ", alpha 0.3: " << nu_high;
+}
+
+// At lab-like stiffness (a set the calibration met: kn 2.2e9, alpha 0.11, mu 24 deg, beta 0.3,
+// eta 0.6) the sample dilates from eps1 ~ 0.2 %: the 0.5 % range took that in and reported
+// nu > 0.5; the elastic window (0.1-0.3 q_peak, before the epsv turning point) reads the
+// contracting, elastic part, on the same curve.
+TEST_F(TriaxialTrends, ElasticWindowKeepsDilationOutOfNu) {
+  std::vector<CurvePoint> curve;
+  const TestSummary s = run(
+      [](TriaxConfig& c) {
+        c.material.kn = 2.2e9;
+        c.material.alpha = 0.11;
+        c.material.mu_deg = 24;
+        c.material.beta = 0.3;
+        c.material.eta = 0.6;
+        c.test.axial_strain_max = 0.03;
+      },
+      &curve);
+  const MacroParameters& m = s.macro;  // the default rule
+  ModulusWindow old;
+  old.rule = ModulusRule::SmallStrain;
+  const MacroParameters o = extract_macro(curve, old);
+  std::printf(
+      "  [window] elastic: nu %.3f E %.1f MPa over eps1 %.3f-%.3f %% (%lld points); "
+      "eps1 <= 0.5 %%: nu %.3f E %.1f MPa\n",
+      m.poisson_ratio, m.young_modulus / 1e6, 100 * m.modulus.eps1_from, 100 * m.modulus.eps1_to,
+      static_cast<long long>(m.modulus.points), o.poisson_ratio, o.young_modulus / 1e6);
+  EXPECT_EQ(m.modulus.window.rule, ModulusRule::Elastic);
+  EXPECT_EQ(m.modulus.note, ModulusNote::None);  // the start is recorded finely enough
+  EXPECT_GE(m.modulus.points, 3);
+  EXPECT_LE(m.modulus.eps1_to, m.characteristic_strain);
+  EXPECT_LT(m.modulus.eps1_to, 0.005);
+  EXPECT_GT(m.poisson_ratio, 0.0);
+  EXPECT_LT(m.poisson_ratio, 0.5);
+  EXPECT_GE(o.poisson_ratio, 0.5);
+  EXPECT_GT(o.poisson_ratio, m.poisson_ratio + 0.1);
 }
 
 // The isotropic stage starts from a sample with next to no contacts (generation removes the

@@ -49,6 +49,9 @@ void expect_same(const TriaxConfig& a, const TriaxConfig& b) {
   EXPECT_EQ(a.test.record_interval, b.test.record_interval);
   EXPECT_EQ(a.test.snapshot_interval, b.test.snapshot_interval);
   EXPECT_EQ(a.test.small_strain, b.test.small_strain);
+  EXPECT_EQ(a.test.modulus_rule, b.test.modulus_rule);
+  EXPECT_EQ(a.test.modulus_q_from, b.test.modulus_q_from);
+  EXPECT_EQ(a.test.modulus_q_to, b.test.modulus_q_to);
   EXPECT_EQ(a.test.stress_tolerance, b.test.stress_tolerance);
   EXPECT_EQ(a.test.unbalanced_tolerance, b.test.unbalanced_tolerance);
   EXPECT_EQ(a.test.compaction_mu_deg, b.test.compaction_mu_deg);
@@ -125,7 +128,7 @@ TEST(ConfigFile, ToTomlWritesEveryKey) {
     ASSERT_NE(sec_pos, std::string::npos) << section;
     EXPECT_NE(text.find(line, sec_pos), std::string::npos) << key;
   }
-  EXPECT_EQ(config_keys().size(), 37u);  // 11 material, 2 wall, 9 sample, 15 test
+  EXPECT_EQ(config_keys().size(), 40u);  // 11 material, 2 wall, 9 sample, 18 test
 }
 
 // Tripwire: every field of TriaxConfig must have a key (to_toml writes every key, and
@@ -136,7 +139,7 @@ TEST(ConfigFile, EveryConfigFieldHasAKey) {
   EXPECT_EQ(sizeof(Material), 80u) << "new Material field? add a material.* key";
   EXPECT_EQ(sizeof(WallMaterial), 16u) << "new WallMaterial field? add a wall.* key";
   EXPECT_EQ(sizeof(SampleConfig), 80u + sizeof(std::string)) << "new SampleConfig field?";
-  EXPECT_EQ(sizeof(TestConfig), 120u) << "new TestConfig field? add a test.* key";
+  EXPECT_EQ(sizeof(TestConfig), 144u) << "new TestConfig field? add a test.* key";
 }
 
 TEST(ConfigFile, RoundTripOfDefaultsIsExact) {
@@ -265,6 +268,30 @@ TEST(ConfigFile, RMinMustBeBelowRMax) {
   // Checked after all keys are read: raising both together is fine.
   const TriaxConfig c = parse_config("[sample]\nr_min = 0.2\nr_max = 0.4\n", "ok.toml");
   EXPECT_EQ(c.sample.r_max, 0.4);
+}
+
+TEST(ConfigFile, ModulusWindowRuleAndFractions) {
+  const TriaxConfig d = parse_config("", "ok.toml");
+  EXPECT_EQ(d.test.modulus_rule, ModulusRule::Elastic);  // the default since 2026-12
+  const TriaxConfig c = parse_config(
+      "[test]\nmodulus_window = \"small_strain\"\nmodulus_q_from = 0\nmodulus_q_to = 0.5\n",
+      "ok.toml");
+  EXPECT_EQ(c.test.modulus_rule, ModulusRule::SmallStrain);
+  EXPECT_EQ(c.test.modulus_q_from, 0.0);
+  EXPECT_EQ(c.test.modulus_q_to, 0.5);
+  const ModulusWindow w = modulus_window(c.test);
+  EXPECT_EQ(w.rule, ModulusRule::SmallStrain);
+  EXPECT_EQ(w.small_strain, c.test.small_strain);
+  EXPECT_EQ(w.q_to, 0.5);
+  // Round trip through the written TOML keeps the rule.
+  EXPECT_EQ(parse_config(to_toml(c), "rt.toml").test.modulus_rule, ModulusRule::SmallStrain);
+  EXPECT_EQ(error_of("[test]\nmodulus_window = \"linear\"\n"),
+            "test.modulus_window = \"linear\": must be \"elastic\" or \"small_strain\"");
+  EXPECT_EQ(error_of("[test]\nmodulus_q_from = 0.5\n"),
+            "test.modulus_q_from = 0.5: must be in [0, 0.5)");
+  EXPECT_EQ(error_of("[test]\nmodulus_q_to = 0\n"), "test.modulus_q_to = 0: must be in (0, 1]");
+  EXPECT_EQ(error_of("[test]\nmodulus_q_from = 0.3\nmodulus_q_to = 0.2\n"),
+            "test.modulus_q_to = 0.2: must be > test.modulus_q_from = 0.3");
 }
 
 TEST(ConfigFile, MalformedTomlNamesFileAndLine) {
