@@ -2,11 +2,14 @@
 //
 // Definitions (the curve starts at the beginning of shear, eps1 increasing from ~0):
 // - the modulus window (modulus_window.hpp), the points E and nu are fitted over:
-//   - rule elastic: q_peak the largest q; the first point with q >= q_from q_peak starts it
-//     (before it: the start-up transient, q jumping as the platens set off), and it runs on
-//     while q <= q_to q_peak, never past the epsv turning point (the first largest epsv)
-//     nor the peak. With fewer than 3 points it is widened to the 3 points from its start
-//     (a note says so); a curve with no positive q or fewer points gives NaN.
+//   - rule elastic, over the small loading (the points up to the first with
+//     eps1 >= reference_strain, 1 %): q_ref its largest q; the start-up transient (q
+//     spikes as the platens set off and falls back) ends at the lowest q before q first
+//     passes q_to q_ref; the first point from there with q >= q_from q_ref starts the
+//     window, and it runs on while q <= q_to q_ref, never past the epsv turning
+//     point (the first largest epsv of the small loading) nor q_ref's point. With fewer
+//     than 3 points it is widened to the 3 points from its start (a note says so); a curve
+//     with no positive q or fewer points gives NaN.
 //   - rule small_strain: the points with eps1 <= small_strain; with fewer than 3 such
 //     points, the first 3 points with eps1 > 0; NaN when even those are missing.
 // - young_modulus: least-squares slope (with intercept) of q vs eps1 over the window.
@@ -103,26 +106,36 @@ std::vector<std::size_t> small_strain_points(const std::vector<CurvePoint>& c, d
 
 std::vector<std::size_t> elastic_points(const std::vector<CurvePoint>& c, const ModulusWindow& w,
                                         ModulusFit& fit) {
+  // The small loading: up to the first point at or past reference_strain (a shear stopped
+  // there records that same point last).
+  std::size_t n = 1;
+  while (n < c.size() && c[n - 1].eps1 < w.reference_strain) ++n;
+  if (c[n - 1].eps1 < w.reference_strain) fit.note = ModulusNote::ShortCurve;
   std::size_t ipk = 0, ich = 0;
-  for (std::size_t i = 1; i < c.size(); ++i) {
+  for (std::size_t i = 1; i < n; ++i) {
     if (c[i].q > c[ipk].q) ipk = i;
     if (c[i].epsv > c[ich].epsv) ich = i;
   }
   fit.turning_eps1 = c[ich].eps1;
-  const double qpk = c[ipk].q;
+  const double qpk = fit.q_ref = c[ipk].q;
   if (!(qpk > 0)) {
     fit.note = ModulusNote::NoPositiveQ;
     return {};
   }
-  const std::size_t last = std::min(ipk, ich);  // neither past the turning point nor the peak
-  std::size_t i0 = 0;
+  const std::size_t last = std::min(ipk, ich);  // neither past the turning point nor q_ref
+  // The start-up transient: q spikes as the platens set off (inertia, the lateral servo
+  // lagging) and falls back before it rises steadily; it ends at the lowest q before q
+  // first passes q_to q_ref. The window starts there or later, at q >= q_from q_ref.
+  std::size_t up = 1;
+  while (up < n && !(c[up].q > w.q_to * qpk)) ++up;
+  std::size_t i0 = std::min<std::size_t>(1, c.size() - 1);
+  for (std::size_t i = i0; i < up; ++i)
+    if (c[i].q < c[i0].q) i0 = i;
   while (i0 < c.size() && !(c[i0].q >= w.q_from * qpk)) ++i0;
   std::size_t i1 = i0;
   while (i1 + 1 <= last && c[i1 + 1].q <= w.q_to * qpk) ++i1;
   const std::size_t have = i0 <= last ? i1 - i0 + 1 : 0;
-  if (have >= kModulusMinPoints) {
-    if (ipk + 1 == c.size()) fit.note = ModulusNote::PeakNotReached;
-  } else {
+  if (have < kModulusMinPoints) {
     fit.note = ModulusNote::Widened;
     fit.points_in_rule = static_cast<int64_t>(have);
     i1 = i0 + kModulusMinPoints - 1;
@@ -185,13 +198,13 @@ std::string modulus_note_text(const ModulusFit& f) {
       return {};
     case ModulusNote::Widened:
       return std::to_string(f.points_in_rule) +
-             " point(s) between q_from and q_to of q_peak before the epsv turning point "
+             " point(s) between q_from and q_to of q_ref before the epsv turning point "
              "(eps1 = " +
              percent(f.turning_eps1) +
              "): widened to 3 from its start; a finer test.record_interval resolves the "
              "elastic part";
-    case ModulusNote::PeakNotReached:
-      return "the curve ends before its peak: q_peak is the last q recorded";
+    case ModulusNote::ShortCurve:
+      return "the curve ends before eps1 = 1 %: q_ref is its largest q";
     case ModulusNote::FirstThree:
       return "fewer than 3 points with eps1 <= small_strain: the first 3 with eps1 > 0";
     case ModulusNote::TooFewPoints:
@@ -225,8 +238,12 @@ MacroParameters extract_macro(const std::vector<CurvePoint>& curve, const Modulu
     m.young_modulus = ls_slope(curve, idx, [](const CurvePoint& p) { return p.q; });
     const double s = ls_slope(curve, idx, [](const CurvePoint& p) { return p.epsv; });
     m.poisson_ratio = (1 - s) / 2;
-    double qpk = curve[0].q;
-    for (const auto& p : curve) qpk = std::max(qpk, p.q);
+    // Fractions of q_ref (elastic) or of the largest q (small_strain, which has no q_ref).
+    if (w.rule == ModulusRule::SmallStrain) {
+      fit.q_ref = curve[0].q;
+      for (const auto& p : curve) fit.q_ref = std::max(fit.q_ref, p.q);
+    }
+    const double qpk = fit.q_ref;
     fit.points = static_cast<int64_t>(idx.size());
     fit.eps1_from = curve[idx.front()].eps1;
     fit.eps1_to = curve[idx.back()].eps1;

@@ -34,8 +34,8 @@ struct TestConfig {
   double small_strain = 0.005;      // E and nu fit range of the small_strain rule
   // The points E and nu are fitted over (modulus_window.hpp). A reading of the curve, not of
   // the run: a checkpoint does not keep it, the config it is resumed with says it.
-  ModulusRule modulus_rule = ModulusRule::Elastic;
-  double modulus_q_from = 0.1;     // rule elastic: from this fraction of q_peak ...
+  ModulusRule modulus_rule = ModulusRule::SmallStrain;
+  double modulus_q_from = 0.15;    // rule elastic: from this fraction of q_ref ...
   double modulus_q_to = 0.3;       // ... up to this one
   double stress_tolerance = 0.01;  // isotropic stage: |sigma - sigma3| / sigma3
   // Friction during isotropic compression (deg), the test's mu restored for shear; < 0: the

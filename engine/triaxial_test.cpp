@@ -18,12 +18,6 @@ constexpr int kGrowthCycle = 25;         // steps between growth increments
 constexpr int kConvergenceCheck = 50;    // steps between isotropic convergence checks
 constexpr int kMaxStalledCycles = 400;   // growth cycles without growth before giving up
 constexpr double kServoIntegral = 0.01;  // integral gain of the wall servo, per step
-// A stiff sample's elastic part ends within ~0.2 % of axial strain (it dilates from there),
-// where a 0.1 % record interval leaves one or two points for E and nu: the first 0.5 % is
-// recorded at least every 0.01 %, besides the test.record_interval marks. Decided from the
-// last curve point, so a resumed run records the same points; later points are unchanged.
-constexpr double kInitialRecordStrain = 0.005;
-constexpr double kInitialRecordInterval = 1e-4;
 // Hertz-Mindlin stiffnesses grow with the overlaps: the time step follows them (its bound
 // leaves room for the forces to grow 2.8 times, World::critical_time_step) this often. The
 // isotropic stage refreshes it this often under either law: it starts from a sample with
@@ -319,10 +313,7 @@ void TriaxialTest::step_shear() {
   if (hertz(cfg_.material) && w.step_count() % kHertzDtInterval == 0) update_dt();
   const double eps1 = (h0_ - w.walls().length(1)) / h0_;
   const bool last = eps1 >= cfg_.test.axial_strain_max;
-  const bool initial = cfg_.test.record_interval > kInitialRecordInterval &&
-                       eps1 < kInitialRecordStrain && !curve_.empty() &&
-                       eps1 - curve_.back().eps1 >= kInitialRecordInterval;
-  if (eps1 >= next_record_ || last || initial) {
+  if (eps1 >= next_record_ || last) {
     curve_.push_back(measure());
     while (next_record_ <= eps1) next_record_ += cfg_.test.record_interval;
     if (events_.on_record) events_.on_record(curve_.back());

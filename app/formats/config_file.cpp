@@ -212,12 +212,12 @@ const std::vector<KeySpec>& key_specs() {
      "upper end of the E and nu fit range of test.modulus_window = \"small_strain\""},
     {"test.modulus_window", modulus_window_rule, any(), "",
      "points E and nu are fitted over: \"elastic\" (q from modulus_q_from to modulus_q_to "
-     "of q_peak, not past the epsv turning point) or \"small_strain\" (eps1 <= small_strain, "
-     "the rule before 2026-12)", {"elastic", "small_strain"}},
+     "of q_ref, the largest q up to eps1 = 1 %, not past the epsv turning point) or \"small_strain\" (eps1 <= small_strain, "
+     "the default)", {"elastic", "small_strain"}},
     {"test.modulus_q_from", field<kTest, &TestConfig::modulus_q_from>(), closed_open(0, 0.5), "",
-     "elastic window: starts at this fraction of q_peak (the start-up transient before it)"},
+     "elastic window: starts at this fraction of q_ref (the start-up transient before it)"},
     {"test.modulus_q_to", field<kTest, &TestConfig::modulus_q_to>(), open_closed(0, 1), "",
-     "elastic window: ends at this fraction of q_peak (> modulus_q_from)"},
+     "elastic window: ends at this fraction of q_ref (> modulus_q_from)"},
     {"test.stress_tolerance", field<kTest, &TestConfig::stress_tolerance>(), gt(0), "",
      "isotropic stage: |sigma - sigma3| / sigma3"},
     {"test.compaction_mu_deg", field<kTest, &TestConfig::compaction_mu_deg>(), closed(-1, 89), "deg",

@@ -64,6 +64,7 @@ void write_summary(h5::Group& g, const TestSummary& s) {
   g.set_attribute("modulus_window_rule", std::string(modulus_rule_name(m.modulus.window.rule)));
   g.set_attribute("modulus_window_eps1_from", m.modulus.eps1_from);
   g.set_attribute("modulus_window_eps1_to", m.modulus.eps1_to);
+  g.set_attribute("modulus_window_q_ref_kpa", m.modulus.q_ref / 1e3);
   g.set_attribute("modulus_window_q_from_fraction", m.modulus.q_from_fraction);
   g.set_attribute("modulus_window_q_to_fraction", m.modulus.q_to_fraction);
   g.set_attribute("modulus_window_points", m.modulus.points);
@@ -98,6 +99,7 @@ TestSummary read_summary(const h5::Group& g) {
                               : ModulusRule::SmallStrain;
   m.modulus.eps1_from = attribute_or(g, "modulus_window_eps1_from", kNaN);
   m.modulus.eps1_to = attribute_or(g, "modulus_window_eps1_to", kNaN);
+  m.modulus.q_ref = attribute_or(g, "modulus_window_q_ref_kpa", kNaN) * 1e3;
   m.modulus.q_from_fraction = attribute_or(g, "modulus_window_q_from_fraction", kNaN);
   m.modulus.q_to_fraction = attribute_or(g, "modulus_window_q_to_fraction", kNaN);
   m.modulus.points = attribute_or(g, "modulus_window_points", int64_t{0});

@@ -38,6 +38,7 @@ nlohmann::ordered_json modulus_window_fields(const ModulusFit& f) {
   }
   j["eps1_from"] = number_or_null(f.eps1_from);
   j["eps1_to"] = number_or_null(f.eps1_to);
+  j["q_ref_kpa"] = number_or_null(f.q_ref / 1e3);
   j["q_from_fraction"] = number_or_null(f.q_from_fraction);
   j["q_to_fraction"] = number_or_null(f.q_to_fraction);
   j["points"] = f.points;
@@ -51,7 +52,7 @@ std::string modulus_window_text(const ModulusFit& f) {
            (f.note == ModulusNote::None ? "" : ": " + modulus_note_text(f));
   char buf[200];
   std::snprintf(buf, sizeof buf,
-                "E, nu over eps1 %.3g-%.3g %% (q %.2f-%.2f q_peak, %lld points, rule %s)",
+                "E, nu over eps1 %.3g-%.3g %% (q %.2f-%.2f q_ref, %lld points, rule %s)",
                 100 * f.eps1_from, 100 * f.eps1_to, f.q_from_fraction, f.q_to_fraction,
                 static_cast<long long>(f.points), modulus_rule_name(f.window.rule));
   std::string s = buf;

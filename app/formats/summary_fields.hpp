@@ -13,11 +13,11 @@ namespace triax {
 nlohmann::ordered_json summary_fields(const TestSummary& s);
 
 // The window E and nu were fitted over ("modulus_window": rule, its settings, eps1 from/to,
-// q / q_peak at both ends, points, and a note when the window is not what the rule asks).
+// q_ref, q / q_ref at both ends, points, and a note when the window is not what the rule asks).
 nlohmann::ordered_json modulus_window_fields(const ModulusFit& f);
 
 // The same in words, for a printed macro line: "E, nu over eps1 0.04-0.09 % (q 0.18-0.30
-// q_peak, 6 points, rule elastic)", then the window's note if any.
+// q_ref, 6 points, rule elastic)", then the window's note if any.
 std::string modulus_window_text(const ModulusFit& f);
 
 }  // namespace triax

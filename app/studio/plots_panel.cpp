@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <string>
 
+#include "app/formats/summary_fields.hpp"
 #include "app/studio/plot.hpp"
 #include "app/studio/studio_app.hpp"
 
@@ -120,9 +122,16 @@ void draw_plots_panel(StudioApp& app, ImVec2 pos, ImVec2 size) {
     std::snprintf(b, sizeof b, fmt, v);
     return std::string(b);
   };
-  ImGui::Text("E %s MPa  nu %s  phi %s\xC2\xB0  psi %s\xC2\xB0",
+  // A nu >= 0.5 is not a Poisson ratio: marked where it stands, why in the tooltip.
+  ImGui::Text("E %s MPa  nu %s%s  phi %s\xC2\xB0  psi %s\xC2\xB0",
               shown(m.young_modulus / 1e6, "%.1f").c_str(), shown(m.poisson_ratio, "%.3f").c_str(),
+              m.poisson_ratio >= 0.5 ? " (>= 0.5!)" : "",
               shown(m.peak_friction_deg, "%.1f").c_str(), shown(m.dilatancy_deg, "%.1f").c_str());
+  if (ImGui::IsItemHovered()) {
+    std::string why = modulus_window_text(m.modulus);
+    if (const std::string nu = poisson_note_text(m.poisson_ratio); !nu.empty()) why += "\n" + nu;
+    ImGui::SetTooltip("%s", why.c_str());
+  }
 
   const float plot_h = (ImGui::GetContentRegionAvail().y - ImGui::GetStyle().ItemSpacing.y) / 2;
   PlotOptions oq;

@@ -24,7 +24,14 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = 180.0 / kPi;
 
-// The rule from before the elastic window: eps1 <= small.
+// The elastic window with its default fractions.
+ModulusWindow elastic() {
+  ModulusWindow w;
+  w.rule = ModulusRule::Elastic;
+  return w;
+}
+
+// The default rule: eps1 <= small.
 ModulusWindow small_strain(double small = 0.005) {
   ModulusWindow w;
   w.rule = ModulusRule::SmallStrain;
@@ -129,6 +136,12 @@ TEST(Macro, RecoversKnownParametersOfSyntheticCurve) {
   EXPECT_NEAR(m.characteristic_strain, s.e_char(), 1e-4);  // nearest grid point
   EXPECT_NEAR(m.characteristic_epsv, s.epsv_char(), 1e-7);
   EXPECT_NEAR(m.secant_modulus_1pct, s.q(0.01) / 0.01, 1e-3 * s.q(0.01) / 0.01);
+  // The elastic window (0.15-0.3 q(1 %), 0.1-0.2 %) lies in the linear range too.
+  const auto e = extract_macro(s.curve(), elastic());
+  EXPECT_NEAR(e.young_modulus, s.E, 1e-6 * s.E);
+  EXPECT_NEAR(e.poisson_ratio, s.nu, 1e-9);
+  EXPECT_EQ(e.peak_friction_deg, m.peak_friction_deg);  // the rest does not depend on it
+  EXPECT_EQ(e.dilatancy_deg, m.dilatancy_deg);
 }
 
 TEST(Macro, RecoversParametersForOtherValues) {
@@ -138,15 +151,12 @@ TEST(Macro, RecoversParametersForOtherValues) {
   s.sigma3 = 500e3;
   s.phi_deg = 41.0;
   s.d = -0.35;
-  // The linear segment ends at 0.6 %, where q is 0.19 q_peak here: eps1 <= 0.5 % and an
-  // elastic window up to 0.18 q_peak lie inside it (the default 0.3 q_peak would reach into
-  // this curve's hardening branch, which is stiffer than E: no real sand does that).
+  // The linear segment ends at 0.6 % (q = 360 kPa): eps1 <= 0.5 % and the elastic window
+  // (up to 0.3 q(1 %) = 250 kPa) lie inside it.
   const auto m = extract_macro(s.curve(), small_strain());
   EXPECT_NEAR(m.young_modulus, s.E, 0.02 * s.E);
   EXPECT_NEAR(m.poisson_ratio, s.nu, 0.01);
-  ModulusWindow w;
-  w.q_to = 0.18;
-  const auto e = extract_macro(s.curve(), w);
+  const auto e = extract_macro(s.curve(), elastic());
   EXPECT_NEAR(e.young_modulus, s.E, 1e-6 * s.E);
   EXPECT_NEAR(e.poisson_ratio, s.nu, 1e-9);
   EXPECT_NEAR(m.peak_friction_deg, s.phi_deg, 0.1);
@@ -249,13 +259,14 @@ TEST(Macro, CoarseRecordingFallsBackToFirstThreePoints) {
   EXPECT_EQ(m.modulus.points, 3);
   // 1 % lies between grid points 0.8 % and 1.2 %: linear interpolation.
   EXPECT_NEAR(m.secant_modulus_1pct, (50e6 * 0.01 + 1e3) / 0.01, 1e-9 * 50e6);
-  // The elastic window (0.1-0.3 of the last q: the curve never peaks) holds 0.4 and 0.8 %
-  // (q(1.2 %) is just past 0.3 q_peak): widened to 3 points.
-  const auto e = extract_macro(c);
+  // The elastic window: q_ref = q(1.2 %), the first point past 1 %; only q(0.4 %) lies in
+  // 0.15-0.3 q_ref: widened to 3 points.
+  const auto e = extract_macro(c, elastic());
   EXPECT_NEAR(e.young_modulus, 50e6, 1e-6 * 50e6);
   EXPECT_NEAR(e.poisson_ratio, 0.3, 1e-9);
+  EXPECT_DOUBLE_EQ(e.modulus.q_ref, 50e6 * 0.012 + 1e3);
   EXPECT_EQ(e.modulus.note, ModulusNote::Widened);
-  EXPECT_EQ(e.modulus.points_in_rule, 2);
+  EXPECT_EQ(e.modulus.points_in_rule, 1);
   EXPECT_EQ(e.modulus.points, 3);
   EXPECT_DOUBLE_EQ(e.modulus.eps1_from, 0.004);
   EXPECT_DOUBLE_EQ(e.modulus.eps1_to, 0.012);
@@ -324,13 +335,13 @@ TEST(Macro, ShortDilatantTailIsFittedAsOneWindow) {
 // to its peak, then softening.
 struct StiffStart {
   double E = 150e6, nu = 0.3;
-  double q_pk = 500e3, e_turn = 0.0016, e_pk = 0.0122;
+  double q_pk = 500e3, e_turn = 0.0016, e_pk = 0.009;
   double d = -0.5;   // dilatant slope after the turning point
   double de = 1e-4;  // recording interval
   double e_max = 0.05;
   static constexpr int kTransient = 3;  // points 1..3
+  double transient[kTransient + 1] = {0.0, 45e3, 40e3, 42e3};
   double q(int i, double e) const {
-    const double transient[] = {0.0, 45e3, 40e3, 42e3};
     if (i <= kTransient) return transient[i];
     const double e3 = kTransient * 1e-4, q_turn = 40e3 + E * (e_turn - e3);
     if (e <= e_turn) return 40e3 + E * (e - e3);
@@ -364,18 +375,19 @@ struct StiffStart {
 TEST(Macro, ElasticWindowRecoversEAndNuBetweenTransientAndDilation) {
   const StiffStart s;
   const auto c = s.curve();
-  const auto m = extract_macro(c);  // the default: elastic, q from 0.1 to 0.3 q_peak
+  const auto m = extract_macro(c, elastic());  // q from 0.15 to 0.3 q_ref
   EXPECT_EQ(m.modulus.window.rule, ModulusRule::Elastic);
   EXPECT_NEAR(m.young_modulus, s.E, 1e-6 * s.E);
   EXPECT_NEAR(m.poisson_ratio, s.nu, 1e-9);
   EXPECT_EQ(triax::poisson_note_text(m.poisson_ratio), "");
-  // The transient (q 40-45 kPa < 0.1 q_peak) is out: the first point is 0.04 %, q 55 kPa.
-  EXPECT_DOUBLE_EQ(m.modulus.eps1_from, 4e-4);
-  EXPECT_NEAR(m.modulus.q_from_fraction, 55e3 / s.q_pk, 1e-9);
-  // q <= 0.3 q_peak = 150 kPa ends it at 0.1 % (q 145 kPa).
+  // The transient (q 40-45 kPa) is out; q >= 0.15 q_ref = 75 kPa from 0.06 % (q 85 kPa).
+  EXPECT_DOUBLE_EQ(m.modulus.eps1_from, 6e-4);
+  EXPECT_NEAR(m.modulus.q_from_fraction, 85e3 / s.q_pk, 1e-9);
+  EXPECT_DOUBLE_EQ(m.modulus.q_ref, s.q_pk);  // the peak lies within 1 %
+  // q <= 0.3 q_ref = 150 kPa ends it at 0.1 % (q 145 kPa).
   EXPECT_NEAR(m.modulus.eps1_to, 1e-3, 1e-12);
   EXPECT_NEAR(m.modulus.q_to_fraction, 145e3 / s.q_pk, 1e-9);
-  EXPECT_EQ(m.modulus.points, 7);
+  EXPECT_EQ(m.modulus.points, 5);
   EXPECT_EQ(m.modulus.note, ModulusNote::None);
   EXPECT_NEAR(m.modulus.turning_eps1, s.e_turn, 1e-12);
   // The rest of the reading does not depend on the window.
@@ -394,28 +406,43 @@ TEST(Macro, ElasticWindowRecoversEAndNuBetweenTransientAndDilation) {
 
 TEST(Macro, ElasticWindowStopsAtTheVolumetricTurningPoint) {
   const StiffStart s;
-  ModulusWindow w;
+  ModulusWindow w = elastic();
   w.q_to = 0.9;  // the q bound alone would run into the dilation
   const auto m = extract_macro(s.curve(), w);
   EXPECT_NEAR(m.modulus.eps1_to, s.e_turn, 1e-12);
-  EXPECT_EQ(m.modulus.points, 13);  // 0.04 % to 0.16 %
+  EXPECT_EQ(m.modulus.points, 11);  // 0.06 % to 0.16 %
   EXPECT_NEAR(m.young_modulus, s.E, 1e-6 * s.E);
   EXPECT_NEAR(m.poisson_ratio, s.nu, 1e-9);
-  // Monotonic hardening to the end: q_peak is the last q, and the fit says so.
+  // A curve that ends before 1 %: q_ref is its largest q, and the fit says so.
   auto rising = s.curve();
-  rising.resize(60);  // ends at 0.59 %, before the peak
-  EXPECT_EQ(extract_macro(rising).modulus.note, ModulusNote::PeakNotReached);
-  // Without a start bound the transient comes in and the fit is off.
+  rising.resize(60);  // ends at 0.59 %
+  EXPECT_EQ(extract_macro(rising, elastic()).modulus.note, ModulusNote::ShortCurve);
+  // Without a q bound the window starts at the transient's lowest q (0.02 %): its spike is
+  // out, its plateau in, and E is off.
   w.q_from = 0;
   const auto t = extract_macro(s.curve(), w);
-  EXPECT_DOUBLE_EQ(t.modulus.eps1_from, 0.0);
-  EXPECT_GT(std::abs(t.poisson_ratio - s.nu), 0.02);
+  EXPECT_DOUBLE_EQ(t.modulus.eps1_from, 2e-4);
+  EXPECT_GT(std::abs(t.young_modulus - s.E), 0.02 * s.E);
+}
+
+TEST(Macro, ElasticWindowStartsAfterTheSpikeOfTheStartUp) {
+  // As on the 10,648-sphere sample: q spikes to 0.24 q_ref at the first point, above
+  // q_from q_ref, and falls back before the elastic rise.
+  StiffStart s;
+  s.transient[1] = 120e3;
+  s.transient[2] = 100e3;
+  s.transient[3] = 80e3;
+  const auto m = extract_macro(s.curve(), elastic());
+  EXPECT_DOUBLE_EQ(m.modulus.eps1_from, 6e-4);
+  EXPECT_EQ(m.modulus.points, 5);
+  EXPECT_NEAR(m.young_modulus, s.E, 1e-6 * s.E);
+  EXPECT_NEAR(m.poisson_ratio, s.nu, 1e-9);
 }
 
 TEST(Macro, ElasticWindowWidenedOnACoarseCurveSaysSo) {
   StiffStart s;
-  s.de = 1e-3;  // only q(0.1 %) = 145 kPa lies inside 0.1-0.3 q_peak
-  const auto m = extract_macro(s.curve());
+  s.de = 1e-3;  // only q(0.1 %) = 145 kPa lies inside 0.15-0.3 q_ref
+  const auto m = extract_macro(s.curve(), elastic());
   EXPECT_EQ(m.modulus.note, ModulusNote::Widened);
   EXPECT_EQ(m.modulus.points_in_rule, 1);
   EXPECT_EQ(m.modulus.points, 3);
@@ -424,6 +451,24 @@ TEST(Macro, ElasticWindowWidenedOnACoarseCurveSaysSo) {
   EXPECT_NE(triax::modulus_note_text(m.modulus).find("widened to 3"), std::string::npos)
       << triax::modulus_note_text(m.modulus);
   EXPECT_TRUE(std::isfinite(m.young_modulus));
+}
+
+TEST(Macro, ElasticWindowIsTheSameOnAShearStoppedAtOnePercent) {
+  // The calibration's elastic levels stop at 1 %: they must read the window of the whole
+  // test, though the peak (1.22 % here) lies beyond.
+  StiffStart s;
+  s.e_pk = 0.0122;
+  s.q_pk = 560e3;
+  const auto whole = s.curve();
+  const std::vector<CurvePoint> stopped(whole.begin(), whole.begin() + 101);  // to 1.00 %
+  const auto a = extract_macro(whole, elastic()), b = extract_macro(stopped, elastic());
+  EXPECT_LT(a.modulus.q_ref, a.peak_deviator);  // q(1 %), not the peak
+  EXPECT_EQ(a.modulus.q_ref, b.modulus.q_ref);
+  EXPECT_EQ(a.young_modulus, b.young_modulus);
+  EXPECT_EQ(a.poisson_ratio, b.poisson_ratio);
+  EXPECT_EQ(a.modulus.points, b.modulus.points);
+  EXPECT_EQ(b.modulus.note, ModulusNote::None);
+  EXPECT_NEAR(a.poisson_ratio, s.nu, 1e-9);
 }
 
 TEST(Macro, PoissonNoteOnlyAtOrPastOneHalf) {

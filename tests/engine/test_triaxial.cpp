@@ -136,9 +136,11 @@ TEST_F(TriaxialTrends, ElasticWindowKeepsDilationOutOfNu) {
         c.material.beta = 0.3;
         c.material.eta = 0.6;
         c.test.axial_strain_max = 0.03;
+        c.test.record_interval = 1e-4;  // the elastic part ends within 0.2 %
+        c.test.modulus_rule = ModulusRule::Elastic;
       },
       &curve);
-  const MacroParameters& m = s.macro;  // the default rule
+  const MacroParameters& m = s.macro;
   ModulusWindow old;
   old.rule = ModulusRule::SmallStrain;
   const MacroParameters o = extract_macro(curve, old);
@@ -148,7 +150,7 @@ TEST_F(TriaxialTrends, ElasticWindowKeepsDilationOutOfNu) {
       m.poisson_ratio, m.young_modulus / 1e6, 100 * m.modulus.eps1_from, 100 * m.modulus.eps1_to,
       static_cast<long long>(m.modulus.points), o.poisson_ratio, o.young_modulus / 1e6);
   EXPECT_EQ(m.modulus.window.rule, ModulusRule::Elastic);
-  EXPECT_EQ(m.modulus.note, ModulusNote::None);  // the start is recorded finely enough
+  EXPECT_EQ(m.modulus.note, ModulusNote::None);  // recorded finely enough
   EXPECT_GE(m.modulus.points, 3);
   EXPECT_LE(m.modulus.eps1_to, m.characteristic_strain);
   EXPECT_LT(m.modulus.eps1_to, 0.005);

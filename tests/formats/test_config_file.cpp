@@ -272,19 +272,18 @@ TEST(ConfigFile, RMinMustBeBelowRMax) {
 
 TEST(ConfigFile, ModulusWindowRuleAndFractions) {
   const TriaxConfig d = parse_config("", "ok.toml");
-  EXPECT_EQ(d.test.modulus_rule, ModulusRule::Elastic);  // the default since 2026-12
+  EXPECT_EQ(d.test.modulus_rule, ModulusRule::SmallStrain);  // the default, for now
   const TriaxConfig c = parse_config(
-      "[test]\nmodulus_window = \"small_strain\"\nmodulus_q_from = 0\nmodulus_q_to = 0.5\n",
-      "ok.toml");
-  EXPECT_EQ(c.test.modulus_rule, ModulusRule::SmallStrain);
+      "[test]\nmodulus_window = \"elastic\"\nmodulus_q_from = 0\nmodulus_q_to = 0.5\n", "ok.toml");
+  EXPECT_EQ(c.test.modulus_rule, ModulusRule::Elastic);
   EXPECT_EQ(c.test.modulus_q_from, 0.0);
   EXPECT_EQ(c.test.modulus_q_to, 0.5);
   const ModulusWindow w = modulus_window(c.test);
-  EXPECT_EQ(w.rule, ModulusRule::SmallStrain);
+  EXPECT_EQ(w.rule, ModulusRule::Elastic);
   EXPECT_EQ(w.small_strain, c.test.small_strain);
   EXPECT_EQ(w.q_to, 0.5);
   // Round trip through the written TOML keeps the rule.
-  EXPECT_EQ(parse_config(to_toml(c), "rt.toml").test.modulus_rule, ModulusRule::SmallStrain);
+  EXPECT_EQ(parse_config(to_toml(c), "rt.toml").test.modulus_rule, ModulusRule::Elastic);
   EXPECT_EQ(error_of("[test]\nmodulus_window = \"linear\"\n"),
             "test.modulus_window = \"linear\": must be \"elastic\" or \"small_strain\"");
   EXPECT_EQ(error_of("[test]\nmodulus_q_from = 0.5\n"),
