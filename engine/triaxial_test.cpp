@@ -402,7 +402,7 @@ Snapshot TriaxialTest::snapshot() const {
 TestSummary TriaxialTest::summary() const {
   TestSummary s;
   s.sigma3 = cfg_.test.sigma3;
-  s.macro = extract_macro(curve_, cfg_.test.small_strain);
+  s.macro = extract_macro(curve_, modulus_window(cfg_.test));
   s.initial_porosity = initial_porosity_;
   s.particles = static_cast<int64_t>(world_->particle_count());
   s.steps = world_->step_count();
