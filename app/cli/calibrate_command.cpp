@@ -117,6 +117,10 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_flag("--keep-weights", opt->keep_weights,
                 "Keep the table's weights for targets the reach finds unreachable (default: "
                 "lowered so the nearest attained value counts as one tolerance)");
+  cmd->add_flag("--lower-conflicting", opt->lower_conflicting,
+                "Also lower the weights of targets the reach finds conflicting (reachable alone, "
+                "not with the others) to their value at the compromise point (default: only "
+                "targets outside what any design test gave are lowered)");
   cmd->add_option("--reach-samples", opt->reach_samples,
                   "Parameter sets of the reach's design (0: 4 per free parameter + 4, at least 8)")
       ->check(CLI::Range(0, 100000))

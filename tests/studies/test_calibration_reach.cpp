@@ -210,8 +210,10 @@ TEST(Reach, ETwoPressuresInARatioKnCannotMakeConflictAndNameEachOther) {
   ASSERT_EQ(b.conflicts.size(), 1u);
   EXPECT_EQ(r.targets[size_t(a.conflicts[0])].target.label(), "E at 300 kPa");
   EXPECT_EQ(r.targets[size_t(b.conflicts[0])].target.label(), "E at 100 kPa");
-  // The compromise meets neither: both are lowered, by their distance there.
-  const std::vector<WeightChange> w = weight_changes(r);
+  // By default a conflict keeps its weights; with lower_conflicting the compromise meets
+  // neither: both are lowered, by their distance there.
+  EXPECT_TRUE(weight_changes(r).empty());
+  const std::vector<WeightChange> w = weight_changes(r, true);
   EXPECT_EQ(w.size(), 2u);
   for (const WeightChange& c : w) EXPECT_GT(c.distance, 1);
   fs::remove_all(dir);

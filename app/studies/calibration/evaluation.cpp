@@ -130,10 +130,17 @@ std::vector<Candidate> Evaluation::evaluate(const std::string& phase, const Leve
     try {
       const TriaxConfig applied = space_.apply(c.x);
       at[k] = &levels_.reachable(L, applied);
-      if (at[k] != &L)
-        log_("candidate %lld: the %s level cannot grow its sample; evaluated at the %s level",
-             (long long)c.id, L.name.c_str(), at[k]->name.c_str());
-      cfg = levels_.config(*at[k], applied);
+      if (at[k] != &L && !level_fallback) {
+        log_("candidate %lld: the %s level cannot grow its sample; not run", (long long)c.id,
+             L.name.c_str());
+        at[k] = &L;
+        valid = false;
+      } else {
+        if (at[k] != &L)
+          log_("candidate %lld: the %s level cannot grow its sample; evaluated at the %s level",
+               (long long)c.id, L.name.c_str(), at[k]->name.c_str());
+        cfg = levels_.config(*at[k], applied);
+      }
     } catch (const ConfigError& e) {
       log_("candidate %lld refused by the config's validation: %s", (long long)c.id, e.what());
       valid = false;

@@ -40,6 +40,9 @@ class Evaluation final : public SearchProblem {
 
   // Called after every batch (the tables are rewritten then).
   std::function<void()> after_batch;
+  // A candidate whose sample the asked level cannot grow is evaluated at the level above
+  // (true, the search) or refused there (false: the reach, which measures one level).
+  bool level_fallback = true;
 
   const ParameterSpace& space() const { return space_; }
   int workers() const { return ev_.workers(); }  // DEM tests the evaluator runs at once

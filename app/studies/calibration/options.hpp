@@ -33,7 +33,8 @@ struct CalibrationOptions {
   // unreachable targets' weights lowered to what the model gives unless keep_weights.
   bool reach = true;
   bool keep_weights = false;
-  int reach_samples = 0;  // design size; 0: automatic
+  bool lower_conflicting = false;  // conflicting targets lowered too (outside ones always)
+  int reach_samples = 0;           // design size; 0: automatic
 
   // -- how this process runs it (not part of the journal's identity)
   int threads_per_test = 0;  // engine threads of each test (0: the config's)

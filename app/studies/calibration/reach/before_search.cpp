@@ -47,7 +47,7 @@ ReachBeforeSearch reach_before_search(Evaluation& ev, Levels& levels, const Para
   }
   out.done = true;
   log_reach(out.result, log);
-  out.changes = weight_changes(out.result);
+  out.changes = weight_changes(out.result, opt.lower_conflicting);
   for (const WeightChange& c : out.changes)
     log("reach: %s %s: weight %.3g -> %.3g (%s at %.2f tolerances)%s",
         out.result.targets[size_t(c.target)].target.label().c_str(),

@@ -127,8 +127,20 @@ ReachResult run_reach_phase(Evaluation& ev, Levels& levels, const ParameterSpace
       "(%zu targets)",
       out.design_size, d, L.name.c_str(), T);
   ev.enter_phase("reach", L.name);
-  const std::vector<std::vector<double>> design =
+  // A sample key (porosity) on a grid of a tenth of its range: every distinct value grows a
+  // sample, which costs more than the tests on it.
+  std::vector<std::vector<double>> design =
       space_filling_design(size_t(out.design_size), d, s.seed);
+  for (auto& u : design)
+    for (size_t k = 0; k < d; ++k)
+      if (space.params()[k].key.rfind("sample.", 0) == 0) u[k] = std::round(u[k] * 10) / 10;
+  // The reach measures one level: a sample that level cannot grow is reported, not run above.
+  struct FallbackOff {
+    Evaluation& e;
+    bool was;
+    ~FallbackOff() { e.level_fallback = was; }
+  } fallback_off{ev, ev.level_fallback};
+  ev.level_fallback = false;
   const int64_t runs0 = ev.runs(), replayed0 = ev.replayed();
   const size_t first_test = ev.tests().size();
   // In batches of two candidates per worker: a stop (Ctrl-C, the studio's Stop) keeps the

@@ -6,11 +6,12 @@
 
 namespace triax::studies::calibration {
 
-std::vector<WeightChange> weight_changes(const ReachResult& r) {
+std::vector<WeightChange> weight_changes(const ReachResult& r, bool lower_conflicting) {
   std::vector<WeightChange> out;
   for (size_t k = 0; k < r.targets.size(); ++k) {
     const TargetReach& t = r.targets[k];
     if (t.verdict == Verdict::Reachable) continue;
+    if (t.verdict == Verdict::Conflicting && !lower_conflicting) continue;
     WeightChange c;
     c.target = int(k);
     if (t.verdict == Verdict::Outside) {

@@ -3,7 +3,11 @@
 // meet. By default its weight is lowered to what the model can give: scaled by 1/d^2, d
 // the distance in tolerances of the value the model comes nearest with (an outside target:
 // the nearest attained value alone; a conflicting one: its value at the compromise point),
-// so that value counts as one tolerance would. Reachable targets keep their weights.
+// so that value counts as one tolerance would. Reachable targets keep their weights, and by
+// default so do conflicting ones: a conflict found on a design of a few points per
+// parameter is a warning, not evidence enough to change the objective (on the Labenne
+// table a 14-point design in six parameters lowered E's weights 130 times);
+// `--lower-conflicting` lowers them too.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -21,7 +25,7 @@ struct WeightChange {
 };
 
 // The changes the reach calls for (none for a reachable target or a distance <= 1).
-std::vector<WeightChange> weight_changes(const ReachResult& r);
+std::vector<WeightChange> weight_changes(const ReachResult& r, bool lower_conflicting = false);
 // The table with those changes made.
 TargetTable with_weights(const TargetTable& table, const ReachResult& r,
                          const std::vector<WeightChange>& changes);
