@@ -84,6 +84,10 @@ bool apply_preset(StudioApp& app, const std::string& name) {
     load_preset(app, "labenne.toml", "Labenne sand (paper)");
   } else if (name == "quick") {
     load_preset(app, "quick.toml", "quick sample");
+  } else if (name == "labenne-calibrated") {
+    load_preset(app, "labenne_calibrated.toml", "Labenne sand, calibrated (linear law)");
+  } else if (name == "labenne-hertz-calibrated") {
+    load_preset(app, "labenne_hertz_calibrated.toml", "Labenne sand, calibrated (Hertz-Mindlin)");
   } else if (name == "no-rolling") {  // as the "No rolling (b=0)" button
     app.edit.material.beta = 0;
     app.say("beta = 0: no rolling resistance (same sample and seed)");
@@ -110,6 +114,20 @@ void draw_parameters_panel(StudioApp& app, ImVec2 pos, ImVec2 size) {
   ImGui::SameLine();
   if (ImGui::Button("Quick")) load_preset(app, "quick.toml", "quick sample");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("A small sample (~1,500 spheres), about a minute");
+  ImGui::SameLine();
+  if (ImGui::Button("Calibrated"))
+    load_preset(app, "labenne_calibrated.toml", "Labenne sand, calibrated (linear law)");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "Labenne sand calibrated by triax calibrate against the lab table (linear law,\n"
+        "porosity free): docs/calibration.md gives the command and its verification");
+  ImGui::SameLine();
+  if (ImGui::Button("Calibrated HM"))
+    load_preset(app, "labenne_hertz_calibrated.toml", "Labenne sand, calibrated (Hertz-Mindlin)");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "Labenne sand calibrated under the Hertz-Mindlin law (porosity free):\n"
+        "docs/calibration.md gives the command and its verification");
   ImGui::SameLine();
   if (ImGui::Button("No rolling (b=0)")) {
     c.material.beta = 0;

@@ -151,9 +151,12 @@ ScriptRunner ScriptRunner::parse(const std::string& text, const std::string& ori
       need(0, 0);
     } else if (op == "preset") {
       need(1, 1);
-      if (w[1] != "labenne" && w[1] != "quick" && w[1] != "no-rolling")
-        throw std::runtime_error(where + ": preset: labenne, quick or no-rolling, not '" + w[1] +
-                                 "'");
+      if (w[1] != "labenne" && w[1] != "quick" && w[1] != "no-rolling" &&
+          w[1] != "labenne-calibrated" && w[1] != "labenne-hertz-calibrated")
+        throw std::runtime_error(where +
+                                 ": preset: labenne, quick, no-rolling, labenne-calibrated or "
+                                 "labenne-hertz-calibrated, not '" +
+                                 w[1] + "'");
       c.args = {w[1]};
     } else if (op == "set") {
       need(1, 1);
