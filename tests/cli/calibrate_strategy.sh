@@ -2,7 +2,9 @@
 # modelled residuals) recovers a known kn and alpha: the targets are the E and nu that
 # `triax series` gives with kn = 2e9, alpha = 0.1 on the fixed 300-sphere packing. The staged
 # strategy runs on the same problem, and `triax plot --what progress` draws both on one
-# figure (PNG and SVG; bad input exits 2).
+# figure (PNG and SVG; bad input exits 2). Without the reach (`--no-reach`): the surrogate's
+# own design is under test here; with a reach, its design points stand in for it
+# (tests/cli/reach_*.sh).
 source "$(dirname "$0")/common.sh"
 py=/usr/bin/python3
 pk=(--config "$src/assets/configs/quick.toml" --set "sample.packing_file=$src/tests/cli/data/tiny_packing_300.txt"
@@ -17,7 +19,7 @@ for t in json.load(open(sys.argv[1]))["tests"]:
 PY
 for s in surrogate staged; do
   "$triax" calibrate "${pk[@]}" --target "$work/target.csv" --out "$work/$s" --free kn,alpha \
-    --strategy "$s" --no-sensitivity 2>"$work/$s.err" >"$work/$s.out" \
+    --strategy "$s" --no-sensitivity --no-reach 2>"$work/$s.err" >"$work/$s.out" \
     || fail "calibrate --strategy $s exit $?: $(tail -5 "$work/$s.err")"
 done
 grep -q "design: .* space-filling candidates" "$work/surrogate.err" || fail "no design phase: $(head "$work/surrogate.err")"
