@@ -115,6 +115,14 @@ void draw_parameters_panel(StudioApp& app, ImVec2 pos, ImVec2 size) {
   if (ImGui::Button("Quick")) load_preset(app, "quick.toml", "quick sample");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("A small sample (~1,500 spheres), about a minute");
   ImGui::SameLine();
+  if (ImGui::Button("No rolling (b=0)")) {
+    c.material.beta = 0;
+    app.say("beta = 0: no rolling resistance (same sample and seed)");
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "The current parameters with beta = 0: keep a run with beta = 0.12,\n"
+        "then run this one to see the lower peak without rolling resistance");
   if (ImGui::Button("Calibrated"))
     load_preset(app, "labenne_calibrated.toml", "Labenne sand, calibrated (linear law)");
   if (ImGui::IsItemHovered())
@@ -128,15 +136,6 @@ void draw_parameters_panel(StudioApp& app, ImVec2 pos, ImVec2 size) {
     ImGui::SetTooltip(
         "Labenne sand calibrated under the Hertz-Mindlin law (porosity free):\n"
         "docs/calibration.md gives the command and its verification");
-  ImGui::SameLine();
-  if (ImGui::Button("No rolling (b=0)")) {
-    c.material.beta = 0;
-    app.say("beta = 0: no rolling resistance (same sample and seed)");
-  }
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip(
-        "The current parameters with beta = 0: keep a run with beta = 0.12,\n"
-        "then run this one to see the lower peak without rolling resistance");
   ImGui::SetNextItemWidth(-110);
   ImGui::InputTextWithHint("##cfgpath", "config.toml", &app.config_path);
   ImGui::SameLine();
