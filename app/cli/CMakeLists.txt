@@ -18,6 +18,7 @@ add_executable(triax
   sweep_command.cpp
   calibrate_command.cpp
   reach_command.cpp
+  calibration_farm.cpp
   # pictures: off-screen frames and movies (a damaged results.h5 read in a child process),
   # figures
   render_command.cpp

@@ -5,11 +5,10 @@
 // ranks under mpirun, as calibrate's do.
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <thread>
 
+#include "app/cli/calibration_farm.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/config_options.hpp"
-#include "app/cli/interrupt_flag.hpp"
 #include "app/formats/config_file.hpp"
 #include "app/plots/figures_reach.hpp"
 #include "app/studies/calibration/calibration.hpp"
@@ -93,24 +92,8 @@ void add_reach_command(CLI::App& app) {
       throw CLI::RuntimeError(2);
     }
     co.config_origin = args->config.file;
-    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    co.threads_per_test =
-        args->config.threads >= 0 ? args->config.threads : std::max(1, cores / co.jobs);
-    co.stop = &install_interrupt_flag();
-    studies::FarmOptions fo;
-    fo.jobs = co.jobs;
-    fo.stop = co.stop;
-    std::unique_ptr<studies::Farm> farm;
-    try {
-      farm = studies::make_farm(fo);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "triax: %s\n", e.what());
-      throw CLI::RuntimeError(1);
-    }
-    if (!farm->is_root()) {  // MPI worker rank: run what rank 0 sends until it is done
-      farm->serve();
-      return;
-    }
+    const std::unique_ptr<studies::Farm> farm = calibration_farm(co, args->config);
+    if (!farm) return;  // an MPI worker rank, done
     auto evaluator = studies::make_farm_evaluator(*farm);
     studies::ReachOutcome r;
     try {

@@ -12,8 +12,8 @@ namespace triax::plots {
 
 using namespace figure_parts;
 
-void draw_progress(Canvas& cv, const Rect& r, const std::vector<ProgressRun>& runs,
-                   const Symbols&, const Theme& th) {
+void draw_progress(Canvas& cv, const Rect& r, const std::vector<ProgressRun>& runs, const Symbols&,
+                   const Theme& th) {
   const Sizes sz(cv);
   Columns store;
   std::vector<PlotSeries> ser;
