@@ -29,6 +29,7 @@ add_library(triax_render STATIC
   image.cpp
   overlay.cpp
   gl_renderer.cpp
+  gl_program.cpp
   offscreen_target.cpp
   backend_null.cpp
   backend_osmesa.cpp

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "render/gl_program.hpp"
 #include "render/overlay.hpp"
 
 namespace triax::render {
@@ -140,57 +141,6 @@ out vec4 frag;
 void main() { frag = color; }
 )";
 
-constexpr const char* kOverlayVs = R"(#version 330 core
-layout(location = 0) in vec2 pos;  // pixels, origin top left
-layout(location = 1) in vec4 color;
-uniform vec2 size;
-out vec4 v_color;
-void main() {
-  v_color = color;
-  gl_Position = vec4(pos.x / size.x * 2.0 - 1.0, 1.0 - pos.y / size.y * 2.0, 0.0, 1.0);
-}
-)";
-
-constexpr const char* kOverlayFs = R"(#version 330 core
-in vec4 v_color;
-out vec4 frag;
-void main() { frag = v_color; }
-)";
-
-GLuint compile(GLenum type, const char* src, const char* what) {
-  const GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &src, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    glDeleteShader(s);
-    throw RenderError(std::string("shader ") + what + " does not compile: " + log);
-  }
-  return s;
-}
-
-GLuint link(const char* vs, const char* fs, const char* what) {
-  const GLuint v = compile(GL_VERTEX_SHADER, vs, what), f = compile(GL_FRAGMENT_SHADER, fs, what);
-  const GLuint p = glCreateProgram();
-  glAttachShader(p, v);
-  glAttachShader(p, f);
-  glLinkProgram(p);
-  glDeleteShader(v);
-  glDeleteShader(f);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetProgramInfoLog(p, sizeof log, nullptr, log);
-    glDeleteProgram(p);
-    throw RenderError(std::string("shader program ") + what + " does not link: " + log);
-  }
-  return p;
-}
-
 void set_mat(GLuint prog, const char* name, const Mat4f& m) {
   glUniformMatrix4fv(glGetUniformLocation(prog, name), 1, GL_FALSE, m.data());  // column major
 }
@@ -217,10 +167,10 @@ struct Renderer::Impl {
 
   Impl() {
     if (!glCreateShader) throw RenderError("Renderer: GL is not loaded (call load_gl first)");
-    sphere_prog = link(kSphereVs, kSphereFs, "sphere");
-    segment_prog = link(kSegmentVs, kSegmentFs, "segment");
-    flat_prog = link(kFlatVs, kFlatFs, "wall");
-    overlay_prog = link(kOverlayVs, kOverlayFs, "overlay");
+    sphere_prog = link_program(kSphereVs, kSphereFs, "sphere");
+    segment_prog = link_program(kSegmentVs, kSegmentFs, "segment");
+    flat_prog = link_program(kFlatVs, kFlatFs, "wall");
+    overlay_prog = link_program(kOverlayVertexShader, kVertexColorFragmentShader, "overlay");
 
     const float quad[] = {-1, -1, 1, -1, -1, 1, 1, 1};
     const float seg_quad[] = {0, -1, 1, -1, 0, 1, 1, 1};

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "render/backend_osmesa.hpp"
+#include "render/gl_program.hpp"
 #include "render/overlay.hpp"
 
 namespace triax::render {
@@ -35,55 +36,6 @@ void main() {
   gl_Position = proj * view * vec4(pos, 1.0);
 }
 )";
-
-constexpr const char* kOverlayVs = R"(#version 330 core
-layout(location = 0) in vec2 pos;  // pixels, origin top left
-layout(location = 1) in vec4 color;
-uniform vec2 size;
-out vec4 v_color;
-void main() {
-  v_color = color;
-  gl_Position = vec4(pos.x / size.x * 2.0 - 1.0, 1.0 - pos.y / size.y * 2.0, 0.0, 1.0);
-}
-)";
-
-constexpr const char* kColorFs = R"(#version 330 core
-in vec4 v_color;
-out vec4 frag;
-void main() { frag = v_color; }
-)";
-
-GLuint compile(GLenum type, const char* src) {
-  const GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &src, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    glDeleteShader(s);
-    throw RenderError(std::string("lesson scene shader does not compile: ") + log);
-  }
-  return s;
-}
-
-GLuint link(const char* vs, const char* fs) {
-  const GLuint v = compile(GL_VERTEX_SHADER, vs), f = compile(GL_FRAGMENT_SHADER, fs);
-  const GLuint p = glCreateProgram();
-  glAttachShader(p, v);
-  glAttachShader(p, f);
-  glLinkProgram(p);
-  glDeleteShader(v);
-  glDeleteShader(f);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    glDeleteProgram(p);
-    throw RenderError("lesson scene shader program does not link");
-  }
-  return p;
-}
 
 struct MeshVertex {
   float x, y, z;
@@ -212,8 +164,9 @@ struct LessonSceneRenderer::Impl {
   std::vector<LessonOverlayItem> labels;
 
   Impl() {
-    mesh_prog = link(kMeshVs, kColorFs);
-    overlay_prog = link(kOverlayVs, kColorFs);
+    mesh_prog = link_program(kMeshVs, kVertexColorFragmentShader, "lesson scene mesh");
+    overlay_prog =
+        link_program(kOverlayVertexShader, kVertexColorFragmentShader, "lesson scene overlay");
     GLuint vaos[2], bufs[2];
     glGenVertexArrays(2, vaos);
     glGenBuffers(2, bufs);
