@@ -5,7 +5,6 @@
 #include "app/cli/progress_line.hpp"
 #include "app/session/run_directory.hpp"
 #include "engine/world.hpp"
-#include "render/frame_recorder.hpp"
 
 namespace triax {
 
@@ -19,25 +18,13 @@ SessionResult run_session(const TriaxConfig& cfg, const SessionOptions& opt,
   RunDirectory dir = resumed.test ? RunDirectory::resume(opt.out_dir, cfg, *resumed.test,
                                                          resumed.snapshots, opt.quiet)
                                   : RunDirectory::create(opt.out_dir, cfg);
-  std::unique_ptr<render::FrameRecorder> movie;
-  if (!opt.movie.empty()) {
-    render::RecorderOptions ro;
-    ro.view = render::View::Both;
-    ro.movie_path = opt.movie;
-    movie = std::make_unique<render::FrameRecorder>(ro);
-  }
   std::unique_ptr<TriaxialTest> test = resumed.test ? std::move(resumed.test)
                                        : prepared   ? std::make_unique<TriaxialTest>(cfg, *prepared)
                                                     : std::make_unique<TriaxialTest>(cfg);
   ProgressLine progress(opt.label, opt.quiet);
   RunHooks hooks;
   hooks.on_chunk = [&](const TriaxialTest& t, bool last) { progress.update(t, last); };
-  // Movie frames at every curve point (0.1 % strain by default), stored snapshots at the
-  // coarser snapshot interval.
-  if (movie)
-    hooks.on_point = [&](const TriaxialTest& t, const CurvePoint&) { movie->add(t.snapshot()); };
   const SessionResult r = run_test(*test, &dir, {opt.checkpoint, opt.interrupted}, hooks);
-  if (movie) movie->finish();
   progress.finish(r.completed ? "done" : "stopped: " + r.error);
   return r;
 }

@@ -1,6 +1,6 @@
 // `triax run`, `series` and `resume`: one test in its folder through app/session
-// (RunDirectory, run_test), with what the command line adds: the progress line on stderr
-// and the movie of --movie.
+// (RunDirectory, run_test), with what the command line adds: the progress line on stderr.
+// (`triax run --movie` renders the run's snapshots after it: run_command.cpp.)
 #pragma once
 #include <atomic>
 #include <string>
@@ -16,7 +16,6 @@ class World;
 
 struct SessionOptions {
   std::string out_dir;
-  std::string movie;  // empty: no movie
   std::string label;  // prefix of progress lines (e.g. "100 kPa")
   bool quiet = false;
   const std::atomic<bool>* interrupted = nullptr;  // set by SIGINT
@@ -30,7 +29,7 @@ struct SessionOptions {
 using SessionResult = RunResult;
 
 // Runs a test built from cfg (or from a prepared world when `prepared` is set) in
-// opt.out_dir. Throws std::runtime_error (directory, movie), CheckpointError, ResultsError.
+// opt.out_dir. Throws std::runtime_error (directory), CheckpointError, ResultsError.
 SessionResult run_session(const TriaxConfig& cfg, const SessionOptions& opt,
                           const World* prepared = nullptr);
 
