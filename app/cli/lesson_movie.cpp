@@ -50,21 +50,6 @@ Look look_for(const std::string& name) {
   return l;
 }
 
-render::Image blank(int w, int h, Color bg) {
-  render::Image img;
-  img.width = w;
-  img.height = h;
-  img.bottom_up = false;
-  img.rgba.resize(static_cast<size_t>(w) * h * 4);
-  for (size_t i = 0; i < img.rgba.size(); i += 4) {
-    img.rgba[i] = static_cast<uint8_t>(plots::red_of(bg));
-    img.rgba[i + 1] = static_cast<uint8_t>(plots::green_of(bg));
-    img.rgba[i + 2] = static_cast<uint8_t>(plots::blue_of(bg));
-    img.rgba[i + 3] = 255;
-  }
-  return img;
-}
-
 // Copies `src` (either row order) into `dst` (top row first) at (x0, y0).
 void blit(render::Image& dst, const render::Image& src, int x0, int y0) {
   for (int y = 0; y < src.height && y0 + y < dst.height; ++y) {
@@ -228,7 +213,7 @@ struct LessonMovie::Impl {
     const std::string& caption = story.phases().empty() ? "" : story.phases()[phase].caption;
     if (shown.empty() || shown.back() != caption) shown.push_back(caption);
     const std::vector<LessonCheck> checks = lesson.checks();
-    render::Image frame = blank(W, H, look.page);
+    render::Image frame = plots::blank_image(W, H, look.page);
 
     // Title, and the lesson's clock on the right.
     const render::Image title = title_font.raster(W, title_h, look.page, [&](Canvas& cv) {

@@ -41,21 +41,6 @@ void blit(render::Image& dst, const render::Image& src, int x0, int y0) {
   }
 }
 
-render::Image blank(int w, int h, plots::Color bg) {
-  render::Image img;
-  img.width = w;
-  img.height = h;
-  img.bottom_up = false;
-  img.rgba.resize(static_cast<size_t>(w) * h * 4);
-  for (size_t i = 0; i < img.rgba.size(); i += 4) {
-    img.rgba[i] = static_cast<uint8_t>(plots::red_of(bg));
-    img.rgba[i + 1] = static_cast<uint8_t>(plots::green_of(bg));
-    img.rgba[i + 2] = static_cast<uint8_t>(plots::blue_of(bg));
-    img.rgba[i + 3] = 255;
-  }
-  return img;
-}
-
 struct Input {
   std::string path;
   std::unique_ptr<ResultsReader> reader;
@@ -184,7 +169,7 @@ int run_render_panels(const RenderCommandOptions& o) {
         }
         snaps.push_back(in[1].reader->snapshot(best));
       }
-      Image frame = blank(W, H, page);
+      Image frame = plots::blank_image(W, H, page);
       std::vector<std::optional<plots::CurveMarker>> markers;
       for (size_t i = 0; i < snaps.size(); ++i) {
         const Image view = recs[i]->render(snaps[i]);

@@ -187,4 +187,19 @@ std::string FigureContext::svg(int width, int height, Color bg, const DrawFn& dr
   return cv.finish();
 }
 
+render::Image blank_image(int w, int h, Color bg) {
+  render::Image img;
+  img.width = w;
+  img.height = h;
+  img.bottom_up = false;
+  img.rgba.resize(static_cast<size_t>(w) * h * 4);
+  for (size_t i = 0; i < img.rgba.size(); i += 4) {
+    img.rgba[i] = static_cast<uint8_t>(red_of(bg));
+    img.rgba[i + 1] = static_cast<uint8_t>(green_of(bg));
+    img.rgba[i + 2] = static_cast<uint8_t>(blue_of(bg));
+    img.rgba[i + 3] = 255;
+  }
+  return img;
+}
+
 }  // namespace triax::plots

@@ -51,4 +51,7 @@ void rasterize_draw_data(const ImDrawData& data, const unsigned char* tex_rgba, 
 // A text size that reads well on a figure of this size (20 px at 1600 x 1000).
 float figure_font_px(int width, int height);
 
+// A top-down RGBA image of w x h pixels all of colour bg (a page to compose panels on).
+render::Image blank_image(int w, int h, Color bg);
+
 }  // namespace triax::plots
