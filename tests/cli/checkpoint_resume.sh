@@ -55,11 +55,10 @@ mkdir -p "$work/bad"
 # truncated
 head -c $(($(stat -c %s "$c") / 2)) "$c" >"$work/bad/checkpoint.h5"
 expect_refused "truncated checkpoint" "checkpoint.h5" "$triax" resume "$work/bad" -q
-# bytes changed in the middle of the file (a dataset's data or its metadata)
+# bytes changed inside a dataset's data: refused, naming it
 cp "$c" "$work/bad/checkpoint.h5"
-printf '\x55\xaa\x55\xaa\x55\xaa\x55\xaa' | dd of="$work/bad/checkpoint.h5" bs=1 \
-  seek=$(($(stat -c %s "$c") / 2)) conv=notrunc status=none
-expect_refused "damaged checkpoint" "checkpoint.h5:" "$triax" resume "$work/bad" -q
+damaged=$(/usr/bin/python3 "$(dirname "$0")/damage_dataset.py" "$work/bad/checkpoint.h5")
+expect_refused "damaged checkpoint" "checkpoint.h5: /$damaged: damaged" "$triax" resume "$work/bad" -q
 # another run's config: the checkpoint copied beside results of a run at 150 kPa
 "$triax" run "${tiny[@]}" --set test.sigma3_kpa=150 --set test.axial_strain_max=0.001 \
   --out "$work/other" -q >/dev/null 2>&1 || true

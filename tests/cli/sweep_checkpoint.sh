@@ -42,10 +42,7 @@ echo "row 1 resumed at step $step: curve.csv, summary.json, /curve bitwise triax
 # Damaged checkpoints (the last and the one before): the row starts again.
 rm -rf "$work/s"
 kill_mid_row 2
-for f in "$work"/s/row_0002/checkpoint*.h5; do
-  printf '\x55\xaa\x55\xaa\x55\xaa\x55\xaa' | dd of="$f" bs=1 seek=$(($(stat -c %s "$f") / 2)) \
-    conv=notrunc status=none
-done
+/usr/bin/python3 "$(dirname "$0")/damage_dataset.py" "$work"/s/row_0002/checkpoint*.h5 >/dev/null
 "$triax" "${args[@]}" >"$work/out3" 2>"$work/err3" || fail "rerun after damage exit $?: $(cat "$work/err3")"
 grep -q "warning: row 2 (.*checkpoint.h5.*the row starts again" "$work/err3" \
   || fail "no warning for the damaged checkpoint: $(cat "$work/err3")"

@@ -67,8 +67,7 @@ grep -q "continuing $work/D2/checkpoint.h5 from step" continued.json || fail "no
 c=D2/checkpoint.h5
 mkdir -p bad trunc
 cp "$c" bad/checkpoint.h5
-printf '\x55\xaa\x55\xaa\x55\xaa\x55\xaa' | dd of=bad/checkpoint.h5 bs=1 \
-  seek=$(($(stat -c %s "$c") / 2)) conv=notrunc status=none
+/usr/bin/python3 "$src/tests/cli/damage_dataset.py" bad/checkpoint.h5 >/dev/null
 head -c $(($(stat -c %s "$c") / 2)) "$c" >trunc/checkpoint.h5
 mkdir -p foreign  # of another format version
 cp "$c" foreign/checkpoint.h5
