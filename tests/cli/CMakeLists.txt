@@ -43,6 +43,9 @@ foreach(t reach_verdicts reach_resume reach_bad_input)
                    ${CMAKE_CURRENT_BINARY_DIR}/${t})
   set_tests_properties(cli_${t} PROPERTIES TIMEOUT 600 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endforeach()
+if(TRIAX_ASAN)  # its mpirun part in Release only, as cli_run_folders' (below)
+  set_tests_properties(cli_reach_resume PROPERTIES ENVIRONMENT TRIAX_TEST_NO_MPIRUN=1)
+endif()
 # Sweep rows resume from their checkpoints after a kill.
 add_test(NAME cli_sweep_checkpoint
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_checkpoint.sh ${TRIAX_BIN} ${PROJECT_SOURCE_DIR}
