@@ -13,6 +13,9 @@ std::unique_ptr<studies::Farm> calibration_farm(studies::CalibrationOptions& co,
                                                 const ConfigOptions& config) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   co.threads_per_test = config.threads >= 0 ? config.threads : std::max(1, cores / co.jobs);
+  // Locally the jobs' cores wait while a sample grows; MPI ranks may be on other nodes.
+  if (!studies::launched_by_mpi())
+    co.growth_threads = std::min(cores, std::max(1, co.threads_per_test) * std::max(1, co.jobs));
   co.stop = &install_interrupt_flag();
   studies::FarmOptions fo;
   fo.jobs = co.jobs;

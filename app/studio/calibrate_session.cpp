@@ -138,6 +138,7 @@ void CalibrateSession::run() {
   const int jobs = std::max(1, setup_.jobs);
   co.threads_per_test =
       setup_.base.test.threads > 0 ? setup_.base.test.threads : std::max(1, cores / jobs);
+  co.growth_threads = std::min(cores, co.threads_per_test * jobs);  // the tests wait for it
   co.stop = &stop_;
   co.events = &ev;
   try {

@@ -32,6 +32,10 @@ int Levels::threads() const {
   return set_.threads_per_test > 0 ? set_.threads_per_test : base_.test.threads;
 }
 
+int Levels::growth_threads() const {
+  return set_.growth_threads > 0 ? set_.growth_threads : threads();
+}
+
 // Generates a level's sample once (the base config's generation: frictionless growth, so
 // only the stiffness scale and density enter, and those only through round-off) and writes
 // it as a packing; every candidate of the level starts from it.
@@ -45,7 +49,11 @@ std::string Levels::prepare_sample(const std::string& name, const TriaxConfig& c
   ++growths_;
   log_("%s sample: generating %lld spheres (seed %llu)", name.c_str(),
        static_cast<long long>(cfg.sample.count), static_cast<unsigned long long>(cfg.sample.seed));
-  TriaxialTest prep(cfg);
+  // The tests wait for this sample: it grows on the cores they would use (the same bits at
+  // any thread count).
+  TriaxConfig grow = cfg;
+  grow.test.threads = growth_threads();
+  TriaxialTest prep(grow);
   prep.run_generation();
   const World& w = prep.world();
   const Particles& p = w.particles();

@@ -36,6 +36,7 @@ struct LevelSettings {
   int64_t screen_count = -1;             // -1: count / 5 when >= 1000, 0: none
   double elastic_strain = 0.01;          // the elastic levels' shear
   int threads_per_test = 0;              // 0: the config's
+  int growth_threads = 0;                // a sample's growth (0: threads_per_test)
   bool need_strength = true;             // false: the full-strain levels are the elastic ones
   std::vector<std::string> sample_keys;  // free sample.* keys
 };
@@ -76,6 +77,7 @@ class Levels {
   // The level's sample for these values of the free sample.* keys.
   std::string candidate_sample(const Level& L, const TriaxConfig& applied);
   int threads() const;
+  int growth_threads() const;
 
   TriaxConfig base_;
   LevelSettings set_;

@@ -38,6 +38,9 @@ struct CalibrationOptions {
 
   // -- how this process runs it (not part of the journal's identity)
   int threads_per_test = 0;  // engine threads of each test (0: the config's)
+  // Engine threads of a sample the calibration grows (its tests wait for it, so the cores
+  // they would use are free); 0: threads_per_test. The thread count does not change the bits.
+  int growth_threads = 0;
   bool quiet = false;
   const std::atomic<bool>* stop = nullptr;  // SIGINT / Stop: keep the best, write outputs
   // An observer of the progress (the studio), or null; see events.hpp.

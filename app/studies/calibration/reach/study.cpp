@@ -27,6 +27,7 @@ ReachOutcome run_reach(const TriaxConfig& base, const CalibrationTargets& target
   ls.screen_count = opt.screen_count;
   ls.elastic_strain = opt.elastic_strain;
   ls.threads_per_test = opt.threads_per_test;
+  ls.growth_threads = opt.growth_threads;
   ls.need_strength = objective.need_strength();
   for (const FreeParameter& p : space.params())
     if (p.key.rfind("sample.", 0) == 0) ls.sample_keys.push_back(p.key);
