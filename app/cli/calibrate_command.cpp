@@ -97,10 +97,12 @@ void add_calibrate_command(CLI::App& app) {
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   cmd->add_option("--strategy", opt->strategy,
-                  "Search: staged (Gauss-Newton phases, space mapping, BOBYQA to the budget) or "
+                  "Search: staged (Gauss-Newton phases, space mapping, BOBYQA to the budget), "
                   "surrogate (a screen design, then a least-squares trust region on modelled "
-                  "residuals, screen then full; ends when it converges)")
-      ->check(CLI::IsMember({"staged", "surrogate"}))
+                  "residuals, screen then full; ends when it converges) or fast (E and nu "
+                  "always on the full sample sheared to --elastic-strain, phi and psi on the "
+                  "screen sample shifted by full points; space mapping, no BOBYQA)")
+      ->check(CLI::IsMember({"staged", "surrogate", "fast"}))
       ->capture_default_str();
   cmd->add_flag("--no-sensitivity", args->no_sensitivity,
                 "Skip the one-at-a-time runs around the result (DIR/figures/sensitivity.csv)");

@@ -203,3 +203,30 @@ TEST(CalibrationEvaluation, ACommittedJournalStillLoads) {
   EXPECT_FALSE(Journal((dir / "other.jsonl").string(), header).resumed());
   fs::remove_all(dir);
 }
+
+// A level per point (the fast strategy's blended level, its anchor): one batch for both
+// levels, each point's tests on its own level's sample.
+TEST(CalibrationEvaluation, ALevelPerPointIsOneBatch) {
+  const fs::path dir = scratch_dir("levels");
+  AnalyticEvaluator ev;
+  Session s(dir, ev);
+  int batches = 0;
+  s.evaluation.after_batch = [&] { ++batches; };
+  Level screen = s.levels.full();
+  screen.name = "screen_elastic";
+  screen.full = false;
+  screen.packing = (dir / "screen.txt").string();  // the analytic evaluator's biased sample
+  const std::vector<Candidate> cs =
+      s.evaluation.evaluate_levels("anchor", {&s.levels.full(), &screen}, {kPoints[0], kPoints[0]});
+  EXPECT_EQ(batches, 1);
+  ASSERT_EQ(cs.size(), 2u);
+  EXPECT_EQ(ev.full_tests, 2);
+  EXPECT_EQ(ev.screen_tests, 2);
+  EXPECT_EQ(cs[0].level, "full_elastic");
+  EXPECT_EQ(cs[1].level, "screen_elastic");
+  EXPECT_TRUE(cs[0].full);
+  EXPECT_FALSE(cs[1].full);
+  // E is the screen's 45 % higher: ln(1.45) / 0.1 more on each E term.
+  EXPECT_NEAR(cs[1].r[0] - cs[0].r[0], std::log(1.45) / 0.1, 1e-9);
+  fs::remove_all(dir);
+}

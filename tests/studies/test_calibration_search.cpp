@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "analytic_evaluator.hpp"
+#include "app/studies/calibration/search/blended_level.hpp"
+#include "app/studies/calibration/search/fast.hpp"
 #include "app/studies/calibration/search/gauss_newton.hpp"
 #include "app/studies/calibration/search/refine.hpp"
 #include "app/studies/calibration/search/space_mapping.hpp"
@@ -320,6 +322,7 @@ class StrengthProblem final : public SearchProblem {
       c.phase = phase;
       c.level = L.name;
       c.full = L.full;
+      c.elastic = L.elastic;
       c.u = u0;
       for (double& v : c.u) v = std::clamp(v, 0.0, 1.0);
       c.x = strength_x(c.u);
@@ -337,13 +340,18 @@ class StrengthProblem final : public SearchProblem {
         per_row.push_back(&tests[r]);
       }
       obj_.score(c, per_row);
-      if (L.full) {
+      // What the Labenne tests cost, in full tests: a full_elastic one 1/14, a screen one 1/7.
+      cost += L.elastic ? (L.full ? 1.0 / 14 : 1.0 / 70) : (L.full ? 1.0 : 1.0 / 7);
+      if (L.elastic) {
+        ++elastic_evaluations;
+      } else if (L.full) {
         ++full_evaluations;
         best_full = std::min(best_full, c.objective);
         full_trace.push_back(best_full);
         if (c.max_term <= 1 && within_at < 0) {
           within_at = screen_evaluations + full_evaluations;
           within_full_at = full_evaluations;
+          within_cost = cost;
         }
       } else {
         ++screen_evaluations;
@@ -357,9 +365,11 @@ class StrengthProblem final : public SearchProblem {
   const Objective& objective() const override { return obj_; }
   const Log& log() const override { return log_; }
   void enter_phase(const std::string&, const std::string&) override {}
-  int full_evaluations = 0, screen_evaluations = 0;
-  // Candidates (both levels, and full ones) until a full one had every term in tolerance.
+  int full_evaluations = 0, screen_evaluations = 0, elastic_evaluations = 0;
+  // Candidates (both levels, and full ones) until a full one had every term in tolerance,
+  // and their cost in full candidates.
   int within_at = -1, within_full_at = -1;
+  double cost = 0, within_cost = -1;
   double best_full = kInf;
   std::vector<double> full_trace;  // the best full objective after each full candidate
 
@@ -372,6 +382,7 @@ class StrengthProblem final : public SearchProblem {
 
 const Level kScreenS{"screen", false, false, "screen.txt", "screen", {}};
 const Level kFullS{"full", false, true, "full.txt", "full", {}};
+const Level kFullElasticS{"full_elastic", true, true, "full.txt", "full", {}};
 const std::vector<Measure> kAll{Measure::E, Measure::Nu, Measure::Phi, Measure::Psi};
 
 }  // namespace
@@ -435,6 +446,91 @@ TEST(CalibrationSearch, SurrogateMeetsTheTolerancesInFewerCandidatesThanStaged) 
     EXPECT_LT(sur.within_at, staged.within_at);
     EXPECT_LE(sur.within_full_at, staged.within_full_at);
     // Every term within its tolerance: the known E, nu, phi and psi are met.
+    EXPECT_LE(c.max_term, 1.0);
+  }
+}
+
+// The blended level: E and nu are the full sample's (full_elastic), phi and psi the screen's,
+// from one call that asks both levels.
+TEST(CalibrationSearch, TheBlendedLevelTakesEAndNuFromTheFullSample) {
+  StrengthProblem p;
+  BlendedProblem b(p, kFullElasticS, kScreenS);
+  const std::vector<double> u{0.4, 0.5, 0.4, 0.3, 0.4};
+  const Candidate m = b.evaluate("joint", b.blend(), {u}).front();
+  EXPECT_EQ(p.elastic_evaluations, 1);
+  EXPECT_EQ(p.screen_evaluations, 1);
+  EXPECT_EQ(p.full_evaluations, 0);
+  const Candidate fe = p.evaluate("x", kFullElasticS, {u}).front();
+  const Candidate sc = p.evaluate("x", kScreenS, {u}).front();
+  const Objective& obj = p.objective();
+  ASSERT_TRUE(m.ok);
+  EXPECT_FALSE(m.full);
+  EXPECT_EQ(m.level, b.blend().name);
+  for (size_t k = 0; k < obj.size(); ++k) {
+    const Measure t = obj.terms()[k].m;
+    const bool el = t == Measure::E || t == Measure::Nu;
+    EXPECT_EQ(m.r[Eigen::Index(k)], (el ? fe : sc).r[Eigen::Index(k)]) << k;
+  }
+  EXPECT_EQ(m.objective, obj.value(m.r, kAll, false, nullptr));
+  // A level other than the blend passes through.
+  EXPECT_EQ(b.evaluate("x", kFullS, {u}).front().level, "full");
+}
+
+// The fast strategy against the staged one (as run.cpp runs it, above) from the same start:
+// a full candidate with every term within its tolerance at a lower cost in full-test units
+// (a screen test 1/7, a full_elastic one 1/14 of a full one, as on Labenne), with and
+// without the DEM-like scatter.
+TEST(CalibrationSearch, FastMeetsTheTolerancesAtALowerCostThanStaged) {
+  for (double noise : {0.0, 1.0}) {
+    SCOPED_TRACE(noise);
+    Candidate start;
+    start.u = {0.3, 0.35, 0.45, 0.12, 0.33};
+    StrengthProblem staged(noise);
+    {
+      Eigen::MatrixXd jac;
+      Candidate cur = start;
+      auto gn = [&](std::vector<int> P, std::vector<Measure> M, int it, Eigen::MatrixXd* j) {
+        GaussNewtonStep st;
+        st.phase = "staged";
+        st.level = &kScreenS;
+        st.params = std::move(P);
+        st.measures = std::move(M);
+        st.max_iterations = it;
+        st.jacobian = j;
+        const Candidate c = gauss_newton(staged, st, cur);
+        if (c.ok) cur = c;
+      };
+      gn({0, 1}, {Measure::E, Measure::Nu}, 6, nullptr);
+      cur.id = -1;
+      gn({2, 3, 4}, {Measure::Phi, Measure::Psi}, 4, nullptr);
+      gn({0, 1, 2, 3, 4}, kAll, 3, &jac);
+      SpaceMapping m{&kScreenS, &kFullS, {0, 1, 2, 3, 4}, kAll, &jac};
+      const Candidate f = space_mapping(staged, m, cur);
+      ASSERT_TRUE(f.ok);
+      refine(staged, kFullS, f, 60);
+    }
+    StrengthProblem fast(noise);
+    FastSearch s;
+    s.full_elastic = &kFullElasticS;
+    s.screen = &kScreenS;
+    s.full = &kFullS;
+    s.elastic_params = {0, 1};
+    s.strength_params = {2, 3, 4};
+    s.all_params = {0, 1, 2, 3, 4};
+    s.elastic_measures = {Measure::E, Measure::Nu};
+    s.strength_measures = {Measure::Phi, Measure::Psi};
+    s.all_measures = kAll;
+    const Candidate c = fast_search(fast, s, start);
+    ASSERT_TRUE(c.ok);
+    EXPECT_TRUE(c.full);
+    std::printf(
+        "noise %g: staged within tolerance at cost %.2g (%d full), fast at %.2g (%d full, %d "
+        "full_elastic, %d screen); fast best %.3g\n",
+        noise, staged.within_cost, staged.within_full_at, fast.within_cost, fast.within_full_at,
+        fast.elastic_evaluations, fast.screen_evaluations, c.objective);
+    ASSERT_GT(staged.within_cost, 0);
+    ASSERT_GT(fast.within_cost, 0);
+    EXPECT_LT(fast.within_cost, staged.within_cost);
     EXPECT_LE(c.max_term, 1.0);
   }
 }

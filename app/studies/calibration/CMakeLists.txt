@@ -16,6 +16,8 @@ target_sources(triax_studies PRIVATE
   log.cpp
   # search strategies
   search/gauss_newton.cpp
+  search/blended_level.cpp
+  search/fast.cpp
   search/space_mapping.cpp
   search/refine.cpp
   # reach: what the targets can be, before the search

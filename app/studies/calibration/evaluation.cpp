@@ -35,6 +35,16 @@ double Evaluation::now() const {
          std::chrono::duration<double>(std::chrono::steady_clock::now() - t_session_).count();
 }
 
+bool Evaluation::reaches(const Level& L, const std::vector<double>& u) {
+  std::vector<double> v = u;
+  for (double& x : v) x = std::clamp(x, 0.0, 1.0);
+  try {
+    return L.full || levels_.reaches(L, space_.apply(space_.from_unit(v)));
+  } catch (const ConfigError&) {
+    return true;  // evaluate() refuses it and says why
+  }
+}
+
 bool Evaluation::out_of_time() const {
   return (opt_.stop && opt_.stop->load()) || elapsed_ > opt_.budget_minutes * 60;
 }
@@ -105,6 +115,12 @@ void Evaluation::rescore() {
 
 std::vector<Candidate> Evaluation::evaluate(const std::string& phase, const Level& L,
                                             const std::vector<std::vector<double>>& us) {
+  return evaluate_levels(phase, std::vector<const Level*>(us.size(), &L), us);
+}
+
+std::vector<Candidate> Evaluation::evaluate_levels(const std::string& phase,
+                                                   const std::vector<const Level*>& asked,
+                                                   const std::vector<std::vector<double>>& us) {
   const TargetTable& target = objective_.target();
   const bool curves = objective_.curves() != nullptr;
   std::vector<Candidate> cands;
@@ -116,8 +132,9 @@ std::vector<Candidate> Evaluation::evaluate(const std::string& phase, const Leve
                                             std::vector<int64_t>(target.rows.size(), -1));
   // Per candidate the level it is evaluated at: L, or the level above when L cannot grow
   // the candidate's sample (the screen sample jams before porosities the full one reaches).
-  std::vector<const Level*> at(us.size(), &L);
+  std::vector<const Level*> at = asked;
   for (size_t k = 0; k < us.size(); ++k) {
+    const Level& L = *asked[k];
     Candidate c;
     c.id = next_candidate_++;
     c.phase = phase;

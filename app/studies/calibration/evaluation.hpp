@@ -32,6 +32,10 @@ class Evaluation final : public SearchProblem {
 
   std::vector<Candidate> evaluate(const std::string& phase, const Level& L,
                                   const std::vector<std::vector<double>>& us) override;
+  std::vector<Candidate> evaluate_levels(const std::string& phase,
+                                         const std::vector<const Level*>& levels,
+                                         const std::vector<std::vector<double>>& us) override;
+  bool reaches(const Level& L, const std::vector<double>& u) override;
   bool out_of_time() const override;
   size_t dimensions() const override { return space_.size(); }
   const Objective& objective() const override { return objective_; }

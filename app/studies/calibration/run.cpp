@@ -7,6 +7,8 @@
 //   4 full       output space mapping from the screen optimum to the full sample
 //   5 refine     NLopt BOBYQA on the full level, until --budget-minutes or the evaluation limit
 //   (--strategy surrogate: 1-5 are a design and a surrogate trust region, search/surrogate.hpp)
+//   (--strategy fast: 1 on full_elastic, an anchor on the full sample, 2 shifted by it, 3 and
+//    4 on the blended level of search/blended_level.hpp, no 5)
 //   verify       `triax series` of the calibrated set on the search's own full-level sample
 //   sensitivity  each free key alone around the result (paper Fig. 11), screen level (full
 //                when the screen sample cannot reach it), and what the targets identify
@@ -27,6 +29,7 @@
 #include "app/studies/calibration/report/sensitivity.hpp"
 #include "app/studies/calibration/report/tables.hpp"
 #include "app/studies/calibration/report/verification.hpp"
+#include "app/studies/calibration/search/fast.hpp"
 #include "app/studies/calibration/search/gauss_newton.hpp"
 #include "app/studies/calibration/search/refine.hpp"
 #include "app/studies/calibration/search/space_mapping.hpp"
@@ -84,6 +87,7 @@ class Procedure {
   Candidate map_to_full(Candidate cur);
   void refine_on_full(const Candidate& cur);
   void surrogate(const Candidate& cur);  // the whole search, --strategy surrogate
+  void fast(Candidate cur);              // the whole search, --strategy fast
   CalibrationOutcome finish();           // verification, sensitivity, calibrated.toml, report.json
 
   const TriaxConfig& base_;
@@ -129,6 +133,7 @@ Procedure::Procedure(const TriaxConfig& base, const CalibrationTargets& targets,
   level_settings_.screen_count = opt.screen_count;
   level_settings_.elastic_strain = opt.elastic_strain;
   level_settings_.threads_per_test = opt.threads_per_test;
+  level_settings_.growth_threads = opt.growth_threads;
   level_settings_.need_strength = objective_.need_strength();
   for (const FreeParameter& p : space_.params())
     if (p.key.rfind("sample.", 0) == 0) level_settings_.sample_keys.push_back(p.key);
@@ -284,12 +289,38 @@ void Procedure::surrogate(const Candidate& cur) {
   surrogate_search(*ev_, s, cur);
 }
 
+// The fast strategy (search/fast.hpp); with one sample, or E/nu only, the blend would be
+// the full level: the staged phases 1-3 there.
+void Procedure::fast(Candidate cur) {
+  if (!levels_->screening() || !objective_.need_strength()) {
+    cur = elastic(cur);
+    cur = strength(cur);
+    joint(cur);
+    return;
+  }
+  FastSearch s;
+  s.full_elastic = &levels_->full_elastic();
+  s.screen = &levels_->screen();
+  s.full = &levels_->full();
+  s.elastic_params = elastic_p_;
+  s.strength_params = strength_p_;
+  s.all_params = all_p_;
+  s.elastic_measures = elastic_m_;
+  s.strength_measures = strength_m_;
+  s.all_measures = all_m_;
+  fast_search(*ev_, s, cur, &jac_);
+}
+
 CalibrationOutcome Procedure::run() {
   open();
   Candidate cur;
   cur.u = space_.to_unit(space_.start());
   if (opt_.strategy == "surrogate") {
     surrogate(cur);
+    return finish();
+  }
+  if (opt_.strategy == "fast") {
+    fast(cur);
     return finish();
   }
   cur = elastic(cur);      // kn, alpha against E, nu at small strain

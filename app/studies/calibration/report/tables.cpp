@@ -60,8 +60,10 @@ Table candidates_table(const Evaluation& ev) {
   ecol("candidate", false), ecol("phase", true), ecol("level", true);
   for (const FreeParameter& p : ev.space().params()) ecol(p.key, false);
   ecol("objective", false), ecol("largest_term", false), ecol("best_so_far", false);
+  // What the calibration would return if stopped there: the best on the full sample.
+  ecol("best_full_so_far", false);
   ecol("elapsed_s", false);
-  double best = kInf;
+  double best = kInf, best_full = kInf;
   for (const Candidate& c : ev.candidates()) {
     size_t k = 0;
     e.columns[k++].numbers.push_back(double(c.id));
@@ -70,9 +72,11 @@ Table candidates_table(const Evaluation& ev) {
     for (double v : c.x) e.columns[k++].numbers.push_back(v);
     const bool top = c.ok && ev.decisive(c);
     if (top) best = std::min(best, c.objective);
+    if (top && c.full) best_full = std::min(best_full, c.objective);
     e.columns[k++].numbers.push_back(c.ok ? c.objective : kNan);
     e.columns[k++].numbers.push_back(c.ok ? c.max_term : kNan);
     e.columns[k++].numbers.push_back(std::isfinite(best) ? best : kNan);
+    e.columns[k++].numbers.push_back(std::isfinite(best_full) ? best_full : kNan);
     e.columns[k++].numbers.push_back(c.elapsed);
   }
   return e;

@@ -19,6 +19,14 @@ class SearchProblem {
   // One candidate per point, in order (u clamped to [0, 1]); all evaluated at once.
   virtual std::vector<Candidate> evaluate(const std::string& phase, const Level& L,
                                           const std::vector<std::vector<double>>& us) = 0;
+  // The same with a level per point (levels[k] for us[k]): one batch, so that the workers
+  // share the tests of both levels. This default runs one batch per level.
+  virtual std::vector<Candidate> evaluate_levels(const std::string& phase,
+                                                 const std::vector<const Level*>& levels,
+                                                 const std::vector<std::vector<double>>& us);
+  // Whether level L can grow the sample of the point u (a free porosity below what a small
+  // sample reaches cannot); it may grow it to find out. Problems without samples: always.
+  virtual bool reaches(const Level& /*L*/, const std::vector<double>& /*u*/) { return true; }
   virtual bool out_of_time() const = 0;   // budget spent or stop requested
   virtual size_t dimensions() const = 0;  // free parameters
   virtual const Objective& objective() const = 0;
@@ -26,5 +34,26 @@ class SearchProblem {
   // Tells the observer which phase (and level) the search enters.
   virtual void enter_phase(const std::string& phase, const std::string& level) = 0;
 };
+
+inline std::vector<Candidate> SearchProblem::evaluate_levels(
+    const std::string& phase, const std::vector<const Level*>& levels,
+    const std::vector<std::vector<double>>& us) {
+  std::vector<Candidate> out(us.size());
+  std::vector<bool> done(us.size(), false);
+  for (size_t k = 0; k < us.size(); ++k) {
+    if (done[k]) continue;
+    std::vector<size_t> idx;
+    std::vector<std::vector<double>> pts;
+    for (size_t j = k; j < us.size(); ++j)
+      if (!done[j] && levels[j] == levels[k]) {
+        idx.push_back(j);
+        pts.push_back(us[j]);
+        done[j] = true;
+      }
+    std::vector<Candidate> res = evaluate(phase, *levels[k], pts);
+    for (size_t j = 0; j < idx.size(); ++j) out[idx[j]] = std::move(res[j]);
+  }
+  return out;
+}
 
 }  // namespace triax::studies::calibration

@@ -1,0 +1,54 @@
+// A level made of two: E and nu from the full sample sheared to the elastic strain
+// (full_elastic: the first 1 % of the full test, step for step, so E and nu are the full
+// level's own), phi and psi from the screen sample. On Labenne a full test costs ~36 s and
+// a full_elastic one ~2.5 s, a screen one ~5 s: a blended candidate costs a fifth of a full
+// one and only its strength terms carry the screen sample's bias (phi +2 deg, psi +4.5 deg),
+// which the space mapping's full points correct. The screen's E bias (+40-50 %) is gone.
+//
+// BlendedProblem wraps a SearchProblem: evaluate() at blend() runs both parts of every
+// point in one batch (evaluate_levels) and returns one candidate per point whose residuals
+// are the E/nu terms of the first and the rest of the second; every other level passes
+// through. Both parts are the wrapped problem's candidates (candidates.csv lists them); the
+// blended one is not, and never competes for the best: it is not the full level. A point
+// whose screen sample cannot be grown (a porosity below what 2,129 spheres reach) is refused
+// (not ok, nothing run): the blend stays where the screen reaches, rather than paying for
+// its strength part on the full sample (the level above), three full tests a point.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "app/studies/calibration/search/problem.hpp"
+
+namespace triax::studies::calibration {
+
+class BlendedProblem final : public SearchProblem {
+ public:
+  // `elastic` (full_elastic) gives E and nu, `strength` (screen) the other terms; both
+  // must outlive this.
+  BlendedProblem(SearchProblem& inner, const Level& elastic, const Level& strength);
+
+  const Level& blend() const { return blend_; }
+  std::vector<Candidate> evaluate(const std::string& phase, const Level& L,
+                                  const std::vector<std::vector<double>>& us) override;
+  std::vector<Candidate> evaluate_levels(const std::string& phase,
+                                         const std::vector<const Level*>& levels,
+                                         const std::vector<std::vector<double>>& us) override;
+  bool out_of_time() const override { return inner_.out_of_time(); }
+  size_t dimensions() const override { return inner_.dimensions(); }
+  const Objective& objective() const override { return inner_.objective(); }
+  const Log& log() const override { return inner_.log(); }
+  void enter_phase(const std::string& phase, const std::string& level) override {
+    inner_.enter_phase(phase, level);
+  }
+
+  // The blended candidate of two parts at the same point (exposed for the tests).
+  Candidate merge(const Candidate& elastic_part, const Candidate& strength_part) const;
+
+ private:
+  SearchProblem& inner_;
+  const Level& elastic_;
+  const Level& strength_;
+  Level blend_;
+};
+
+}  // namespace triax::studies::calibration
