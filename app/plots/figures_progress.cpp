@@ -1,5 +1,6 @@
 // The progress of one or more calibrations on one figure: the best objective so far
-// against the calibration's wall time (candidates.csv: elapsed_s, best_so_far), one line per
+// against the calibration's wall time (candidates.csv: elapsed_s, best_full_so_far, or
+// best_so_far in tables written before it), one line per
 // folder, so that two strategies on the same targets compare at a glance.
 #include <cmath>
 #include <string>
@@ -21,7 +22,10 @@ void draw_progress(Canvas& cv, const Rect& r, const std::vector<ProgressRun>& ru
   std::string skipped;
   for (size_t i = 0; i < runs.size(); ++i) {
     const Table& t = runs[i].candidates;
-    const int ce = t.column("elapsed_s"), cb = t.column("best_so_far");
+    // The full sample's best (what the calibration returns if stopped then); tables written
+    // before that column: the best at any level.
+    const int cf = t.column("best_full_so_far");
+    const int ce = t.column("elapsed_s"), cb = cf >= 0 ? cf : t.column("best_so_far");
     if (ce < 0 || cb < 0)
       throw FigureDataError(runs[i].label + ": candidates.csv has no elapsed_s or best_so_far");
     const std::vector<double> el = t.numbers(ce), best = t.numbers(cb);
@@ -57,7 +61,7 @@ void draw_progress(Canvas& cv, const Rect& r, const std::vector<ProgressRun>& ru
                          sz.line(3.5f)));
   }
   PlotOptions o;
-  o.title = "best objective so far against wall time";
+  o.title = "best full-sample objective so far against wall time";
   if (!skipped.empty()) o.title += " (no completed candidate:" + skipped + ")";
   o.x_label = "calibration wall time [min]";
   o.y_label = "log10 best objective (0: at tolerance)";

@@ -68,6 +68,8 @@ TEST(CalibrationReport, TablesAndReportHoldEveryTestAndTheBest) {
   for (size_t k = 1; k < best.numbers.size(); ++k) EXPECT_LE(best.numbers[k], best.numbers[k - 1]);
   EXPECT_EQ(best.numbers.back(), std::min({obj.numbers[0], obj.numbers[1], obj.numbers[2]}));
   EXPECT_LT(obj.numbers[1], 1e-8);
+  // Every candidate is on the full sample here: its best is the best at any level.
+  EXPECT_EQ(column(cands, "best_full_so_far")->numbers, best.numbers);
 
   write_tables(dir, evaluation, base, "analytic.csv");
   EXPECT_TRUE(fs::exists(dir / "calibration.csv"));
