@@ -198,11 +198,15 @@ void draw_reach(Canvas& cv, const Rect& r, const ReachData& d, const Symbols& sy
     const std::string unit =
         x.measure == "E" ? " MPa" : (x.measure == "nu" ? std::string() : sym.deg());
     line += "   target " + fmt("%.4g", x.value) + unit + ", nearest attained " +
-            (std::isfinite(x.nearest) ? fmt("%.4g", x.nearest) + unit : std::string("-")) + "   (" +
-            x.basis + ")";
+            (std::isfinite(x.nearest) ? fmt("%.4g", x.nearest) + unit : std::string("-"));
+    // Inside the frame: the basis goes first, then the line is cut with an ellipsis.
+    const float width = r.x1 - r.x0 - lh * 1.7f;
+    const std::string with_basis = line + "   (" + x.basis + ")";
+    if (cv.text_size(with_basis).x <= width) line = with_basis;
+    const std::vector<std::string> fitted = fit_title(cv, line, width, 1);
     cv.marker({r.x0 + lh * 0.5f, y + lh * 0.5f}, MarkerShape::Square, lh * 0.3f,
               verdict_color(x.verdict));
-    cv.text({r.x0 + lh * 1.2f, y}, white, line);
+    cv.text({r.x0 + lh * 1.2f, y}, white, fitted.empty() ? line : fitted.front());
     y += lh;
   }
 }

@@ -256,6 +256,19 @@ void draw_options(CalibratePanelState& s, bool locked) {
   if (ImGui::InputDouble("elastic strain %", &pct, 0, 0, "%.2f"))
     s.options.elastic_strain = std::clamp(pct / 100, 0.001, 0.1);
   ImGui::SameLine();
+  // The search strategy (`triax calibrate --strategy`).
+  static constexpr const char* kStrategies[] = {"staged", "surrogate", "fast"};
+  int strategy = 0;
+  for (int k = 0; k < 3; ++k)
+    if (s.options.strategy == kStrategies[k]) strategy = k;
+  ImGui::SetNextItemWidth(100);
+  if (ImGui::Combo("strategy", &strategy, kStrategies, 3)) s.options.strategy = kStrategies[strategy];
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "staged: Gauss-Newton phases on the screen sample, space mapping, BOBYQA to the budget\n"
+        "surrogate: a screen design, then a trust region on modelled residuals\n"
+        "fast: E and nu on the full sample (1 %% shears), phi and psi on the screen one\n"
+        "shifted by full points; space mapping, no BOBYQA (Labenne: minutes, not an hour)");
   ImGui::Checkbox("sensitivity", &s.options.sensitivity);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("After the verification: each free key alone around the result (Fig. 11)");

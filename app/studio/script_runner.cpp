@@ -452,6 +452,8 @@ void add_calibrate_options(CLI::App& cli, CalibrateRequest& r) {
       ->check(CLI::Range(0, 100000));
   cli.add_option("--calibrate-elastic-strain", o.elastic_strain, "Strain of the elastic tests")
       ->check(CLI::Range(0.001, 0.1));
+  cli.add_option("--calibrate-strategy", o.strategy, "Search: staged, surrogate or fast")
+      ->check(CLI::IsMember({"staged", "surrogate", "fast"}));
   cli.add_flag("--calibrate-no-sensitivity", r.no_sensitivity, "Skip the sensitivity runs");
   cli.add_flag("--calibrate-apply", r.apply,
                "Apply the calibrated set to the parameters when the calibration has ended");

@@ -110,3 +110,24 @@ TEST(CalibrationLevels, TheScreenSampleIsSmallerWithTheSameShapeAndIsReusedOnRes
   EXPECT_EQ(none.screen().name, "full");
   fs::remove_all(dir);
 }
+
+// A sample the tests wait for grows on all their cores (growth_threads): the same packing,
+// byte for byte, as grown on one thread, and the tests still get their own thread count.
+TEST(CalibrationLevels, AGrowthOnMoreThreadsGivesTheSamePacking) {
+  std::string text[2];
+  for (int k = 0; k < 2; ++k) {
+    const fs::path dir = scratch_dir(k ? "levels_growth2" : "levels_growth1");
+    LevelSettings set;
+    set.screen_count = 0;
+    set.threads_per_test = 1;
+    set.growth_threads = k ? 2 : 1;
+    Levels levels(small_config(), set, dir, false, Log(true, nullptr));
+    levels.prepare();
+    EXPECT_EQ(levels.growths(), 1);
+    text[k] = read_all(dir / "samples" / "full.txt");
+    EXPECT_EQ(levels.config(levels.full(), small_config()).test.threads, 1);
+    fs::remove_all(dir);
+  }
+  ASSERT_FALSE(text[0].empty());
+  EXPECT_EQ(text[0], text[1]);
+}

@@ -1,10 +1,11 @@
 #include "app/studies/calibration/search/fast.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "app/studies/calibration/search/blended_level.hpp"
 #include "app/studies/calibration/search/gauss_newton.hpp"
-#include "app/studies/calibration/search/space_mapping.hpp"
 
 namespace triax::studies::calibration {
 
@@ -63,26 +64,83 @@ Candidate fast_search(SearchProblem& problem, const FastSearch& s, Candidate cur
 
   BlendedProblem blended(problem, fe, screen);
   const Level& B = blended.blend();
-  Eigen::MatrixXd local;
-  Eigen::MatrixXd* jac = jacobian ? jacobian : &local;
-  log("phase joint: %zu parameters on the blended level (E, nu at %s; the rest at %s, shifted)",
-      s.all_params.size(), fe.name.c_str(), screen.name.c_str());
-  problem.enter_phase("joint", B.name);
-  at.id = -1;  // not yet evaluated on the blended level
-  Candidate joint =
-      gauss_newton(blended, {"joint", &B, s.all_params, s.all_measures, 3, jac, &shift}, at);
-  if (joint.ok && joint.level != B.name && !problem.out_of_time())
-    joint = blended.evaluate("joint", B, {joint.u}).front();
-  if (!joint.ok || problem.out_of_time()) return best;
-
-  SpaceMapping m;
-  m.screen = &B;
-  m.full = &full;
-  m.params = s.all_params;
-  m.measures = s.all_measures;
-  m.jacobian = jac;
-  m.max_rounds = s.max_rounds;
-  return better_full(best, space_mapping(blended, m, joint));
+  const int n = static_cast<int>(problem.dimensions());
+  const double h = 0.06;  // the forward differences' step (unit coordinates), as gauss_newton's
+  Eigen::MatrixXd J;
+  Candidate c = at;  // the round's centre on the blended level (id -1: not yet evaluated)
+  c.id = -1;
+  int stalled = 0;  // rounds in a row that gained < 2 % on the full sample
+  for (int round = 1; round <= s.max_rounds && !problem.out_of_time(); ++round) {
+    // One batch: the full point, the centre on the blended level (unless measured) and the
+    // blended level's forward differences around it. The full tests alone would leave a
+    // worker idle (3 tests for 2 workers); the Jacobian is measured afresh every round,
+    // since a Broyden-updated one drifts and stops finding better points.
+    std::vector<const Level*> levels{&full};
+    std::vector<std::vector<double>> pts{c.u};
+    const bool centre = c.id < 0 || c.level != B.name;
+    if (centre) levels.push_back(&B), pts.push_back(c.u);
+    std::vector<double> du(n, 0);
+    for (int p : s.all_params) {
+      std::vector<double> u = c.u;
+      du[p] = u[p] + h <= 1 ? h : -h;
+      u[p] += du[p];
+      levels.push_back(&B);
+      pts.push_back(u);
+    }
+    log("round %d: the full point, and the blended level's Jacobian around it", round);
+    problem.enter_phase("round", full.name);
+    const std::vector<Candidate> res = blended.evaluate_levels("round", levels, pts);
+    const Candidate& f = res[0];
+    if (centre) c = res[1];
+    if (!f.ok) {
+      log("round %d: candidate %lld failed on the full sample; the search ends", round,
+          (long long)f.id);
+      break;
+    }
+    stalled = best.ok && best.full && f.objective > 0.98 * best.objective ? stalled + 1 : 0;
+    best = better_full(best, f);
+    if (f.max_term <= 1) break;  // every term within its tolerance on the full sample
+    if (stalled >= 2) {
+      log("round %d: two rounds without gain on the full sample; the search ends", round);
+      break;
+    }
+    if (!c.ok || c.level != B.name) {
+      log("round %d: the centre is out of the blended level's reach; the search ends", round);
+      break;
+    }
+    // The bias at the full point, and the Jacobian of the blended level's residuals.
+    Eigen::VectorXd bias = f.r - c.r;
+    for (Eigen::Index k = 0; k < bias.size(); ++k)
+      if (!std::isfinite(bias[k])) bias[k] = 0;
+    J = Eigen::MatrixXd::Zero(Eigen::Index(obj.size()), n);
+    const size_t first = centre ? 2 : 1;
+    for (size_t k = 0; k < s.all_params.size(); ++k) {
+      const Candidate& d = res[first + k];
+      const int p = s.all_params[k];
+      if (!d.ok || d.level != c.level) continue;  // refused: no difference quotient
+      for (Eigen::Index t = 0; t < J.rows(); ++t)
+        if (std::isfinite(d.r[t]) && std::isfinite(c.r[t])) J(t, p) = (d.r[t] - c.r[t]) / du[p];
+    }
+    std::string offsets;
+    for (size_t k = 0; k < obj.size(); ++k)
+      if (bias[Eigen::Index(k)] != 0) {
+        char buf[48];
+        std::snprintf(buf, sizeof buf, " %s@%g:%+.2f", term_name(obj.terms()[k]),
+                      obj.target().rows[obj.terms()[k].row].sigma3 / 1e3, bias[Eigen::Index(k)]);
+        offsets += buf;
+      }
+    log("round %d: full - blended residual offsets (in tolerances)%s", round, offsets.c_str());
+    problem.enter_phase("mapped", B.name);
+    const Candidate next =
+        gauss_newton(blended, {"mapped", &B, s.all_params, s.all_measures, 4, &J, &bias}, c);
+    if (!next.ok || next.id == c.id) {
+      log("round %d: no better point on the corrected blended level; the search ends", round);
+      break;
+    }
+    c = next;
+  }
+  if (jacobian) *jacobian = J;
+  return best;
 }
 
 }  // namespace triax::studies::calibration

@@ -6,14 +6,19 @@
 //            every strength term (full - screen), and the first full point
 //   strength Gauss-Newton on the strength keys (mu, beta, eta) against phi, psi on the screen
 //            level plus that bias
-//   joint    Gauss-Newton on every free key against every measure on the blended level
-//            (search/blended_level.hpp: E, nu from full_elastic, the rest from the screen)
-//            plus the bias
-//   full     output space mapping (search/space_mapping.hpp) from the blended level: every
-//            round measures the bias again at a full point
-// It ends with the mapping (every term within tolerance, no better point on the corrected
-// blended level, two rounds without gain, max_rounds) or at the budget: no derivative-free
-// refinement on the full level, which the staged strategy spends most of its budget in.
+//   rounds   each round one batch: the point on the full level, and the blended level's
+//            forward differences around it (search/blended_level.hpp: E, nu from
+//            full_elastic, the rest from the screen); the bias there (full - blended), then
+//            Gauss-Newton on every free key against every measure on the blended level plus
+//            that bias, with that Jacobian. The Jacobian is measured afresh every round: the
+//            full tests alone would leave a worker idle (3 tests for 2 workers), and a
+//            Broyden-updated Jacobian drifts until it finds no better point (on Labenne a
+//            fresh one took the full objective from 4.72 to 3.63 where the updated one had
+//            stopped).
+// It ends when every term is within its tolerance on the full sample, after two rounds that
+// gain < 2 % there, when Gauss-Newton finds no better point, after max_rounds or at the
+// budget: no derivative-free refinement on the full level, which the staged strategy
+// spends most of its budget in.
 #pragma once
 #include <Eigen/Dense>
 #include <vector>
@@ -28,7 +33,7 @@ struct FastSearch {
   const Level* full = nullptr;
   std::vector<int> elastic_params, strength_params, all_params;
   std::vector<Measure> elastic_measures, strength_measures, all_measures;
-  int max_rounds = 8;  // space mapping rounds
+  int max_rounds = 12;  // full points at most
 };
 
 // From `start` (only its u). Returns the best full-level candidate met (id -1 when none
