@@ -262,7 +262,8 @@ void draw_options(CalibratePanelState& s, bool locked) {
   for (int k = 0; k < 3; ++k)
     if (s.options.strategy == kStrategies[k]) strategy = k;
   ImGui::SetNextItemWidth(100);
-  if (ImGui::Combo("strategy", &strategy, kStrategies, 3)) s.options.strategy = kStrategies[strategy];
+  if (ImGui::Combo("strategy", &strategy, kStrategies, 3))
+    s.options.strategy = kStrategies[strategy];
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
         "staged: Gauss-Newton phases on the screen sample, space mapping, BOBYQA to the budget\n"
