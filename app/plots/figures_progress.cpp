@@ -22,13 +22,27 @@ void draw_progress(Canvas& cv, const Rect& r, const std::vector<ProgressRun>& ru
   std::string skipped;
   for (size_t i = 0; i < runs.size(); ++i) {
     const Table& t = runs[i].candidates;
-    // The full sample's best (what the calibration returns if stopped then); tables written
-    // before that column: the best at any level.
-    const int cf = t.column("best_full_so_far");
+    // The full sample's best (what the calibration returns if stopped then). Tables written
+    // before that column: the objectives of the rows at the full level, or without any the
+    // best at any level.
+    const int cf = t.column("best_full_so_far"), cl = t.column("level"),
+              co = t.column("objective");
     const int ce = t.column("elapsed_s"), cb = cf >= 0 ? cf : t.column("best_so_far");
     if (ce < 0 || cb < 0)
       throw FigureDataError(runs[i].label + ": candidates.csv has no elapsed_s or best_so_far");
-    const std::vector<double> el = t.numbers(ce), best = t.numbers(cb);
+    const std::vector<double> el = t.numbers(ce);
+    std::vector<double> best = t.numbers(cb);
+    if (cf < 0 && cl >= 0 && co >= 0) {
+      std::vector<double> full = t.numbers(co);
+      bool any = false;
+      for (size_t k = 0; k < full.size(); ++k) {
+        const bool at_full = k < t.rows.size() && size_t(cl) < t.rows[k].size() &&
+                             t.rows[k][size_t(cl)] == "full";
+        if (!at_full) full[k] = NAN;
+        any = any || (at_full && std::isfinite(full[k]));
+      }
+      if (any) best = full;
+    }
     // Rows come in the order the candidates finished; the line is the running minimum.
     std::vector<double> xs, ys;
     double low = INFINITY;
