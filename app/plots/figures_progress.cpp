@@ -25,8 +25,7 @@ void draw_progress(Canvas& cv, const Rect& r, const std::vector<ProgressRun>& ru
     // The full sample's best (what the calibration returns if stopped then). Tables written
     // before that column: the objectives of the rows at the full level, or without any the
     // best at any level.
-    const int cf = t.column("best_full_so_far"), cl = t.column("level"),
-              co = t.column("objective");
+    const int cf = t.column("best_full_so_far"), cl = t.column("level"), co = t.column("objective");
     const int ce = t.column("elapsed_s"), cb = cf >= 0 ? cf : t.column("best_so_far");
     if (ce < 0 || cb < 0)
       throw FigureDataError(runs[i].label + ": candidates.csv has no elapsed_s or best_so_far");
@@ -36,8 +35,8 @@ void draw_progress(Canvas& cv, const Rect& r, const std::vector<ProgressRun>& ru
       std::vector<double> full = t.numbers(co);
       bool any = false;
       for (size_t k = 0; k < full.size(); ++k) {
-        const bool at_full = k < t.rows.size() && size_t(cl) < t.rows[k].size() &&
-                             t.rows[k][size_t(cl)] == "full";
+        const bool at_full =
+            k < t.rows.size() && size_t(cl) < t.rows[k].size() && t.rows[k][size_t(cl)] == "full";
         if (!at_full) full[k] = NAN;
         any = any || (at_full && std::isfinite(full[k]));
       }
