@@ -385,6 +385,37 @@ const Level kFullS{"full", false, true, "full.txt", "full", {}};
 const Level kFullElasticS{"full_elastic", true, true, "full.txt", "full", {}};
 const std::vector<Measure> kAll{Measure::E, Measure::Nu, Measure::Phi, Measure::Psi};
 
+// The staged strategy as run.cpp runs it: elastic, strength and joint Gauss-Newton on the
+// screen, the space mapping, BOBYQA on the full level.
+void run_staged(StrengthProblem& p, const Candidate& start) {
+  Eigen::MatrixXd jac;
+  Candidate cur = start;
+  auto gn = [&](std::vector<int> P, std::vector<Measure> M, int it, Eigen::MatrixXd* j) {
+    GaussNewtonStep st;
+    st.phase = "staged";
+    st.level = &kScreenS;
+    st.params = std::move(P);
+    st.measures = std::move(M);
+    st.max_iterations = it;
+    st.jacobian = j;
+    const Candidate c = gauss_newton(p, st, cur);
+    if (c.ok) cur = c;
+  };
+  gn({0, 1}, {Measure::E, Measure::Nu}, 6, nullptr);
+  cur.id = -1;  // the elastic phase ran on its own level in run.cpp
+  gn({2, 3, 4}, {Measure::Phi, Measure::Psi}, 4, nullptr);
+  gn({0, 1, 2, 3, 4}, kAll, 3, &jac);
+  SpaceMapping m;
+  m.screen = &kScreenS;
+  m.full = &kFullS;
+  m.params = {0, 1, 2, 3, 4};
+  m.measures = kAll;
+  m.jacobian = &jac;
+  const Candidate f = space_mapping(p, m, cur);
+  ASSERT_TRUE(f.ok);
+  refine(p, kFullS, f, 60);
+}
+
 }  // namespace
 
 // The staged strategy as run.cpp runs it (elastic, strength and joint Gauss-Newton on the
@@ -397,34 +428,7 @@ TEST(CalibrationSearch, SurrogateMeetsTheTolerancesInFewerCandidatesThanStaged) 
     Candidate start;
     start.u = {0.3, 0.35, 0.45, 0.12, 0.33};  // quick.toml's set, roughly
     StrengthProblem staged(noise);
-    {
-      Eigen::MatrixXd jac;
-      Candidate cur = start;
-      auto gn = [&](std::vector<int> P, std::vector<Measure> M, int it, Eigen::MatrixXd* j) {
-        GaussNewtonStep st;
-        st.phase = "staged";
-        st.level = &kScreenS;
-        st.params = std::move(P);
-        st.measures = std::move(M);
-        st.max_iterations = it;
-        st.jacobian = j;
-        const Candidate c = gauss_newton(staged, st, cur);
-        if (c.ok) cur = c;
-      };
-      gn({0, 1}, {Measure::E, Measure::Nu}, 6, nullptr);
-      cur.id = -1;  // the elastic phase ran on its own level in run.cpp
-      gn({2, 3, 4}, {Measure::Phi, Measure::Psi}, 4, nullptr);
-      gn({0, 1, 2, 3, 4}, kAll, 3, &jac);
-      SpaceMapping m;
-      m.screen = &kScreenS;
-      m.full = &kFullS;
-      m.params = {0, 1, 2, 3, 4};
-      m.measures = kAll;
-      m.jacobian = &jac;
-      const Candidate f = space_mapping(staged, m, cur);
-      ASSERT_TRUE(f.ok);
-      refine(staged, kFullS, f, 60);
-    }
+    run_staged(staged, start);
     StrengthProblem sur(noise);
     SurrogateSearch s;
     s.screen = &kScreenS;
@@ -492,29 +496,7 @@ TEST(CalibrationSearch, FastMeetsTheTolerancesAndStopsCheaperThanStaged) {
     Candidate start;
     start.u = {0.3, 0.35, 0.45, 0.12, 0.33};
     StrengthProblem staged(noise);
-    {
-      Eigen::MatrixXd jac;
-      Candidate cur = start;
-      auto gn = [&](std::vector<int> P, std::vector<Measure> M, int it, Eigen::MatrixXd* j) {
-        GaussNewtonStep st;
-        st.phase = "staged";
-        st.level = &kScreenS;
-        st.params = std::move(P);
-        st.measures = std::move(M);
-        st.max_iterations = it;
-        st.jacobian = j;
-        const Candidate c = gauss_newton(staged, st, cur);
-        if (c.ok) cur = c;
-      };
-      gn({0, 1}, {Measure::E, Measure::Nu}, 6, nullptr);
-      cur.id = -1;
-      gn({2, 3, 4}, {Measure::Phi, Measure::Psi}, 4, nullptr);
-      gn({0, 1, 2, 3, 4}, kAll, 3, &jac);
-      SpaceMapping m{&kScreenS, &kFullS, {0, 1, 2, 3, 4}, kAll, &jac};
-      const Candidate f = space_mapping(staged, m, cur);
-      ASSERT_TRUE(f.ok);
-      refine(staged, kFullS, f, 60);
-    }
+    run_staged(staged, start);
     StrengthProblem fast(noise);
     FastSearch s;
     s.full_elastic = &kFullElasticS;
