@@ -79,10 +79,14 @@ void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const
   // 1. The objective of every candidate (log10) and the best so far.
   {
     std::vector<std::pair<double, double>> all, best;
+    std::string best_label = "best so far";
     if (d.candidates) {
       const Table& c = *d.candidates;
       const auto id = c.numbers(c.column("candidate"));
-      const int co = c.column("objective"), cb = c.column("best_so_far");
+      // The full sample's best when the table has it (what the calibration returns).
+      const int cf = c.column("best_full_so_far");
+      const int co = c.column("objective"), cb = cf >= 0 ? cf : c.column("best_so_far");
+      if (cf >= 0) best_label = "best on the full sample";
       const auto obj = co >= 0 ? c.numbers(co) : std::vector<double>{};
       const auto bst = cb >= 0 ? c.numbers(cb) : std::vector<double>{};
       for (size_t i = 0; i < id.size(); ++i) {
@@ -93,7 +97,7 @@ void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const
       }
     }
     group_panel(cv, cells[0], "error against candidate", "candidate",
-                "log10 objective (0: at tolerance)", {{"candidate", all}, {"best so far", best}},
+                "log10 objective (0: at tolerance)", {{"candidate", all}, {best_label, best}},
                 true, th);
   }
   // 2-6. The paper's Fig. 11 at the result: one parameter moved alone (the sensitivity runs,

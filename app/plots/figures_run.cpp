@@ -122,11 +122,13 @@ void draw_curves(Canvas& cv, const Rect& r, const SeriesData& s, const Reference
       reference_series(cols, refs.lab, run, x_end, cl, MarkerShape::Diamond,
                        single ? ref_label(refs.lab, run.sigma3) : "", sz, q, v);
     }
-    if (!single) {  // keys for the marker shapes, in the curves' colours
-      q.push_back(series(refs.paper.name + " (squares)", {}, {}, kGreyKey, SeriesStyle::Markers,
-                         MarkerShape::Square));
-      q.push_back(series(refs.lab.name + " (diamonds)", {}, {}, kGreyKey, SeriesStyle::Markers,
-                         MarkerShape::Diamond));
+    if (!single) {  // keys for the marker shapes, in the curves' colours (a set drawn only)
+      if (!refs.paper.name.empty())
+        q.push_back(series(refs.paper.name + " (squares)", {}, {}, kGreyKey, SeriesStyle::Markers,
+                           MarkerShape::Square));
+      if (!refs.lab.name.empty())
+        q.push_back(series(refs.lab.name + " (diamonds)", {}, {}, kGreyKey, SeriesStyle::Markers,
+                           MarkerShape::Diamond));
     }
   }
   // The movie's marker: where each run is at this frame.
