@@ -97,8 +97,8 @@ void draw_calibration(Canvas& cv, const Rect& r, const CalibrationData& d, const
       }
     }
     group_panel(cv, cells[0], "error against candidate", "candidate",
-                "log10 objective (0: at tolerance)", {{"candidate", all}, {best_label, best}},
-                true, th);
+                "log10 objective (0: at tolerance)", {{"candidate", all}, {best_label, best}}, true,
+                th);
   }
   // 2-6. The paper's Fig. 11 at the result: one parameter moved alone (the sensitivity runs,
   // moved_key = that key, plus the centre), one line per sigma3.
