@@ -60,7 +60,7 @@ h5dump -H "$work/cal/calibration.h5" | grep -q '"young_modulus_MPa"' || fail "ca
 "$triax" plot "$work/cal" --what calibration --out "$work/fig/cal.png" --size 1200x800 2>>"$work/plot.err" \
   || fail "triax plot calibration png exit $?: $(cat "$work/plot.err")"
 $py "$src/tests/plots/check_png.py" "$work/fig/cal.png" 1200 800 || fail "calibration png"
-for text in "error against candidate" "best so far" "E against kn" "verified 150 kPa" " DEM tests"; do
+for text in "error against candidate" "best on the full sample" "E against kn" "verified 150 kPa" " DEM tests"; do
   grep -q "$text" "$work/fig/cal.svg" || fail "calibration figure lacks '$text'"
 done
 grep -q "E against kn (no completed test)" "$work/fig/cal.svg" && fail "E against kn drawn empty"
