@@ -156,17 +156,7 @@ FigureContext::~FigureContext() {
 }
 
 render::Image FigureContext::raster(int width, int height, Color bg, const DrawFn& draw) {
-  render::Image img;
-  img.width = width;
-  img.height = height;
-  img.bottom_up = false;
-  img.rgba.resize(static_cast<size_t>(width) * height * 4);
-  for (size_t i = 0; i < img.rgba.size(); i += 4) {
-    img.rgba[i] = static_cast<unsigned char>(red_of(bg));
-    img.rgba[i + 1] = static_cast<unsigned char>(green_of(bg));
-    img.rgba[i + 2] = static_cast<unsigned char>(blue_of(bg));
-    img.rgba[i + 3] = 255;
-  }
+  render::Image img = blank_image(width, height, bg);
   ContextScope scope(ctx_);
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
