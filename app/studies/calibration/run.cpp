@@ -308,7 +308,7 @@ void Procedure::fast(Candidate cur) {
   s.elastic_measures = elastic_m_;
   s.strength_measures = strength_m_;
   s.all_measures = all_m_;
-  fast_search(*ev_, s, cur, &jac_);
+  fast_search(*ev_, s, cur);
 }
 
 CalibrationOutcome Procedure::run() {

@@ -41,10 +41,10 @@ class BlendedProblem final : public SearchProblem {
     inner_.enter_phase(phase, level);
   }
 
-  // The blended candidate of two parts at the same point (exposed for the tests).
+ private:
+  // The blended candidate of two parts at the same point.
   Candidate merge(const Candidate& elastic_part, const Candidate& strength_part) const;
 
- private:
   SearchProblem& inner_;
   const Level& elastic_;
   const Level& strength_;

@@ -20,8 +20,7 @@ Candidate better_full(const Candidate& a, const Candidate& b) {
 }
 }  // namespace
 
-Candidate fast_search(SearchProblem& problem, const FastSearch& s, Candidate cur,
-                      Eigen::MatrixXd* jacobian) {
+Candidate fast_search(SearchProblem& problem, const FastSearch& s, Candidate cur) {
   const Objective& obj = problem.objective();
   const Log& log = problem.log();
   const Level &fe = *s.full_elastic, &screen = *s.screen, &full = *s.full;
@@ -139,7 +138,6 @@ Candidate fast_search(SearchProblem& problem, const FastSearch& s, Candidate cur
     }
     c = next;
   }
-  if (jacobian) *jacobian = J;
   return best;
 }
 

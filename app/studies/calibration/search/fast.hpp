@@ -37,8 +37,7 @@ struct FastSearch {
 };
 
 // From `start` (only its u). Returns the best full-level candidate met (id -1 when none
-// completed); `jacobian` (may be null) receives the blended level's.
-Candidate fast_search(SearchProblem& problem, const FastSearch& s, Candidate start,
-                      Eigen::MatrixXd* jacobian = nullptr);
+// completed).
+Candidate fast_search(SearchProblem& problem, const FastSearch& s, Candidate start);
 
 }  // namespace triax::studies::calibration
