@@ -3,7 +3,8 @@
 # The target E is what `triax run` gives at porosity 0.43 on 400 generated spheres; the
 # calibration starts at 0.44 with porosity free alone and must find it within 0.004
 # (E falls by ~11 MPa per 0.01 of porosity here). Its verification grows the calibrated
-# porosity's sample and gives the candidate's numbers (to round-off).
+# porosity's sample and gives the candidate's numbers (to round-off). The folder copied
+# elsewhere (its grown samples inside it) replays its whole journal there.
 source "$(dirname "$0")/common.sh"
 py=/usr/bin/python3
 g=(--config "$src/assets/configs/quick.toml" --set sample.count=400 --set "sample.size_m=[0.6777,1.3554,0.6777]"
@@ -37,4 +38,20 @@ PY
   || fail "triax plot calibration exit $?: $(cat "$work/plot.err")"
 grep -q "E against porosity" "$work/fig.svg" || fail "the figure lacks the porosity panels"
 grep -q "E against porosity (no completed test)" "$work/fig.svg" && fail "E against porosity drawn empty"
+mkdir -p "$work/elsewhere" && cp -r "$work/cal" "$work/elsewhere/cal"
+journaled=$(grep -c '"key"' "$work/cal/journal.jsonl")
+"$triax" calibrate "${g[@]}" --set sample.porosity=0.44 --target "$work/target.csv" --out "$work/elsewhere/cal" \
+  --free porosity --bounds porosity=0.415:0.45 --refine-evaluations 6 2>"$work/copy.err" >/dev/null \
+  || fail "calibrate in the copied folder exit $?: $(tail -5 "$work/copy.err")"
+grep -q "reach: read .*elsewhere/cal/reach.json" "$work/copy.err" || fail "the copy ran its reach again"
+$py - "$work/elsewhere/cal/report.json" "$journaled" <<'PY' || fail "the copied folder did not replay its journal"
+import json, sys
+cp = json.load(open(sys.argv[1]))["runs"]
+print(f"copied folder: {cp['replayed_from_journal']} tests replayed (of {sys.argv[2]} journaled, "
+      f"the reach's read from reach.json), {cp['run_this_session']} run (the verification)")
+assert cp["replayed_from_journal"] > 0, cp
+assert cp["run_this_session"] == cp["by_level"]["verify"], cp
+PY
+cmp -s <(grep -v '^#' "$work/cal/calibrated.toml") <(grep -v '^#' "$work/elsewhere/cal/calibrated.toml") \
+  || fail "the copy's calibrated.toml differs"
 echo "cli calibrate porosity: ok"

@@ -204,6 +204,52 @@ TEST(CalibrationEvaluation, ACommittedJournalStillLoads) {
   fs::remove_all(dir);
 }
 
+// A calibration folder copied elsewhere replays its journal: the samples inside the folder
+// enter the test keys by their path relative to it. A journal written with the older keys
+// (the packing path as given) still replays in place.
+TEST(CalibrationEvaluation, ACopiedFolderReplaysItsJournal) {
+  const fs::path a = scratch_dir("copied_a"), b = scratch_dir("copied_b");
+  TriaxConfig in_a = packing_config(), outside = in_a;
+  in_a.sample.packing_file = (a / "samples" / "screen.txt").string();
+  TriaxConfig in_b = in_a, other = in_a;
+  in_b.sample.packing_file = (b / "samples" / "screen.txt").string();
+  other.sample.packing_file = (b / "samples" / "full.txt").string();
+  const fs::path old_a = a / "old";
+  fs::create_directories(old_a);
+  TriaxConfig old_cfg = in_a;
+  old_cfg.sample.packing_file = (old_a / "samples" / "screen.txt").string();
+  {
+    Journal ja((a / "journal.jsonl").string(), "h");
+    JournalEntry e;
+    e.key = ja.key("screen", in_a);
+    e.level = "screen";
+    e.sigma3 = 100e3;
+    e.result.ok = true;
+    ja.append(e);
+    EXPECT_NE(ja.key("screen", in_a), ja.key("full", in_a));
+    EXPECT_EQ(ja.key("screen", outside), job_key("screen", outside, {}));  // kept as given
+    TriaxConfig spelled = in_a;
+    spelled.sample.packing_file = (a / "samples" / "." / "screen.txt").string();
+    EXPECT_EQ(ja.key("screen", spelled), e.key);
+    // The older key: the path as the process gave it.
+    Journal jo((old_a / "journal.jsonl").string(), "h");
+    JournalEntry o = e;
+    o.key = job_key("screen", old_cfg, {});
+    jo.append(o);
+    EXPECT_NE(o.key, jo.key("screen", old_cfg));
+  }
+  fs::copy_file(a / "journal.jsonl", b / "journal.jsonl");
+  Journal jb((b / "journal.jsonl").string(), "h");
+  ASSERT_TRUE(jb.find("screen", in_b));
+  EXPECT_TRUE(jb.find("screen", in_b)->previous);
+  EXPECT_FALSE(jb.find("screen", other));
+  EXPECT_FALSE(jb.find("full", in_b));
+  Journal jo((old_a / "journal.jsonl").string(), "h");
+  EXPECT_TRUE(jo.find("screen", old_cfg));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 // A level per point (the fast strategy's blended level, its anchor): one batch for both
 // levels, each point's tests on its own level's sample.
 TEST(CalibrationEvaluation, ALevelPerPointIsOneBatch) {

@@ -171,14 +171,14 @@ std::vector<Candidate> Evaluation::evaluate_levels(const std::string& phase,
     for (size_t r = 0; r < target.rows.size() && valid; ++r) {
       TriaxConfig tc = cfg;
       tc.test.sigma3 = target.rows[r].sigma3;
-      const std::string key = job_key(at[k]->name, tc);
+      const std::string key = journal_.key(at[k]->name, tc);
       TestRecord rec;
       rec.candidate = c.id;
       rec.phase = phase;
       rec.level = at[k]->name;
       rec.params = c.x;
       rec.sigma3 = tc.test.sigma3;
-      if (const JournalEntry* e = journal_.find(key)) {
+      if (const JournalEntry* e = journal_.find(at[k]->name, tc)) {
         rec.result = e->result;
         rec.source = e->previous ? "journal" : "reused";
         rec.counted = e->previous;
@@ -234,7 +234,7 @@ std::vector<Candidate> Evaluation::evaluate_levels(const std::string& phase,
       rec.curve_error = objective_.curve_errors(row, res.curve);
       rec.elapsed = now();
       elapsed_ = std::max(elapsed_, rec.elapsed);
-      const std::string key = job_key(JL.name, jobs[res.id].config);
+      const std::string key = journal_.key(JL.name, jobs[res.id].config);
       // A test cut short by the stop request is not a result: it runs again on resume.
       const bool cut = !res.ok && opt_.stop && opt_.stop->load();
       if (res.error != "not started" && !cut) {

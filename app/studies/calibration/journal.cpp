@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "app/formats/config_file.hpp"
+#include "engine/state_hash.hpp"
 
 namespace triax::studies {
 
@@ -91,21 +92,28 @@ JournalEntry from_json(const json& j) {
 }
 }  // namespace
 
-std::string job_key(const std::string& level, const TriaxConfig& cfg) {
+std::string job_key(const std::string& level, const TriaxConfig& cfg,
+                    const std::filesystem::path& home) {
+  namespace fs = std::filesystem;
   TriaxConfig c = cfg;
   c.test.threads = 0;
-  const std::string text = level + "\n" + to_toml(c);
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char ch : text) {
-    h ^= ch;
-    h *= 1099511628211ull;
+  if (!home.empty() && !c.sample.packing_file.empty()) {
+    const fs::path rel = fs::absolute(c.sample.packing_file)
+                             .lexically_normal()
+                             .lexically_relative(fs::absolute(home).lexically_normal());
+    if (!rel.empty() && *rel.begin() != "..")
+      c.sample.packing_file = "$CALIBRATION/" + rel.generic_string();
   }
+  const std::string text = level + "\n" + to_toml(c);
+  Fnv1a h;
+  h.bytes(text.data(), text.size());
   char b[17];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h.digest()));
   return b;
 }
 
-Journal::Journal(const std::string& path, const std::string& header) {
+Journal::Journal(const std::string& path, const std::string& header)
+    : home_(std::filesystem::absolute(path).parent_path()) {
   bool torn_tail = false;
   {
     std::ifstream in(path, std::ios::binary);
@@ -157,6 +165,15 @@ Journal::~Journal() {
 const JournalEntry* Journal::find(const std::string& key) const {
   auto it = entries_.find(key);
   return it == entries_.end() ? nullptr : &it->second;
+}
+
+std::string Journal::key(const std::string& level, const TriaxConfig& cfg) const {
+  return job_key(level, cfg, home_);
+}
+
+const JournalEntry* Journal::find(const std::string& level, const TriaxConfig& cfg) const {
+  if (const JournalEntry* e = find(key(level, cfg))) return e;
+  return find(job_key(level, cfg, {}));
 }
 
 void Journal::append(const JournalEntry& e) {

@@ -6,6 +6,7 @@
 #pragma once
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <mutex>
 #include <string>
@@ -25,8 +26,12 @@ struct JournalEntry {
 };
 
 // A stable identifier of one DEM test: FNV-1a 64 of the level and the config's TOML
-// (thread count excluded: it does not change the results).
-std::string job_key(const std::string& level, const TriaxConfig& cfg);
+// (thread count excluded: it does not change the results). A packing file inside `home`
+// (the calibration's folder) enters by its path relative to it, so a folder that is moved
+// or copied still replays its journal; an empty home keeps the path as it is given (the
+// keys of journals written before 2026-12-22).
+std::string job_key(const std::string& level, const TriaxConfig& cfg,
+                    const std::filesystem::path& home);
 
 class Journal {
  public:
@@ -38,6 +43,10 @@ class Journal {
   Journal& operator=(const Journal&) = delete;
 
   const JournalEntry* find(const std::string& key) const;
+  // The key of this test in this journal (job_key with the journal's folder as home), and
+  // its entry under that key or, for an older journal, under the key it was written with.
+  std::string key(const std::string& level, const TriaxConfig& cfg) const;
+  const JournalEntry* find(const std::string& level, const TriaxConfig& cfg) const;
   void append(const JournalEntry& e);  // thread-safe; flushed and synced
   size_t size() const { return entries_.size(); }
   bool resumed() const { return resumed_; }
@@ -45,6 +54,7 @@ class Journal {
   double last_elapsed() const { return last_elapsed_; }
 
  private:
+  std::filesystem::path home_;
   std::FILE* f_ = nullptr;
   std::map<std::string, JournalEntry> entries_;
   bool resumed_ = false, header_matches_ = true;

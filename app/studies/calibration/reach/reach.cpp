@@ -10,6 +10,7 @@
 #include "app/formats/config_file.hpp"
 #include "app/studies/calibration/reach/response_surface.hpp"
 #include "app/studies/calibration/search/design.hpp"
+#include "engine/state_hash.hpp"
 
 namespace triax::studies::calibration {
 
@@ -99,10 +100,11 @@ std::string reach_identity(const ParameterSpace& space, const Level& level,
   for (const ReachTarget& t : targets)
     id << "\ntarget=" << t.sigma3 << " " << measure_name(t.m) << " " << t.value << " " << t.weight;
   // FNV-1a 64: a short, stable name of all that.
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : id.str()) h = (h ^ c) * 1099511628211ull;
+  const std::string text = id.str();
+  Fnv1a h;
+  h.bytes(text.data(), text.size());
   char b[20];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h.digest()));
   return b;
 }
 
