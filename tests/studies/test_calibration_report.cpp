@@ -78,7 +78,13 @@ TEST(CalibrationReport, TablesAndReportHoldEveryTestAndTheBest) {
 
   const Candidate& b = evaluation.best();
   EXPECT_EQ(b.id, 1);
-  ReportContext rc{dir, &base, "quick.toml", "analytic.csv", "", false, 0, ev.describe(), 12.5};
+  ReportContext rc;
+  rc.dir = dir;
+  rc.base = &base;
+  rc.config_origin = "quick.toml";
+  rc.target_origin = "analytic.csv";
+  rc.evaluator = ev.describe();
+  rc.search_elapsed = 12.5;
   write_calibrated_toml(rc, space, b);
   const TriaxConfig cal = load_config_file((dir / "calibrated.toml").string());
   EXPECT_NEAR(cal.material.kn / kTrueKn, 1.0, 1e-6);
@@ -116,7 +122,13 @@ TEST(CalibrationReport, CalibratedTomlNamesTheSearchSampleFromAnyFolder) {
   Candidate best;
   best.id = 0;
   best.x = {kTrueKn};
-  ReportContext rc{law, &base, "quick.toml", "analytic.csv", "", false, 0, "analytic", 1.0};
+  ReportContext rc;
+  rc.dir = law;
+  rc.base = &base;
+  rc.config_origin = "quick.toml";
+  rc.target_origin = "analytic.csv";
+  rc.evaluator = "analytic";
+  rc.search_elapsed = 1.0;
   rc.packing = (law / "samples" / "full.txt").string();
   write_calibrated_toml(rc, space, best);
   const std::string text = read_all(law / "calibrated.toml");
