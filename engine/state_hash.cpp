@@ -1,5 +1,6 @@
 #include "engine/state_hash.hpp"
 
+#include <cstdio>
 #include <cstring>
 
 #include "engine/world.hpp"
@@ -9,6 +10,12 @@ namespace triax {
 void Fnv1a::bytes(const void* p, size_t n) {
   const auto* b = static_cast<const unsigned char*>(p);
   for (size_t k = 0; k < n; ++k) h_ = (h_ ^ b[k]) * 1099511628211ull;
+}
+
+std::string hex_digest(uint64_t h) {
+  char s[17];
+  std::snprintf(s, sizeof s, "%016llx", static_cast<unsigned long long>(h));
+  return s;
 }
 
 namespace {

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 namespace triax {
 class World;
@@ -19,4 +20,7 @@ class Fnv1a {
  private:
   uint64_t h_ = 1469598103934665603ull;
 };
+
+// A digest as it is printed and stored: 16 lowercase hex digits.
+std::string hex_digest(uint64_t h);
 }  // namespace triax

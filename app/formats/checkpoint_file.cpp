@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/formats/hdf5/easy.hpp"
+#include "engine/state_hash.hpp"
 
 namespace triax {
 
@@ -74,12 +75,6 @@ void write_i64(h5::File& file, const std::string& name, int64_t v, const std::st
 
 void put_root_attr(h5::File& file, const char* name, const std::string& text) {
   file.set_attribute(name, text, h5::Mode::Create, h5::Text::CString);
-}
-
-std::string hex(uint64_t v) {
-  char s[17];
-  std::snprintf(s, sizeof s, "%016llx", static_cast<unsigned long long>(v));
-  return s;
 }
 
 void fsync_path(const std::string& p, bool directory) {
@@ -229,8 +224,8 @@ CheckpointReader::CheckpointReader(const std::string& path, bool verify)
   if (m.file->has("/layout_fingerprint")) {
     const auto print = static_cast<uint64_t>(m.i64("/layout_fingerprint"));
     if (print != state_layout_fingerprint())
-      m.fail("state layout fingerprint " + hex(print) + ", this engine's is " +
-             hex(state_layout_fingerprint()) + " (both layout " + std::to_string(layout) +
+      m.fail("state layout fingerprint " + hex_digest(print) + ", this engine's is " +
+             hex_digest(state_layout_fingerprint()) + " (both layout " + std::to_string(layout) +
              "): its state cannot be read here");
   }
   m.versions.physics = m.file->has("/physics_version") ? m.i64("/physics_version") : 0;

@@ -32,6 +32,7 @@
 #include "app/studio/screenshot.hpp"
 #include "app/studio/script_runner.hpp"
 #include "app/studio/studio_app.hpp"
+#include "engine/state_hash.hpp"
 
 namespace {
 
@@ -98,12 +99,6 @@ std::string replay_report_json(const triax::studio::StudioApp& app) {
   j += ", \"error\": \"" + json_escape(app.replay_error) + "\"}";
   j += ", \"kept_runs\": " + std::to_string(app.kept.size());
   return j;
-}
-
-std::string hash_text(uint64_t h) {
-  char b[24];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-  return b;
 }
 
 }  // namespace
@@ -345,7 +340,7 @@ int main(int argc, char** argv) {
         << ", \"steps_per_second\": " << st.steps_per_second
         << ", \"frames\": " << app->stats.frames << ", \"mean_fps\": " << mean_fps
         << ", \"gui_frame_ms\": " << app->stats.frame_ms << ", \"seconds\": " << elapsed
-        << ", \"state_hash\": \"" << hash_text(st.state_hash) << "\""
+        << ", \"state_hash\": \"" << triax::hex_digest(st.state_hash) << "\""
         << ", \"continued\": " << (st.continued ? "true" : "false") << ", \"saved_state_dir\": \""
         << json_escape(app->saved_states.last_dir) << "\""
         << ", \"message\": \"" << json_escape(app->message) << "\""

@@ -240,12 +240,12 @@ TEST(CalibrationEvaluation, ACopiedFolderReplaysItsJournal) {
   }
   fs::copy_file(a / "journal.jsonl", b / "journal.jsonl");
   Journal jb((b / "journal.jsonl").string(), "h");
-  ASSERT_TRUE(jb.find("screen", in_b));
-  EXPECT_TRUE(jb.find("screen", in_b)->previous);
-  EXPECT_FALSE(jb.find("screen", other));
-  EXPECT_FALSE(jb.find("full", in_b));
+  ASSERT_TRUE(jb.find(jb.key("screen", in_b), "screen", in_b));
+  EXPECT_TRUE(jb.find(jb.key("screen", in_b), "screen", in_b)->previous);
+  EXPECT_FALSE(jb.find(jb.key("screen", other), "screen", other));
+  EXPECT_FALSE(jb.find(jb.key("full", in_b), "full", in_b));
   Journal jo((old_a / "journal.jsonl").string(), "h");
-  EXPECT_TRUE(jo.find("screen", old_cfg));
+  EXPECT_TRUE(jo.find(jo.key("screen", old_cfg), "screen", old_cfg));
   fs::remove_all(a);
   fs::remove_all(b);
 }

@@ -126,6 +126,7 @@ std::vector<Candidate> Evaluation::evaluate_levels(const std::string& phase,
   std::vector<Candidate> cands;
   std::vector<EvalJob> jobs;
   std::vector<std::pair<size_t, size_t>> job_slot;  // (candidate, row) per job
+  std::vector<std::string> job_keys;                // the journal's key per job
   std::map<std::string, size_t> key_to_job;
   // Per candidate and row: the test's index in tests_; -1 none; -2 - j the same test as job j.
   std::vector<std::vector<int64_t>> test_of(us.size(),
@@ -178,7 +179,7 @@ std::vector<Candidate> Evaluation::evaluate_levels(const std::string& phase,
       rec.level = at[k]->name;
       rec.params = c.x;
       rec.sigma3 = tc.test.sigma3;
-      if (const JournalEntry* e = journal_.find(at[k]->name, tc)) {
+      if (const JournalEntry* e = journal_.find(key, at[k]->name, tc)) {
         rec.result = e->result;
         rec.source = e->previous ? "journal" : "reused";
         rec.counted = e->previous;
@@ -201,6 +202,7 @@ std::vector<Candidate> Evaluation::evaluate_levels(const std::string& phase,
         j.keep_curve = curves || (opt_.events && opt_.events->keep_curves);
         jobs.push_back(std::move(j));
         job_slot.push_back({k, r});
+        job_keys.push_back(key);
       }
       test_of[k][r] = static_cast<int64_t>(tests_.size());
       tests_.push_back(std::move(rec));
@@ -234,7 +236,7 @@ std::vector<Candidate> Evaluation::evaluate_levels(const std::string& phase,
       rec.curve_error = objective_.curve_errors(row, res.curve);
       rec.elapsed = now();
       elapsed_ = std::max(elapsed_, rec.elapsed);
-      const std::string key = journal_.key(JL.name, jobs[res.id].config);
+      const std::string& key = job_keys[static_cast<size_t>(res.id)];
       // A test cut short by the stop request is not a result: it runs again on resume.
       const bool cut = !res.ok && opt_.stop && opt_.stop->load();
       if (res.error != "not started" && !cut) {

@@ -107,13 +107,11 @@ std::string job_key(const std::string& level, const TriaxConfig& cfg,
   const std::string text = level + "\n" + to_toml(c);
   Fnv1a h;
   h.bytes(text.data(), text.size());
-  char b[17];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h.digest()));
-  return b;
+  return hex_digest(h.digest());
 }
 
 Journal::Journal(const std::string& path, const std::string& header)
-    : home_(std::filesystem::absolute(path).parent_path()) {
+    : home_(std::filesystem::absolute(path).parent_path().lexically_normal()) {
   bool torn_tail = false;
   {
     std::ifstream in(path, std::ios::binary);
@@ -171,8 +169,9 @@ std::string Journal::key(const std::string& level, const TriaxConfig& cfg) const
   return job_key(level, cfg, home_);
 }
 
-const JournalEntry* Journal::find(const std::string& level, const TriaxConfig& cfg) const {
-  if (const JournalEntry* e = find(key(level, cfg))) return e;
+const JournalEntry* Journal::find(const std::string& key, const std::string& level,
+                                  const TriaxConfig& cfg) const {
+  if (const JournalEntry* e = find(key)) return e;
   return find(job_key(level, cfg, {}));
 }
 

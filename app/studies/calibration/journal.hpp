@@ -43,10 +43,12 @@ class Journal {
   Journal& operator=(const Journal&) = delete;
 
   const JournalEntry* find(const std::string& key) const;
-  // The key of this test in this journal (job_key with the journal's folder as home), and
-  // its entry under that key or, for an older journal, under the key it was written with.
+  // The key of a test in this journal: job_key with the journal's folder as home.
   std::string key(const std::string& level, const TriaxConfig& cfg) const;
-  const JournalEntry* find(const std::string& level, const TriaxConfig& cfg) const;
+  // The test's entry under `key` (its key()) or, in a journal written before keys named
+  // samples relative to the folder, under the key it was written with.
+  const JournalEntry* find(const std::string& key, const std::string& level,
+                           const TriaxConfig& cfg) const;
   void append(const JournalEntry& e);  // thread-safe; flushed and synced
   size_t size() const { return entries_.size(); }
   bool resumed() const { return resumed_; }

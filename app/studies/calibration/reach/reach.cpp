@@ -103,9 +103,7 @@ std::string reach_identity(const ParameterSpace& space, const Level& level,
   const std::string text = id.str();
   Fnv1a h;
   h.bytes(text.data(), text.size());
-  char b[20];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h.digest()));
-  return b;
+  return hex_digest(h.digest());
 }
 
 ReachResult run_reach_phase(Evaluation& ev, Levels& levels, const ParameterSpace& space,
