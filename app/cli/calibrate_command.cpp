@@ -81,7 +81,8 @@ void add_calibrate_command(CLI::App& app) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   cmd->add_option("--budget-minutes", opt->budget_minutes,
-                  "Wall time for the search; then the best so far is verified")
+                  "Wall time for the search (a round or refinement step that would end past it "
+                  "is not started); then the best so far is verified")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--screen-count", opt->screen_count,

@@ -308,23 +308,29 @@ double scatter(const std::vector<double>& u, double s3, int measure) {
   return double(h % 2000001) / 1e6 - 1;  // in [-1, 1]
 }
 
+const Level kScreenS{"screen", false, false, "screen.txt", "screen", {}};
+const Level kFullS{"full", false, true, "full.txt", "full", {}};
+const Level kFullElasticS{"full_elastic", true, true, "full.txt", "full", {}};
+
 class StrengthProblem final : public SearchProblem {
  public:
   // `noise`: the scatter's amplitude (1: E 2 %, nu 0.005, phi and psi 0.3 deg).
   explicit StrengthProblem(double noise = 0)
       : obj_(strength_target(), nullptr, 0.01, 0.15), noise_(noise) {}
-  std::vector<Candidate> evaluate(const std::string& phase, const Level& L,
+  std::vector<Candidate> evaluate(const std::string& phase, const Level& L0,
                                   const std::vector<std::vector<double>>& us) override {
     std::vector<Candidate> out;
     for (const std::vector<double>& u0 : us) {
       Candidate c;
       c.id = next_++;
       c.phase = phase;
+      c.u = u0;
+      for (double& v : c.u) v = std::clamp(v, 0.0, 1.0);
+      // Out of the screen's reach: at the level above, as Evaluation does.
+      const Level& L = reaches(L0, c.u) ? L0 : L0.elastic ? kFullElasticS : kFullS;
       c.level = L.name;
       c.full = L.full;
       c.elastic = L.elastic;
-      c.u = u0;
-      for (double& v : c.u) v = std::clamp(v, 0.0, 1.0);
       c.x = strength_x(c.u);
       std::vector<TestRecord> tests(obj_.target().rows.size());
       std::vector<const TestRecord*> per_row;
@@ -355,16 +361,45 @@ class StrengthProblem final : public SearchProblem {
         }
       } else {
         ++screen_evaluations;
+        screen_samples.push_back(c.u[4]);
+        if (c.u[4] < screen_floor) ++screen_below_floor;
       }
       out.push_back(c);
     }
     return out;
   }
-  bool out_of_time() const override { return false; }
+  // The screen sample as a free porosity's is: it cannot be grown for u[4] below
+  // screen_floor; its samples are the points it was evaluated at.
+  bool reaches(const Level& L, const std::vector<double>& u) override {
+    return L.full || u[4] >= screen_floor;
+  }
+  std::vector<double> nearest_in_reach(const Level& L, const std::vector<double>& u) override {
+    if (L.full) return u;
+    std::vector<double> best;
+    for (double g : screen_samples)
+      if (best.empty() || std::abs(g - u[4]) < std::abs(best[4] - u[4])) {
+        best = u;
+        best[4] = g;
+      }
+    return best;
+  }
+  // The clock is the cost (in full tests), against `budget`.
+  bool out_of_time() const override { return held || cost > budget; }
+  double seconds_left() const override { return budget - cost; }
+  bool fits(double seconds) override {
+    if (seconds <= seconds_left()) return true;
+    held = true;
+    return false;
+  }
   size_t dimensions() const override { return 5; }
   const Objective& objective() const override { return obj_; }
   const Log& log() const override { return log_; }
   void enter_phase(const std::string&, const std::string&) override {}
+  double budget = kInf;
+  bool held = false;  // fits() refused
+  double screen_floor = 0;
+  std::vector<double> screen_samples;  // u[4] of every screen evaluation
+  int screen_below_floor = 0;          // screen evaluations it could not have grown
   int full_evaluations = 0, screen_evaluations = 0, elastic_evaluations = 0;
   // Candidates (both levels, and full ones) until a full one had every term in tolerance,
   // and their cost in full candidates.
@@ -380,9 +415,6 @@ class StrengthProblem final : public SearchProblem {
   int64_t next_ = 0;
 };
 
-const Level kScreenS{"screen", false, false, "screen.txt", "screen", {}};
-const Level kFullS{"full", false, true, "full.txt", "full", {}};
-const Level kFullElasticS{"full_elastic", true, true, "full.txt", "full", {}};
 const std::vector<Measure> kAll{Measure::E, Measure::Nu, Measure::Phi, Measure::Psi};
 
 // The staged strategy as run.cpp runs it: elastic, strength and joint Gauss-Newton on the
@@ -480,6 +512,49 @@ TEST(CalibrationSearch, TheBlendedLevelTakesEAndNuFromTheFullSample) {
   EXPECT_EQ(b.evaluate("x", kFullS, {u}).front().level, "full");
 }
 
+// A blended point the screen cannot grow: refused until a Jacobian is given, then its
+// strength part is the nearest screen sample's carried along the Jacobian's sample column
+// (one difference step at most), E and nu its own on the full sample; a carried centre is
+// carried again along a new Jacobian.
+TEST(CalibrationSearch, APointBelowTheScreensReachIsCarriedAlongTheJacobian) {
+  StrengthProblem p;
+  p.screen_floor = 0.3;
+  BlendedProblem b(p, kFullElasticS, kScreenS);
+  const std::vector<double> low{0.4, 0.5, 0.4, 0.3, 0.26}, grown{0.4, 0.5, 0.4, 0.3, 0.32};
+  EXPECT_FALSE(b.evaluate("x", b.blend(), {low}).front().ok);  // no Jacobian yet
+  EXPECT_EQ(p.screen_evaluations + p.elastic_evaluations, 0);
+  ASSERT_TRUE(b.evaluate("x", b.blend(), {grown}).front().ok);
+  const Objective& obj = p.objective();
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(Eigen::Index(obj.size()), 5);
+  for (Eigen::Index t = 0; t < J.rows(); ++t) J(t, 4) = 1.0 + double(t);
+  b.extrapolate_with(J, 0.06);
+  Candidate m = b.evaluate("x", b.blend(), {low}).front();
+  ASSERT_TRUE(m.ok);
+  EXPECT_EQ(m.u, low);
+  EXPECT_EQ(m.level, b.blend().name);
+  EXPECT_EQ(b.extrapolated(), 1);
+  EXPECT_EQ(p.screen_below_floor, 0);
+  const Candidate fe = p.evaluate("x", kFullElasticS, {low}).front();
+  const Candidate sc = p.evaluate("x", kScreenS, {grown}).front();
+  for (size_t k = 0; k < obj.size(); ++k) {
+    const Eigen::Index i = Eigen::Index(k);
+    const double want =
+        elastic_term(obj.terms()[k]) ? fe.r[i] : sc.r[i] + J(i, 4) * (low[4] - grown[4]);
+    EXPECT_NEAR(m.r[i], want, 1e-12) << k;
+  }
+  EXPECT_EQ(m.objective, obj.value(m.r, kAll, false, nullptr));
+  // Farther than one difference step from every screen sample: refused.
+  const std::vector<double> far{0.4, 0.5, 0.4, 0.3, 0.2};
+  EXPECT_FALSE(b.evaluate("x", b.blend(), {far}).front().ok);
+  EXPECT_EQ(b.extrapolated(), 1);
+  // A new Jacobian carries the centre again: as if it had been evaluated with it.
+  const Eigen::MatrixXd J2 = 3 * J;
+  b.extrapolate_with(J2, 0.06, &m);
+  const Candidate again = b.evaluate("x", b.blend(), {low}).front();
+  for (Eigen::Index i = 0; i < m.r.size(); ++i) EXPECT_NEAR(m.r[i], again.r[i], 1e-12) << i;
+  EXPECT_NEAR(m.objective, again.objective, 1e-12);
+}
+
 // The fast strategy against the staged one (as run.cpp runs it, above) from the same start,
 // costs in full-test units (a screen test 1/7, a full_elastic one 1/14 of a full one, as on
 // Labenne). Both ways a full candidate with every term within its tolerance after at most
@@ -521,7 +596,118 @@ TEST(CalibrationSearch, FastMeetsTheTolerancesAndStopsCheaperThanStaged) {
     ASSERT_GT(fast.within_cost, 0);
     EXPECT_LE(fast.within_full_at, 3);
     EXPECT_LE(fast.within_cost, 1.15 * staged.within_cost);
-    if (noise > 0) EXPECT_LT(fast.cost, 0.5 * staged.cost);
+    if (noise > 0) {
+      EXPECT_LT(fast.cost, 0.5 * staged.cost);
+    }
     EXPECT_LE(c.max_term, 1.0);
   }
+}
+
+// The full optimum (eta 0.8, u 0.27) lies below the screen's reach (u 0.29, as Labenne's
+// porosity lies below what the 2,129-sphere sample can be grown to): the fast strategy's
+// steps carry the screen's strength terms there along the Jacobian, and its full candidates
+// reach the optimum within every tolerance; the screen never runs below its reach.
+TEST(CalibrationSearch, FastReachesAnOptimumBelowTheScreensReach) {
+  StrengthProblem p;
+  p.screen_floor = 0.29;
+  ASSERT_LT(kTrue[4] / 3, p.screen_floor);
+  FastSearch s;
+  s.full_elastic = &kFullElasticS;
+  s.screen = &kScreenS;
+  s.full = &kFullS;
+  s.elastic_params = {0, 1};
+  s.strength_params = {2, 3};  // eta moves in the rounds only, as Labenne's porosity does
+  s.all_params = {0, 1, 2, 3, 4};
+  s.elastic_measures = {Measure::E, Measure::Nu};
+  s.strength_measures = {Measure::Phi, Measure::Psi};
+  s.all_measures = kAll;
+  Candidate start;
+  start.u = {0.3, 0.35, 0.45, 0.12, 0.33};
+  const Candidate c = fast_search(p, s, start);
+  ASSERT_TRUE(c.ok);
+  EXPECT_TRUE(c.full);
+  std::printf("best full %.3g (largest term %.3g) at eta u %.3f after %d full candidates\n",
+              c.objective, c.max_term, c.u[4], p.full_evaluations);
+  EXPECT_LT(c.u[4], p.screen_floor);
+  EXPECT_LE(c.max_term, 1.0);
+  EXPECT_EQ(p.screen_below_floor, 0);
+}
+
+// The budget is a wall: a round that would end past it (the last one's cost) is not started,
+// and the budget counts as spent. Without that the fast strategy starts a round with budget
+// left and ends it past the budget (here by most of a round).
+TEST(CalibrationSearch, FastStartsNoRoundThatWouldEndPastTheBudget) {
+  FastSearch s;
+  s.full_elastic = &kFullElasticS;
+  s.screen = &kScreenS;
+  s.full = &kFullS;
+  s.elastic_params = {0, 1};
+  s.strength_params = {2, 3, 4};
+  s.all_params = {0, 1, 2, 3, 4};
+  s.elastic_measures = {Measure::E, Measure::Nu};
+  s.strength_measures = {Measure::Phi, Measure::Psi};
+  s.all_measures = kAll;
+  Candidate start;
+  start.u = {0.3, 0.35, 0.45, 0.12, 0.33};
+  StrengthProblem free_run(1.0);
+  fast_search(free_run, s, start);
+  std::printf("without a budget: cost %.3g, full trace", free_run.cost);
+  for (double v : free_run.full_trace) std::printf(" %.3g", v);
+  std::printf("\n");
+  StrengthProblem p(1.0);
+  p.budget = 6;
+  const Candidate c = fast_search(p, s, start);
+  std::printf("budget %.3g: cost %.3g, %d full candidates, held %d\n", p.budget, p.cost,
+              p.full_evaluations, int(p.held));
+  EXPECT_TRUE(c.ok);
+  EXPECT_LE(p.cost, p.budget);
+  EXPECT_TRUE(p.held);
+  EXPECT_TRUE(p.out_of_time());
+  EXPECT_LT(p.full_evaluations, free_run.full_evaluations);
+}
+
+// The staged strategy's space mapping with the full optimum below the screen's reach (as in
+// FastReachesAnOptimumBelowTheScreensReach): screen points it cannot grow are carried from
+// the nearest screen sample along the Jacobian instead of running on the full sample. The
+// mapping then reaches the optimum within every tolerance on fewer full candidates than
+// when it runs them there (carry_reach 0, as before).
+TEST(CalibrationSearch, TheMappingCarriesScreenPointsBelowTheReach) {
+  int full[2] = {0, 0};
+  for (int carry : {0, 1}) {
+    SCOPED_TRACE(carry);
+    StrengthProblem p;
+    p.screen_floor = 0.29;
+    Candidate start;
+    start.u = {0.3, 0.35, 0.45, 0.12, 0.33};
+    Eigen::MatrixXd jac;
+    GaussNewtonStep st;
+    st.phase = "joint";
+    st.level = &kScreenS;
+    st.params = {0, 1, 2, 3, 4};
+    st.measures = kAll;
+    st.max_iterations = 4;
+    st.jacobian = &jac;
+    const Candidate scr = gauss_newton(p, st, start);
+    ASSERT_TRUE(scr.ok);
+    ASSERT_EQ(scr.level, "screen");
+    SpaceMapping m;
+    m.screen = &kScreenS;
+    m.full = &kFullS;
+    m.params = {0, 1, 2, 3, 4};
+    m.measures = kAll;
+    m.jacobian = &jac;
+    m.carry_reach = carry ? kDifferenceStep : 0;
+    const int before = p.full_evaluations;
+    const Candidate f = space_mapping(p, m, scr);
+    ASSERT_TRUE(f.ok);
+    full[carry] = p.full_evaluations - before;
+    std::printf("carry %d: best full %.3g (largest term %.3g) at eta u %.3f, %d full candidates\n",
+                carry, f.objective, f.max_term, f.u[4], full[carry]);
+    EXPECT_EQ(p.screen_below_floor, 0);
+    if (carry) {
+      EXPECT_LT(f.u[4], p.screen_floor);
+      EXPECT_LE(f.max_term, 1.0);
+    }
+  }
+  EXPECT_LT(full[1], full[0]);
 }

@@ -79,6 +79,15 @@ TEST(CalibrationUnreachableSample, GrownOnceAndEvaluatedAtTheLevelThatCan) {
     EXPECT_TRUE(cs[k].full) << k;
   }
   EXPECT_EQ(cs[2].level, "screen_elastic");
+  // The samples each generation has (its own at 0.44, the full one 0.42 too): the nearest
+  // the screen has to 0.42 is its own, which it reaches without a growth.
+  EXPECT_EQ(levels.grown(levels.screen()), (std::vector<std::vector<double>>{{0.44}}));
+  EXPECT_EQ(levels.grown(levels.full_elastic()),
+            (std::vector<std::vector<double>>{{0.44}, {0.42}}));
+  const std::vector<double> near = evaluation.nearest_in_reach(levels.screen(), low);
+  ASSERT_EQ(near.size(), 1u);
+  EXPECT_NEAR(near[0], high[0], 1e-12);
+  EXPECT_EQ(evaluation.nearest_in_reach(levels.full_elastic(), low), low);
   EXPECT_EQ(levels.growths(), prepared + 2);  // screen at 0.42 (failed), full at 0.42
   EXPECT_EQ(levels.failed_growths(), 1);
   EXPECT_EQ(count_lines(lines, "cannot be grown ("), 1);

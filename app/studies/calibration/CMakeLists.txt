@@ -17,6 +17,7 @@ target_sources(triax_studies PRIVATE
   # search strategies
   search/gauss_newton.cpp
   search/blended_level.cpp
+  search/reach_carry.cpp
   search/fast.cpp
   search/space_mapping.cpp
   search/refine.cpp

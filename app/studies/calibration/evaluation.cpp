@@ -45,8 +45,46 @@ bool Evaluation::reaches(const Level& L, const std::vector<double>& u) {
   }
 }
 
+std::vector<double> Evaluation::nearest_in_reach(const Level& L, const std::vector<double>& u) {
+  const std::vector<std::string>& keys = levels_.sample_keys();
+  if (L.full || keys.empty()) return u;
+  std::vector<int> dims;
+  for (const std::string& k : keys) dims.push_back(space_.index_of_key(k));
+  const std::vector<double> values = space_.from_unit(u);
+  std::vector<double> best;
+  double best_d = kInf;
+  for (const std::vector<double>& g : levels_.grown(L)) {
+    std::vector<double> v = values;
+    for (size_t k = 0; k < dims.size(); ++k) v[size_t(dims[k])] = g[k];
+    const std::vector<double> w = space_.to_unit(v);
+    // Only the sample coordinates move: the others stay u's, bit for bit.
+    std::vector<double> at = u;
+    double d = 0;
+    for (int p : dims) {
+      at[size_t(p)] = w[size_t(p)];
+      d += (at[size_t(p)] - u[size_t(p)]) * (at[size_t(p)] - u[size_t(p)]);
+    }
+    if (d < best_d) best_d = d, best = std::move(at);
+  }
+  return best;
+}
+
 bool Evaluation::out_of_time() const {
-  return (opt_.stop && opt_.stop->load()) || elapsed_ > opt_.budget_minutes * 60;
+  return (opt_.stop && opt_.stop->load()) || budget_spent();
+}
+
+bool Evaluation::budget_spent() const {
+  return budget_held_ || elapsed_ > opt_.budget_minutes * 60;
+}
+
+double Evaluation::seconds_left() const {
+  return opt_.budget_minutes * 60 - now();
+}
+
+bool Evaluation::fits(double seconds) {
+  if (seconds <= seconds_left()) return true;
+  budget_held_ = true;
+  return false;
 }
 
 void Evaluation::enter_phase(const std::string& phase, const std::string& level) {

@@ -36,7 +36,13 @@ class Evaluation final : public SearchProblem {
                                          const std::vector<const Level*>& levels,
                                          const std::vector<std::vector<double>>& us) override;
   bool reaches(const Level& L, const std::vector<double>& u) override;
+  std::vector<double> nearest_in_reach(const Level& L, const std::vector<double>& u) override;
   bool out_of_time() const override;
+  double seconds_left() const override;
+  bool fits(double seconds) override;
+  // The budget is spent: the clock passed it, or a batch that would have ended past it was
+  // not started (fits()).
+  bool budget_spent() const;
   size_t dimensions() const override { return space_.size(); }
   const Objective& objective() const override { return objective_; }
   const Log& log() const override { return log_; }
@@ -70,6 +76,7 @@ class Evaluation final : public SearchProblem {
 
  private:
   void consider_best(const Candidate& c);
+  bool budget_held_ = false;  // fits() refused a batch
   void notify_test(int64_t evaluation, const TestRecord& rec, const std::string& key,
                    const std::vector<CurvePoint>& curve) const;
   void notify_candidate(const Candidate& c) const;

@@ -133,7 +133,7 @@ std::string Levels::candidate_sample(const Level& L, const TriaxConfig& applied)
   if (v == config_numbers(base_, set_.sample_keys)) return L.packing;
   std::string name = L.sample_name;
   for (size_t k = 0; k < v.size(); ++k)
-    name += "_" + set_.sample_keys[k].substr(std::strlen("sample.")) + fmtg(v[k], 10);
+    name.append("_").append(set_.sample_keys[k], std::strlen("sample.")).append(fmtg(v[k], 10));
   auto it = samples_.find(name);
   if (it != samples_.end()) return it->second;
   // A growth that failed once fails again (the same seed, count, box and material): it is
@@ -151,6 +151,7 @@ std::string Levels::candidate_sample(const Level& L, const TriaxConfig& applied)
   try {
     const std::string path = prepare_sample(name, g);
     samples_[name] = path;
+    grown_[L.sample_name].push_back(v);
     return path;
   } catch (const SimulationError& e) {
     failed_[name] = e.what();
@@ -165,6 +166,16 @@ std::string Levels::candidate_sample(const Level& L, const TriaxConfig& applied)
 
 std::string Levels::sample_path(const Level& L, const TriaxConfig& applied) {
   return set_.sample_keys.empty() ? L.packing : candidate_sample(L, applied);
+}
+
+std::vector<std::vector<double>> Levels::grown(const Level& L) const {
+  std::vector<std::vector<double>> out;
+  if (set_.sample_keys.empty()) return out;
+  // The level's own sample, at the base config's values, when it was made.
+  if (!L.packing.empty()) out.push_back(config_numbers(base_, set_.sample_keys));
+  if (auto it = grown_.find(L.sample_name); it != grown_.end())
+    out.insert(out.end(), it->second.begin(), it->second.end());
+  return out;
 }
 
 bool Levels::reaches(const Level& L, const TriaxConfig& applied) {

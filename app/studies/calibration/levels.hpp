@@ -68,6 +68,10 @@ class Levels {
   const Level& above(const Level& L) const { return L.elastic ? full_elastic_ : full_; }
   // L when it reaches these values, else the level above (which may fail in turn).
   const Level& reachable(const Level& L, const TriaxConfig& applied);
+  // The free sample.* keys' values of every sample L's generation has (its own, grown, or
+  // reused from an earlier session), in LevelSettings::sample_keys order.
+  std::vector<std::vector<double>> grown(const Level& L) const;
+  const std::vector<std::string>& sample_keys() const { return set_.sample_keys; }
   // Samples grown by this session (a failed growth counts: it was tried), and failed.
   int growths() const { return growths_; }
   int failed_growths() const { return static_cast<int>(failed_.size()); }
@@ -88,7 +92,8 @@ class Levels {
   bool screening_ = false;
   int64_t screen_count_ = 0;
   std::map<std::string, std::string> samples_;  // candidate sample name -> packing path
-  std::map<std::string, std::string> failed_;   // sample name -> why it could not be grown
+  std::map<std::string, std::vector<std::vector<double>>> grown_;  // generation -> values
+  std::map<std::string, std::string> failed_;  // sample name -> why it could not be grown
   int growths_ = 0;
 };
 

@@ -334,8 +334,7 @@ CalibrationOutcome Procedure::run() {
 CalibrationOutcome Procedure::finish() {
   const bool interrupted = opt_.stop && opt_.stop->load();
   const Candidate best = ev_->best();
-  const std::string stopped_by =
-      stop_reason(interrupted, ev_->elapsed() > opt_.budget_minutes * 60, best);
+  const std::string stopped_by = stop_reason(interrupted, ev_->budget_spent(), best);
   CalibrationOutcome out;
   if (best.id < 0) {
     log_("no candidate completed every test; nothing calibrated");

@@ -1,9 +1,15 @@
 #include "app/studies/calibration/search/blended_level.hpp"
 
+#include "app/studies/calibration/search/reach_carry.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace triax::studies::calibration {
+
+bool elastic_term(const ErrorTerm& t) {
+  return t.curve < 0 && (t.m == Measure::E || t.m == Measure::Nu);
+}
 
 BlendedProblem::BlendedProblem(SearchProblem& inner, const Level& elastic, const Level& strength)
     : inner_(inner), elastic_(elastic), strength_(strength) {
@@ -13,28 +19,36 @@ BlendedProblem::BlendedProblem(SearchProblem& inner, const Level& elastic, const
   blend_.sample_name = strength.sample_name;
 }
 
-Candidate BlendedProblem::merge(const Candidate& e, const Candidate& s) const {
+void BlendedProblem::extrapolate_with(const Eigen::MatrixXd& jacobian, double reach,
+                                      Candidate* centre) {
+  if (centre && centre->ok && centre->level == blend_.name) {
+    centre->r += strength_rows(carry_.recarry(centre->u, jacobian));
+    rescore(inner_.objective(), *centre, false, true);
+  }
+  carry_.set(jacobian, reach);
+}
+
+Eigen::VectorXd BlendedProblem::strength_rows(Eigen::VectorXd v) const {
+  const Objective& obj = inner_.objective();
+  for (size_t k = 0; k < obj.size(); ++k)
+    if (elastic_term(obj.terms()[k])) v[Eigen::Index(k)] = 0;
+  return v;
+}
+
+Candidate BlendedProblem::merge(const Candidate& e, const Candidate& s,
+                                const Eigen::VectorXd& carry) const {
   const Objective& obj = inner_.objective();
   Candidate c = s;
+  c.u = e.u;
+  c.x = e.x;
+  if (carry.size() == c.r.size()) c.r += carry;
   // A strength part the screen could not grow ran on the full sample: no screen bias there.
   c.level = s.full ? s.level : blend_.name;
   c.full = false;
   c.elastic = false;
-  for (size_t k = 0; k < obj.size(); ++k) {
-    const ErrorTerm& t = obj.terms()[k];
-    if (t.curve < 0 && (t.m == Measure::E || t.m == Measure::Nu))
-      c.r[Eigen::Index(k)] = e.r[Eigen::Index(k)];
-  }
-  const std::vector<Measure> all = measures_at(false);
-  bool ok = e.ok && s.ok;
-  c.objective = ok ? obj.value(c.r, all, false, &ok) : kInf;
-  c.ok = ok;
-  if (!ok) c.objective = kInf;
-  c.max_term = kNan;
   for (size_t k = 0; k < obj.size(); ++k)
-    if (obj.counts(k, all, false) && std::isfinite(c.r[Eigen::Index(k)]))
-      c.max_term = std::isnan(c.max_term) ? std::abs(c.r[Eigen::Index(k)])
-                                          : std::max(c.max_term, std::abs(c.r[Eigen::Index(k)]));
+    if (elastic_term(obj.terms()[k])) c.r[Eigen::Index(k)] = e.r[Eigen::Index(k)];
+  rescore(obj, c, false, e.ok && s.ok);
   c.elapsed = std::max(e.elapsed, s.elapsed);
   return c;
 }
@@ -48,17 +62,30 @@ std::vector<Candidate> BlendedProblem::evaluate_levels(const std::string& phase,
   std::vector<std::pair<size_t, size_t>> slot(us.size());  // (first part, second part or npos)
   constexpr size_t none = static_cast<size_t>(-1);
   std::vector<bool> refused(us.size(), false);
+  std::vector<Eigen::VectorXd> carry(us.size());
   for (size_t k = 0; k < us.size(); ++k) {
+    std::vector<double> at = us[k];  // where the strength part is measured
     if (levels[k] == &blend_ && !inner_.reaches(strength_, us[k])) {
-      refused[k] = true;
-      inner_.log()("%s: a blended point out of the %s sample's reach; refused, not run",
-                   phase.c_str(), strength_.name.c_str());
-    } else if (levels[k] == &blend_) {
+      at = carry_.from(inner_, strength_, us[k], carry[k]);
+      if (!at.empty()) carry[k] = strength_rows(carry[k]);  // E and nu are the full sample's
+      if (at.empty()) {
+        refused[k] = true;
+        inner_.log()("%s: a blended point out of the %s sample's reach; refused, not run",
+                     phase.c_str(), strength_.name.c_str());
+        continue;
+      }
+      inner_.log()(
+          "%s: a blended point out of the %s sample's reach; its strength part measured on "
+          "the nearest %s sample there is (%.3g away in unit coordinates) and carried along "
+          "the Jacobian",
+          phase.c_str(), strength_.name.c_str(), strength_.name.c_str(), max_distance(at, us[k]));
+    }
+    if (levels[k] == &blend_) {
       slot[k] = {asked.size(), asked.size() + 1};
       asked.push_back(&elastic_);
       asked.push_back(&strength_);
       pts.push_back(us[k]);
-      pts.push_back(us[k]);
+      pts.push_back(at);
     } else {
       slot[k] = {asked.size(), none};
       asked.push_back(levels[k]);
@@ -78,8 +105,9 @@ std::vector<Candidate> BlendedProblem::evaluate_levels(const std::string& phase,
       c.r = Eigen::VectorXd::Constant(Eigen::Index(inner_.objective().size()), kNan);
       out.push_back(c);  // id -1, not ok, objective inf
     } else {
-      out.push_back(slot[k].second == none ? res[slot[k].first]
-                                           : merge(res[slot[k].first], res[slot[k].second]));
+      out.push_back(slot[k].second == none
+                        ? res[slot[k].first]
+                        : merge(res[slot[k].first], res[slot[k].second], carry[k]));
     }
   }
   return out;

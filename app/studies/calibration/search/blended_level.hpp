@@ -10,16 +10,26 @@
 // are the E/nu terms of the first and the rest of the second; every other level passes
 // through. Both parts are the wrapped problem's candidates (candidates.csv lists them); the
 // blended one is not, and never competes for the best: it is not the full level. A point
-// whose screen sample cannot be grown (a porosity below what 2,129 spheres reach) is refused
-// (not ok, nothing run): the blend stays where the screen reaches, rather than paying for
-// its strength part on the full sample (the level above), three full tests a point.
+// whose screen sample cannot be grown (a porosity below what 2,129 spheres reach) does not
+// pay for its strength part on the full sample (the level above, three full tests a point):
+// once the caller has given a Jacobian (extrapolate_with), that part is measured on the
+// nearest sample the screen has and carried to the point along the Jacobian's sample
+// columns, when it lies within one difference step of it (where the Jacobian was measured);
+// otherwise it is refused (not ok, nothing run). On Labenne the search's steps go below the
+// screen's reach (porosity 0.3828) and were refused there; the full points then measure
+// what the extrapolation missed, as they do the screen's bias.
 #pragma once
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
 
 #include "app/studies/calibration/search/problem.hpp"
+#include "app/studies/calibration/search/reach_carry.hpp"
 
 namespace triax::studies::calibration {
+
+// Whether a term is the table's E or nu (the blended level takes those from the elastic part).
+bool elastic_term(const ErrorTerm& t);
 
 class BlendedProblem final : public SearchProblem {
  public:
@@ -28,12 +38,21 @@ class BlendedProblem final : public SearchProblem {
   BlendedProblem(SearchProblem& inner, const Level& elastic, const Level& strength);
 
   const Level& blend() const { return blend_; }
+  // The blended residuals' Jacobian (terms x parameters, unit coordinates) that carries a
+  // strength part from the nearest sample the screen has to a point it cannot grow, up to
+  // `reach` in every sample coordinate. Points beyond, or before any, are refused. A carried
+  // `centre` is carried again along the new Jacobian, so that steps from it compare like
+  // with like.
+  void extrapolate_with(const Eigen::MatrixXd& jacobian, double reach, Candidate* centre = nullptr);
+  int extrapolated() const { return carry_.carried(); }  // blended points carried so far
   std::vector<Candidate> evaluate(const std::string& phase, const Level& L,
                                   const std::vector<std::vector<double>>& us) override;
   std::vector<Candidate> evaluate_levels(const std::string& phase,
                                          const std::vector<const Level*>& levels,
                                          const std::vector<std::vector<double>>& us) override;
   bool out_of_time() const override { return inner_.out_of_time(); }
+  double seconds_left() const override { return inner_.seconds_left(); }
+  bool fits(double seconds) override { return inner_.fits(seconds); }
   size_t dimensions() const override { return inner_.dimensions(); }
   const Objective& objective() const override { return inner_.objective(); }
   const Log& log() const override { return inner_.log(); }
@@ -42,13 +61,18 @@ class BlendedProblem final : public SearchProblem {
   }
 
  private:
-  // The blended candidate of two parts at the same point.
-  Candidate merge(const Candidate& elastic_part, const Candidate& strength_part) const;
+  // The blended candidate of two parts at the same point (the strength part's terms plus
+  // `carry`, its extrapolation; the point is the elastic part's).
+  Candidate merge(const Candidate& elastic_part, const Candidate& strength_part,
+                  const Eigen::VectorXd& carry) const;
+
+  Eigen::VectorXd strength_rows(Eigen::VectorXd v) const;  // E and nu rows zeroed
 
   SearchProblem& inner_;
   const Level& elastic_;
   const Level& strength_;
   Level blend_;
+  ReachCarry carry_;  // points the screen cannot grow, carried along the rounds' Jacobian
 };
 
 }  // namespace triax::studies::calibration

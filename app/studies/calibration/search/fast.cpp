@@ -1,5 +1,6 @@
 #include "app/studies/calibration/search/fast.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -10,9 +11,6 @@
 namespace triax::studies::calibration {
 
 namespace {
-bool elastic_term(const ErrorTerm& t) {
-  return t.curve < 0 && (t.m == Measure::E || t.m == Measure::Nu);
-}
 Candidate better_full(const Candidate& a, const Candidate& b) {
   if (!a.ok || !a.full) return b;
   if (!b.ok || !b.full) return a;
@@ -64,12 +62,23 @@ Candidate fast_search(SearchProblem& problem, const FastSearch& s, Candidate cur
   BlendedProblem blended(problem, fe, screen);
   const Level& B = blended.blend();
   const int n = static_cast<int>(problem.dimensions());
-  const double h = 0.06;  // the forward differences' step (unit coordinates), as gauss_newton's
+  const double h = kDifferenceStep;
   Eigen::MatrixXd J;
   Candidate c = at;  // the round's centre on the blended level (id -1: not yet evaluated)
   c.id = -1;
-  int stalled = 0;  // rounds in a row that gained < 2 % on the full sample
+  int stalled = 0;        // rounds in a row that gained < 2 % on the full sample
+  double last_round = 0;  // seconds the last round took (its batch and its steps)
   for (int round = 1; round <= s.max_rounds && !problem.out_of_time(); ++round) {
+    // A round is the search's unit of work: one that would end past the budget is not
+    // started (on Labenne a round is ~3 minutes; one started at 11:58 of a 12-minute budget
+    // took the search to 13:50).
+    if (last_round > 0 && !problem.fits(last_round)) {
+      log("round %d: the last round took %.0f s and %.0f s of the budget are left; the search "
+          "ends at the budget",
+          round, last_round, std::max(0.0, problem.seconds_left()));
+      break;
+    }
+    const double round_start = problem.seconds_left();
     // One batch: the full point, the centre on the blended level (unless measured) and the
     // blended level's forward differences around it. The full tests alone would leave a
     // worker idle (3 tests for 2 workers); the Jacobian is measured afresh every round,
@@ -107,10 +116,7 @@ Candidate fast_search(SearchProblem& problem, const FastSearch& s, Candidate cur
       log("round %d: the centre is out of the blended level's reach; the search ends", round);
       break;
     }
-    // The bias at the full point, and the Jacobian of the blended level's residuals.
-    Eigen::VectorXd bias = f.r - c.r;
-    for (Eigen::Index k = 0; k < bias.size(); ++k)
-      if (!std::isfinite(bias[k])) bias[k] = 0;
+    // The Jacobian of the blended level's residuals, and the bias at the full point.
     J = Eigen::MatrixXd::Zero(Eigen::Index(obj.size()), n);
     const size_t first = centre ? 2 : 1;
     for (size_t k = 0; k < s.all_params.size(); ++k) {
@@ -120,6 +126,12 @@ Candidate fast_search(SearchProblem& problem, const FastSearch& s, Candidate cur
       for (Eigen::Index t = 0; t < J.rows(); ++t)
         if (std::isfinite(d.r[t]) && std::isfinite(c.r[t])) J(t, p) = (d.r[t] - c.r[t]) / du[p];
     }
+    // Points the screen cannot grow take their strength part from its nearest sample,
+    // carried along this Jacobian up to one difference step (the centre too, if it was).
+    blended.extrapolate_with(J, h, &c);
+    Eigen::VectorXd bias = f.r - c.r;
+    for (Eigen::Index k = 0; k < bias.size(); ++k)
+      if (!std::isfinite(bias[k])) bias[k] = 0;
     std::string offsets;
     for (size_t k = 0; k < obj.size(); ++k)
       if (bias[Eigen::Index(k)] != 0) {
@@ -132,11 +144,12 @@ Candidate fast_search(SearchProblem& problem, const FastSearch& s, Candidate cur
     problem.enter_phase("mapped", B.name);
     const Candidate next =
         gauss_newton(blended, {"mapped", &B, s.all_params, s.all_measures, 4, &J, &bias}, c);
-    if (!next.ok || next.id == c.id) {
+    if (!next.ok || next.u == c.u) {
       log("round %d: no better point on the corrected blended level; the search ends", round);
       break;
     }
     c = next;
+    if (std::isfinite(round_start)) last_round = round_start - problem.seconds_left();
   }
   return best;
 }

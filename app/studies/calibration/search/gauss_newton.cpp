@@ -14,7 +14,7 @@ Candidate gauss_newton(SearchProblem& problem, const GaussNewtonStep& step, Cand
   Eigen::MatrixXd* jac = step.jacobian;
   const int n = static_cast<int>(problem.dimensions());
   const size_t terms = obj.size();
-  const double h = 0.06;
+  const double h = kDifferenceStep;
   auto active = [&](size_t s, const Eigen::VectorXd& r) {
     return obj.counts(s, M, L.elastic) && std::isfinite(r[s]);
   };

@@ -11,6 +11,10 @@
 
 namespace triax::studies::calibration {
 
+// The forward differences' step in unit coordinates: above the DEM's scatter between
+// neighbouring sets, small enough for the residuals to be near linear over it.
+constexpr double kDifferenceStep = 0.06;
+
 struct GaussNewtonStep {
   std::string phase;
   const Level* level = nullptr;

@@ -27,7 +27,19 @@ class SearchProblem {
   // Whether level L can grow the sample of the point u (a free porosity below what a small
   // sample reaches cannot); it may grow it to find out. Problems without samples: always.
   virtual bool reaches(const Level& /*L*/, const std::vector<double>& /*u*/) { return true; }
-  virtual bool out_of_time() const = 0;   // budget spent or stop requested
+  // u with its sample coordinates (the free sample.* keys) moved to those of the nearest
+  // sample level L already has, so that L reaches it without a growth; empty when L has none.
+  // Problems without samples: u itself.
+  virtual std::vector<double> nearest_in_reach(const Level& /*L*/, const std::vector<double>& u) {
+    return u;
+  }
+  virtual bool out_of_time() const = 0;  // budget spent or stop requested
+  // Seconds of the budget left on the calibration clock (infinite without a budget).
+  virtual double seconds_left() const { return kInf; }
+  // Whether work of that many seconds would end within the budget. When it would not, the
+  // budget counts as spent from then on (out_of_time()): a strategy asks before a batch it
+  // can size (the fast strategy's rounds), so that the budget is a wall, not a start line.
+  virtual bool fits(double seconds) { return seconds <= seconds_left(); }
   virtual size_t dimensions() const = 0;  // free parameters
   virtual const Objective& objective() const = 0;
   virtual const Log& log() const = 0;

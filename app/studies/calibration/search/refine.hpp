@@ -6,7 +6,8 @@
 
 namespace triax::studies::calibration {
 
-// At most `max_evaluations` candidates (0: none); stops when the problem runs out of time.
+// At most `max_evaluations` candidates (0: none); stops when the problem runs out of time,
+// or before a candidate that would end past the budget (the last one's time).
 // Returns the best candidate met (`start` when none was better, or nothing was run).
 Candidate refine(SearchProblem& problem, const Level& L, Candidate start, int max_evaluations);
 

@@ -1,10 +1,12 @@
 #include "app/studies/calibration/search/space_mapping.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "app/studies/calibration/search/gauss_newton.hpp"
+#include "app/studies/calibration/search/reach_carry.hpp"
 
 namespace triax::studies::calibration {
 
@@ -12,8 +14,18 @@ Candidate space_mapping(SearchProblem& problem, const SpaceMapping& m, Candidate
   const Objective& obj = problem.objective();
   const Log& log = problem.log();
   Candidate full_best;
-  int stalled = 0;  // rounds in a row that gained < 2 % on the full sample
+  CarriedProblem carried(problem, *m.screen);
+  SearchProblem& on_screen = m.carry_reach > 0 ? static_cast<SearchProblem&>(carried) : problem;
+  int stalled = 0;        // rounds in a row that gained < 2 % on the full sample
+  double last_round = 0;  // seconds the last round took (its full point and its steps)
   for (int round = 1; round <= m.max_rounds && !problem.out_of_time(); ++round) {
+    if (last_round > 0 && !problem.fits(last_round)) {
+      log("mapping round %d: the last round took %.0f s and %.0f s of the budget are left; "
+          "mapping ends at the budget",
+          round, last_round, std::max(0.0, problem.seconds_left()));
+      break;
+    }
+    const double round_start = problem.seconds_left();
     problem.enter_phase("full", m.full->name);
     const Candidate f = problem.evaluate("full", *m.full, {scr.u}).front();
     if (!f.ok) {
@@ -27,6 +39,10 @@ Candidate space_mapping(SearchProblem& problem, const SpaceMapping& m, Candidate
       log("mapping round %d: two rounds without gain on the full sample; mapping ends", round);
       break;
     }
+    // Carried screen points follow the Jacobian as it is now (the centre too, if it was one).
+    if (m.carry_reach > 0 && m.jacobian && m.jacobian->size() > 0 &&
+        m.jacobian->cwiseAbs().sum() > 0)
+      carried.extrapolate_with(*m.jacobian, m.carry_reach, &scr);
     Eigen::VectorXd shift = f.r - scr.r;
     for (Eigen::Index k = 0; k < shift.size(); ++k)
       if (!std::isfinite(shift[k])) shift[k] = 0;
@@ -49,12 +65,13 @@ Candidate space_mapping(SearchProblem& problem, const SpaceMapping& m, Candidate
     step.max_iterations = m.steps_per_round;
     step.jacobian = m.jacobian;
     step.shift = &shift;
-    const Candidate next = gauss_newton(problem, step, scr);
-    if (next.id == scr.id || !next.ok) {
+    const Candidate next = gauss_newton(on_screen, step, scr);
+    if (!next.ok || next.u == scr.u) {
       log("mapping round %d: no better point on the corrected screen level; mapping ends", round);
       break;
     }
     scr = next;
+    if (std::isfinite(round_start)) last_round = round_start - problem.seconds_left();
   }
   return full_best;
 }

@@ -6,11 +6,14 @@
 // Gauss-Newton on the screen level with that offset added: the search runs on cheap screen
 // tests, the full sample only measures where it went. Ends when the full point is within
 // every tolerance, when the corrected screen problem has no better point, after two rounds
-// without gain on the full sample, or after max_rounds.
+// without gain on the full sample, after max_rounds, or before a round that would end past
+// the budget (the last round's time). Screen points the screen sample cannot grow are
+// carried from its nearest sample (search/reach_carry.hpp) rather than run on the full one.
 #pragma once
 #include <Eigen/Dense>
 #include <vector>
 
+#include "app/studies/calibration/search/gauss_newton.hpp"
 #include "app/studies/calibration/search/problem.hpp"
 
 namespace triax::studies::calibration {
@@ -23,6 +26,10 @@ struct SpaceMapping {
   Eigen::MatrixXd* jacobian = nullptr;  // the screen level's (in/out), as gauss_newton's
   int max_rounds = 8;
   int steps_per_round = 5;  // Gauss-Newton iterations on the corrected screen level
+  // Screen points the screen sample cannot grow (a free porosity below its reach) are
+  // carried from its nearest sample along the Jacobian up to this far (unit coordinates,
+  // search/reach_carry.hpp) instead of running on the full sample; 0: never.
+  double carry_reach = kDifferenceStep;
 };
 
 // From a candidate evaluated at the screen level. Returns the best full-level candidate met

@@ -1,0 +1,80 @@
+// Carrying a point from where a level can measure it to where it cannot. A free porosity
+// below what the screen sample can be grown to (Labenne: 0.3828 for 2,129 spheres, where the
+// full sample goes lower) has no screen test; instead of running the point on the full
+// sample (a screen step then costs a full one), it is measured on the nearest sample the
+// level has and carried to the point along a Jacobian of the residuals: r(u) = r(at) +
+// J (u - at). Only within one difference step of that sample (`reach`, unit coordinates),
+// where the Jacobian was measured; the full points of the space mapping then measure what
+// the carry missed, as they measure the screen's bias.
+#pragma once
+#include <Eigen/Dense>
+#include <map>
+#include <vector>
+
+#include "app/studies/calibration/search/problem.hpp"
+
+namespace triax::studies::calibration {
+
+class ReachCarry {
+ public:
+  // The Jacobian (terms x parameters) the carries follow, and how far they may go.
+  void set(const Eigen::MatrixXd& jacobian, double reach);
+  // Where a point that level L cannot grow is measured instead, and in `carry` what the
+  // Jacobian adds to its residuals there; empty when no Jacobian was set or no sample of L
+  // lies within reach.
+  std::vector<double> from(SearchProblem& inner, const Level& L, const std::vector<double>& u,
+                           Eigen::VectorXd& carry);
+  // What carrying point u along `jacobian` instead of the current one adds to its residuals
+  // (zero when u was not carried): the centre of a new round is carried again with it.
+  Eigen::VectorXd recarry(const std::vector<double>& u, const Eigen::MatrixXd& jacobian) const;
+  int carried() const { return carried_; }  // points carried so far
+
+ private:
+  Eigen::MatrixXd jacobian_;
+  double reach_ = 0;
+  int carried_ = 0;
+  std::map<std::vector<double>, Eigen::VectorXd> steps_;  // carried point -> u - at
+};
+
+// A level whose points it cannot grow are carried (the staged strategy's space mapping, on
+// the screen level): evaluate() at `level` measures such a point on the nearest sample the
+// level has and adds the carry to every residual; a point out of every sample's reach, or
+// before the first Jacobian, goes to the wrapped problem as it is (which runs it on the
+// level above). Other levels pass through.
+class CarriedProblem final : public SearchProblem {
+ public:
+  CarriedProblem(SearchProblem& inner, const Level& level) : inner_(inner), level_(level) {}
+  // As BlendedProblem::extrapolate_with: the carries' Jacobian, and the centre carried again.
+  void extrapolate_with(const Eigen::MatrixXd& jacobian, double reach, Candidate* centre = nullptr);
+  int carried() const { return carry_.carried(); }
+  std::vector<Candidate> evaluate(const std::string& phase, const Level& L,
+                                  const std::vector<std::vector<double>>& us) override;
+  bool reaches(const Level& L, const std::vector<double>& u) override {
+    return inner_.reaches(L, u);
+  }
+  std::vector<double> nearest_in_reach(const Level& L, const std::vector<double>& u) override {
+    return inner_.nearest_in_reach(L, u);
+  }
+  bool out_of_time() const override { return inner_.out_of_time(); }
+  double seconds_left() const override { return inner_.seconds_left(); }
+  bool fits(double seconds) override { return inner_.fits(seconds); }
+  size_t dimensions() const override { return inner_.dimensions(); }
+  const Objective& objective() const override { return inner_.objective(); }
+  const Log& log() const override { return inner_.log(); }
+  void enter_phase(const std::string& phase, const std::string& level) override {
+    inner_.enter_phase(phase, level);
+  }
+
+ private:
+  SearchProblem& inner_;
+  const Level& level_;
+  ReachCarry carry_;
+};
+
+// The largest coordinate difference.
+double max_distance(const std::vector<double>& a, const std::vector<double>& b);
+// A candidate's objective and largest term again, from its residuals, at the measures of an
+// elastic or a full-strain level (its residuals changed: carried, or blended).
+void rescore(const Objective& objective, Candidate& c, bool elastic, bool ok);
+
+}  // namespace triax::studies::calibration
