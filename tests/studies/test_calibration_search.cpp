@@ -417,6 +417,32 @@ class StrengthProblem final : public SearchProblem {
 
 const std::vector<Measure> kAll{Measure::E, Measure::Nu, Measure::Phi, Measure::Psi};
 
+// The space mapping as run.cpp sets it up, on the five parameters.
+SpaceMapping strength_mapping(Eigen::MatrixXd* jacobian) {
+  SpaceMapping m;
+  m.screen = &kScreenS;
+  m.full = &kFullS;
+  m.params = {0, 1, 2, 3, 4};
+  m.measures = kAll;
+  m.jacobian = jacobian;
+  return m;
+}
+
+// The fast strategy as run.cpp sets it up, on the five parameters.
+FastSearch strength_fast_search() {
+  FastSearch s;
+  s.full_elastic = &kFullElasticS;
+  s.screen = &kScreenS;
+  s.full = &kFullS;
+  s.elastic_params = {0, 1};
+  s.strength_params = {2, 3, 4};
+  s.all_params = {0, 1, 2, 3, 4};
+  s.elastic_measures = {Measure::E, Measure::Nu};
+  s.strength_measures = {Measure::Phi, Measure::Psi};
+  s.all_measures = kAll;
+  return s;
+}
+
 // The staged strategy as run.cpp runs it: elastic, strength and joint Gauss-Newton on the
 // screen, the space mapping, BOBYQA on the full level.
 void run_staged(StrengthProblem& p, const Candidate& start) {
@@ -437,13 +463,7 @@ void run_staged(StrengthProblem& p, const Candidate& start) {
   cur.id = -1;  // the elastic phase ran on its own level in run.cpp
   gn({2, 3, 4}, {Measure::Phi, Measure::Psi}, 4, nullptr);
   gn({0, 1, 2, 3, 4}, kAll, 3, &jac);
-  SpaceMapping m;
-  m.screen = &kScreenS;
-  m.full = &kFullS;
-  m.params = {0, 1, 2, 3, 4};
-  m.measures = kAll;
-  m.jacobian = &jac;
-  const Candidate f = space_mapping(p, m, cur);
+  const Candidate f = space_mapping(p, strength_mapping(&jac), cur);
   ASSERT_TRUE(f.ok);
   refine(p, kFullS, f, 60);
 }
@@ -563,8 +583,8 @@ TEST(CalibrationSearch, APointBelowTheScreensReachIsCarriedAlongTheJacobian) {
 // in the full point's batch: to that candidate the fast strategy costs 11 % more (5.9 against
 // 5.3; with the scatter 6.9 against 6.3), held below 15 %. With the scatter the staged
 // strategy then spends to its refinement's limit (35 units) where the fast one stops (8).
-// On Labenne the bias moves and fresh Jacobians pay: 3.21 in 13 minutes against 3.30 in 53
-// (docs/results/2026-12-21-calibration-in-minutes.md).
+// On Labenne the fast strategy gives 3.21 in 13 minutes, the staged one with carried screen
+// points 3.13 (docs/results/2026-12-22-calibration-carry.md).
 TEST(CalibrationSearch, FastMeetsTheTolerancesAndStopsCheaperThanStaged) {
   for (double noise : {0.0, 1.0}) {
     SCOPED_TRACE(noise);
@@ -573,16 +593,7 @@ TEST(CalibrationSearch, FastMeetsTheTolerancesAndStopsCheaperThanStaged) {
     StrengthProblem staged(noise);
     run_staged(staged, start);
     StrengthProblem fast(noise);
-    FastSearch s;
-    s.full_elastic = &kFullElasticS;
-    s.screen = &kScreenS;
-    s.full = &kFullS;
-    s.elastic_params = {0, 1};
-    s.strength_params = {2, 3, 4};
-    s.all_params = {0, 1, 2, 3, 4};
-    s.elastic_measures = {Measure::E, Measure::Nu};
-    s.strength_measures = {Measure::Phi, Measure::Psi};
-    s.all_measures = kAll;
+    const FastSearch s = strength_fast_search();
     const Candidate c = fast_search(fast, s, start);
     ASSERT_TRUE(c.ok);
     EXPECT_TRUE(c.full);
@@ -611,16 +622,8 @@ TEST(CalibrationSearch, FastReachesAnOptimumBelowTheScreensReach) {
   StrengthProblem p;
   p.screen_floor = 0.29;
   ASSERT_LT(kTrue[4] / 3, p.screen_floor);
-  FastSearch s;
-  s.full_elastic = &kFullElasticS;
-  s.screen = &kScreenS;
-  s.full = &kFullS;
-  s.elastic_params = {0, 1};
+  FastSearch s = strength_fast_search();
   s.strength_params = {2, 3};  // eta moves in the rounds only, as Labenne's porosity does
-  s.all_params = {0, 1, 2, 3, 4};
-  s.elastic_measures = {Measure::E, Measure::Nu};
-  s.strength_measures = {Measure::Phi, Measure::Psi};
-  s.all_measures = kAll;
   Candidate start;
   start.u = {0.3, 0.35, 0.45, 0.12, 0.33};
   const Candidate c = fast_search(p, s, start);
@@ -637,16 +640,7 @@ TEST(CalibrationSearch, FastReachesAnOptimumBelowTheScreensReach) {
 // and the budget counts as spent. Without that the fast strategy starts a round with budget
 // left and ends it past the budget (here by most of a round).
 TEST(CalibrationSearch, FastStartsNoRoundThatWouldEndPastTheBudget) {
-  FastSearch s;
-  s.full_elastic = &kFullElasticS;
-  s.screen = &kScreenS;
-  s.full = &kFullS;
-  s.elastic_params = {0, 1};
-  s.strength_params = {2, 3, 4};
-  s.all_params = {0, 1, 2, 3, 4};
-  s.elastic_measures = {Measure::E, Measure::Nu};
-  s.strength_measures = {Measure::Phi, Measure::Psi};
-  s.all_measures = kAll;
+  const FastSearch s = strength_fast_search();
   Candidate start;
   start.u = {0.3, 0.35, 0.45, 0.12, 0.33};
   StrengthProblem free_run(1.0);
@@ -690,12 +684,7 @@ TEST(CalibrationSearch, TheMappingCarriesScreenPointsBelowTheReach) {
     const Candidate scr = gauss_newton(p, st, start);
     ASSERT_TRUE(scr.ok);
     ASSERT_EQ(scr.level, "screen");
-    SpaceMapping m;
-    m.screen = &kScreenS;
-    m.full = &kFullS;
-    m.params = {0, 1, 2, 3, 4};
-    m.measures = kAll;
-    m.jacobian = &jac;
+    SpaceMapping m = strength_mapping(&jac);
     m.carry_reach = carry ? kDifferenceStep : 0;
     const int before = p.full_evaluations;
     const Candidate f = space_mapping(p, m, scr);

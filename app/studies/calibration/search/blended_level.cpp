@@ -12,7 +12,7 @@ bool elastic_term(const ErrorTerm& t) {
 }
 
 BlendedProblem::BlendedProblem(SearchProblem& inner, const Level& elastic, const Level& strength)
-    : inner_(inner), elastic_(elastic), strength_(strength) {
+    : ForwardingProblem(inner), elastic_(elastic), strength_(strength) {
   blend_.name = strength.name + "+" + elastic.name;
   blend_.elastic = false;
   blend_.full = false;

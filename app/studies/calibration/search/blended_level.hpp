@@ -31,7 +31,7 @@ namespace triax::studies::calibration {
 // Whether a term is the table's E or nu (the blended level takes those from the elastic part).
 bool elastic_term(const ErrorTerm& t);
 
-class BlendedProblem final : public SearchProblem {
+class BlendedProblem final : public ForwardingProblem {
  public:
   // `elastic` (full_elastic) gives E and nu, `strength` (screen) the other terms; both
   // must outlive this.
@@ -50,15 +50,6 @@ class BlendedProblem final : public SearchProblem {
   std::vector<Candidate> evaluate_levels(const std::string& phase,
                                          const std::vector<const Level*>& levels,
                                          const std::vector<std::vector<double>>& us) override;
-  bool out_of_time() const override { return inner_.out_of_time(); }
-  double seconds_left() const override { return inner_.seconds_left(); }
-  bool fits(double seconds) override { return inner_.fits(seconds); }
-  size_t dimensions() const override { return inner_.dimensions(); }
-  const Objective& objective() const override { return inner_.objective(); }
-  const Log& log() const override { return inner_.log(); }
-  void enter_phase(const std::string& phase, const std::string& level) override {
-    inner_.enter_phase(phase, level);
-  }
 
  private:
   // The blended candidate of two parts at the same point (the strength part's terms plus
@@ -68,7 +59,6 @@ class BlendedProblem final : public SearchProblem {
 
   Eigen::VectorXd strength_rows(Eigen::VectorXd v) const;  // E and nu rows zeroed
 
-  SearchProblem& inner_;
   const Level& elastic_;
   const Level& strength_;
   Level blend_;

@@ -1,6 +1,5 @@
 #include "app/studies/calibration/search/fast.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -72,12 +71,7 @@ Candidate fast_search(SearchProblem& problem, const FastSearch& s, Candidate cur
     // A round is the search's unit of work: one that would end past the budget is not
     // started (on Labenne a round is ~3 minutes; one started at 11:58 of a 12-minute budget
     // took the search to 13:50).
-    if (last_round > 0 && !problem.fits(last_round)) {
-      log("round %d: the last round took %.0f s and %.0f s of the budget are left; the search "
-          "ends at the budget",
-          round, last_round, std::max(0.0, problem.seconds_left()));
-      break;
-    }
+    if (!fits_another(problem, last_round, "round " + std::to_string(round))) break;
     const double round_start = problem.seconds_left();
     // One batch: the full point, the centre on the blended level (unless measured) and the
     // blended level's forward differences around it. The full tests alone would leave a

@@ -3,6 +3,7 @@
 // scored them, the clock and the log. Evaluation (evaluation.hpp) is the calibration's; a
 // test may implement it over a closed-form problem.
 #pragma once
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,40 @@ class SearchProblem {
   // Tells the observer which phase (and level) the search enters.
   virtual void enter_phase(const std::string& phase, const std::string& level) = 0;
 };
+
+// A problem over another (a level made of two, a level whose points are carried): every
+// member but the evaluations goes to the inner one; the wrapper evaluates.
+class ForwardingProblem : public SearchProblem {
+ public:
+  explicit ForwardingProblem(SearchProblem& inner) : inner_(inner) {}
+  bool reaches(const Level& L, const std::vector<double>& u) override {
+    return inner_.reaches(L, u);
+  }
+  std::vector<double> nearest_in_reach(const Level& L, const std::vector<double>& u) override {
+    return inner_.nearest_in_reach(L, u);
+  }
+  bool out_of_time() const override { return inner_.out_of_time(); }
+  double seconds_left() const override { return inner_.seconds_left(); }
+  bool fits(double seconds) override { return inner_.fits(seconds); }
+  size_t dimensions() const override { return inner_.dimensions(); }
+  const Objective& objective() const override { return inner_.objective(); }
+  const Log& log() const override { return inner_.log(); }
+  void enter_phase(const std::string& phase, const std::string& level) override {
+    inner_.enter_phase(phase, level);
+  }
+
+ protected:
+  SearchProblem& inner_;
+};
+
+// Whether another round of a search fits the budget, the last having taken `last` seconds
+// (0: none yet, it fits); logs "<what>: ... ends at the budget" when it does not.
+inline bool fits_another(SearchProblem& problem, double last, const std::string& what) {
+  if (last <= 0 || problem.fits(last)) return true;
+  problem.log()("%s: the last took %.0f s and %.0f s of the budget are left; it ends at the budget",
+                what.c_str(), last, std::max(0.0, problem.seconds_left()));
+  return false;
+}
 
 inline std::vector<Candidate> SearchProblem::evaluate_levels(
     const std::string& phase, const std::vector<const Level*>& levels,

@@ -92,6 +92,8 @@ std::vector<Candidate> CarriedProblem::evaluate(const std::string& phase, const 
   std::vector<Candidate> out = inner_.evaluate(phase, L, pts);
   for (size_t k = 0; k < out.size(); ++k) {
     if (carry[k].size() != out[k].r.size() || out[k].level != L.name) continue;
+    // The point asked for, with the residuals carried there; its id, tests and x stay those
+    // of the candidate measured (the tables list what was run).
     out[k].u = clamped(us[k]);
     out[k].r += carry[k];
     rescore(inner_.objective(), out[k], L.elastic, out[k].ok);

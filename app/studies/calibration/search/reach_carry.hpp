@@ -41,32 +41,17 @@ class ReachCarry {
 // level has and adds the carry to every residual; a point out of every sample's reach, or
 // before the first Jacobian, goes to the wrapped problem as it is (which runs it on the
 // level above). Other levels pass through.
-class CarriedProblem final : public SearchProblem {
+class CarriedProblem final : public ForwardingProblem {
  public:
-  CarriedProblem(SearchProblem& inner, const Level& level) : inner_(inner), level_(level) {}
+  CarriedProblem(SearchProblem& inner, const Level& level)
+      : ForwardingProblem(inner), level_(level) {}
   // As BlendedProblem::extrapolate_with: the carries' Jacobian, and the centre carried again.
   void extrapolate_with(const Eigen::MatrixXd& jacobian, double reach, Candidate* centre = nullptr);
   int carried() const { return carry_.carried(); }
   std::vector<Candidate> evaluate(const std::string& phase, const Level& L,
                                   const std::vector<std::vector<double>>& us) override;
-  bool reaches(const Level& L, const std::vector<double>& u) override {
-    return inner_.reaches(L, u);
-  }
-  std::vector<double> nearest_in_reach(const Level& L, const std::vector<double>& u) override {
-    return inner_.nearest_in_reach(L, u);
-  }
-  bool out_of_time() const override { return inner_.out_of_time(); }
-  double seconds_left() const override { return inner_.seconds_left(); }
-  bool fits(double seconds) override { return inner_.fits(seconds); }
-  size_t dimensions() const override { return inner_.dimensions(); }
-  const Objective& objective() const override { return inner_.objective(); }
-  const Log& log() const override { return inner_.log(); }
-  void enter_phase(const std::string& phase, const std::string& level) override {
-    inner_.enter_phase(phase, level);
-  }
 
  private:
-  SearchProblem& inner_;
   const Level& level_;
   ReachCarry carry_;
 };

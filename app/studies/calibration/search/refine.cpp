@@ -29,7 +29,7 @@ Candidate refine(SearchProblem& problem, const Level& L, Candidate start, int ma
       [](const std::vector<double>& u, std::vector<double>&, void* data) -> double {
         Ctx& c = *static_cast<Ctx*>(data);
         // No evaluation that would end past the budget (the last one's time).
-        if (c.problem->out_of_time() || (c.last > 0 && !c.problem->fits(c.last))) {
+        if (c.problem->out_of_time() || !fits_another(*c.problem, c.last, "refine")) {
           c.o->force_stop();
           return c.best->objective;
         }

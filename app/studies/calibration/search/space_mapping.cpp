@@ -1,6 +1,5 @@
 #include "app/studies/calibration/search/space_mapping.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -19,12 +18,7 @@ Candidate space_mapping(SearchProblem& problem, const SpaceMapping& m, Candidate
   int stalled = 0;        // rounds in a row that gained < 2 % on the full sample
   double last_round = 0;  // seconds the last round took (its full point and its steps)
   for (int round = 1; round <= m.max_rounds && !problem.out_of_time(); ++round) {
-    if (last_round > 0 && !problem.fits(last_round)) {
-      log("mapping round %d: the last round took %.0f s and %.0f s of the budget are left; "
-          "mapping ends at the budget",
-          round, last_round, std::max(0.0, problem.seconds_left()));
-      break;
-    }
+    if (!fits_another(problem, last_round, "mapping round " + std::to_string(round))) break;
     const double round_start = problem.seconds_left();
     problem.enter_phase("full", m.full->name);
     const Candidate f = problem.evaluate("full", *m.full, {scr.u}).front();
