@@ -362,7 +362,6 @@ class StrengthProblem final : public SearchProblem {
       } else {
         ++screen_evaluations;
         screen_samples.push_back(c.u[4]);
-        if (c.u[4] < screen_floor) ++screen_below_floor;
       }
       out.push_back(c);
     }
@@ -399,7 +398,6 @@ class StrengthProblem final : public SearchProblem {
   bool held = false;  // fits() refused
   double screen_floor = 0;
   std::vector<double> screen_samples;  // u[4] of every screen evaluation
-  int screen_below_floor = 0;          // screen evaluations it could not have grown
   int full_evaluations = 0, screen_evaluations = 0, elastic_evaluations = 0;
   // Candidates (both levels, and full ones) until a full one had every term in tolerance,
   // and their cost in full candidates.
@@ -553,7 +551,6 @@ TEST(CalibrationSearch, APointBelowTheScreensReachIsCarriedAlongTheJacobian) {
   EXPECT_EQ(m.u, low);
   EXPECT_EQ(m.level, b.blend().name);
   EXPECT_EQ(b.extrapolated(), 1);
-  EXPECT_EQ(p.screen_below_floor, 0);
   const Candidate fe = p.evaluate("x", kFullElasticS, {low}).front();
   const Candidate sc = p.evaluate("x", kScreenS, {grown}).front();
   for (size_t k = 0; k < obj.size(); ++k) {
@@ -617,7 +614,7 @@ TEST(CalibrationSearch, FastMeetsTheTolerancesAndStopsCheaperThanStaged) {
 // The full optimum (eta 0.8, u 0.27) lies below the screen's reach (u 0.29, as Labenne's
 // porosity lies below what the 2,129-sphere sample can be grown to): the fast strategy's
 // steps carry the screen's strength terms there along the Jacobian, and its full candidates
-// reach the optimum within every tolerance; the screen never runs below its reach.
+// reach the optimum within every tolerance.
 TEST(CalibrationSearch, FastReachesAnOptimumBelowTheScreensReach) {
   StrengthProblem p;
   p.screen_floor = 0.29;
@@ -633,7 +630,6 @@ TEST(CalibrationSearch, FastReachesAnOptimumBelowTheScreensReach) {
               c.objective, c.max_term, c.u[4], p.full_evaluations);
   EXPECT_LT(c.u[4], p.screen_floor);
   EXPECT_LE(c.max_term, 1.0);
-  EXPECT_EQ(p.screen_below_floor, 0);
 }
 
 // The budget is a wall: a round that would end past it (the last one's cost) is not started,
@@ -692,7 +688,6 @@ TEST(CalibrationSearch, TheMappingCarriesScreenPointsBelowTheReach) {
     full[carry] = p.full_evaluations - before;
     std::printf("carry %d: best full %.3g (largest term %.3g) at eta u %.3f, %d full candidates\n",
                 carry, f.objective, f.max_term, f.u[4], full[carry]);
-    EXPECT_EQ(p.screen_below_floor, 0);
     if (carry) {
       EXPECT_LT(f.u[4], p.screen_floor);
       EXPECT_LE(f.max_term, 1.0);

@@ -1,7 +1,5 @@
 #include "app/studies/calibration/search/blended_level.hpp"
 
-#include "app/studies/calibration/search/reach_carry.hpp"
-
 #include <algorithm>
 #include <cmath>
 
@@ -11,28 +9,25 @@ bool elastic_term(const ErrorTerm& t) {
   return t.curve < 0 && (t.m == Measure::E || t.m == Measure::Nu);
 }
 
+namespace {
+// The rows a blended point's carry moves: the strength terms (E and nu are the full
+// sample's own).
+std::vector<bool> strength_rows(const Objective& obj) {
+  std::vector<bool> rows(obj.size());
+  for (size_t k = 0; k < obj.size(); ++k) rows[k] = !elastic_term(obj.terms()[k]);
+  return rows;
+}
+}  // namespace
+
 BlendedProblem::BlendedProblem(SearchProblem& inner, const Level& elastic, const Level& strength)
-    : ForwardingProblem(inner), elastic_(elastic), strength_(strength) {
+    : ForwardingProblem(inner),
+      elastic_(elastic),
+      strength_(strength),
+      carry_(strength_rows(inner.objective())) {
   blend_.name = strength.name + "+" + elastic.name;
   blend_.elastic = false;
   blend_.full = false;
   blend_.sample_name = strength.sample_name;
-}
-
-void BlendedProblem::extrapolate_with(const Eigen::MatrixXd& jacobian, double reach,
-                                      Candidate* centre) {
-  if (centre && centre->ok && centre->level == blend_.name) {
-    centre->r += strength_rows(carry_.recarry(centre->u, jacobian));
-    rescore(inner_.objective(), *centre, false, true);
-  }
-  carry_.set(jacobian, reach);
-}
-
-Eigen::VectorXd BlendedProblem::strength_rows(Eigen::VectorXd v) const {
-  const Objective& obj = inner_.objective();
-  for (size_t k = 0; k < obj.size(); ++k)
-    if (elastic_term(obj.terms()[k])) v[Eigen::Index(k)] = 0;
-  return v;
 }
 
 Candidate BlendedProblem::merge(const Candidate& e, const Candidate& s,
@@ -67,7 +62,6 @@ std::vector<Candidate> BlendedProblem::evaluate_levels(const std::string& phase,
     std::vector<double> at = us[k];  // where the strength part is measured
     if (levels[k] == &blend_ && !inner_.reaches(strength_, us[k])) {
       at = carry_.from(inner_, strength_, us[k], carry[k]);
-      if (!at.empty()) carry[k] = strength_rows(carry[k]);  // E and nu are the full sample's
       if (at.empty()) {
         refused[k] = true;
         inner_.log()("%s: a blended point out of the %s sample's reach; refused, not run",

@@ -43,7 +43,10 @@ class BlendedProblem final : public ForwardingProblem {
   // `reach` in every sample coordinate. Points beyond, or before any, are refused. A carried
   // `centre` is carried again along the new Jacobian, so that steps from it compare like
   // with like.
-  void extrapolate_with(const Eigen::MatrixXd& jacobian, double reach, Candidate* centre = nullptr);
+  void extrapolate_with(const Eigen::MatrixXd& jacobian, double reach,
+                        Candidate* centre = nullptr) {
+    carry_.set(jacobian, reach, inner_.objective(), centre);
+  }
   int extrapolated() const { return carry_.carried(); }  // blended points carried so far
   std::vector<Candidate> evaluate(const std::string& phase, const Level& L,
                                   const std::vector<std::vector<double>>& us) override;
@@ -56,8 +59,6 @@ class BlendedProblem final : public ForwardingProblem {
   // `carry`, its extrapolation; the point is the elastic part's).
   Candidate merge(const Candidate& elastic_part, const Candidate& strength_part,
                   const Eigen::VectorXd& carry) const;
-
-  Eigen::VectorXd strength_rows(Eigen::VectorXd v) const;  // E and nu rows zeroed
 
   const Level& elastic_;
   const Level& strength_;

@@ -30,7 +30,21 @@ void rescore(const Objective& obj, Candidate& c, bool elastic, bool ok) {
                                           : std::max(c.max_term, std::abs(c.r[Eigen::Index(k)]));
 }
 
-void ReachCarry::set(const Eigen::MatrixXd& jacobian, double reach) {
+Eigen::VectorXd ReachCarry::masked(Eigen::VectorXd v) const {
+  for (Eigen::Index k = 0; k < v.size(); ++k)
+    if (!std::isfinite(v[k]) || (!rows_.empty() && !rows_[size_t(k)])) v[k] = 0;
+  return v;
+}
+
+void ReachCarry::set(const Eigen::MatrixXd& jacobian, double reach, const Objective& objective,
+                     Candidate* centre, bool elastic) {
+  if (centre && centre->ok && jacobian_.rows() == jacobian.rows() &&
+      jacobian_.cols() == jacobian.cols()) {
+    if (const auto it = steps_.find(clamped(centre->u)); it != steps_.end()) {
+      centre->r += masked((jacobian - jacobian_) * it->second);
+      rescore(objective, *centre, elastic, true);
+    }
+  }
   jacobian_ = jacobian;
   reach_ = reach;
 }
@@ -45,33 +59,10 @@ std::vector<double> ReachCarry::from(SearchProblem& inner, const Level& L,
   if (at.size() != u.size() || max_distance(at, u) > reach_ || !inner.reaches(L, at)) return {};
   Eigen::VectorXd d(Eigen::Index(u.size()));
   for (size_t p = 0; p < u.size(); ++p) d[Eigen::Index(p)] = u[p] - at[p];
-  carry = jacobian_ * d;
-  for (Eigen::Index k = 0; k < carry.size(); ++k)
-    if (!std::isfinite(carry[k])) carry[k] = 0;
+  carry = masked(jacobian_ * d);
   steps_[u] = d;
   ++carried_;
   return at;
-}
-
-Eigen::VectorXd ReachCarry::recarry(const std::vector<double>& u,
-                                    const Eigen::MatrixXd& jacobian) const {
-  const auto it = steps_.find(clamped(u));
-  if (it == steps_.end() || jacobian.rows() != jacobian_.rows() ||
-      jacobian.cols() != jacobian_.cols())
-    return Eigen::VectorXd::Zero(jacobian.rows());
-  Eigen::VectorXd v = (jacobian - jacobian_) * it->second;
-  for (Eigen::Index k = 0; k < v.size(); ++k)
-    if (!std::isfinite(v[k])) v[k] = 0;
-  return v;
-}
-
-void CarriedProblem::extrapolate_with(const Eigen::MatrixXd& jacobian, double reach,
-                                      Candidate* centre) {
-  if (centre && centre->ok && centre->level == level_.name) {
-    centre->r += carry_.recarry(centre->u, jacobian);
-    rescore(inner_.objective(), *centre, level_.elastic, true);
-  }
-  carry_.set(jacobian, reach);
 }
 
 std::vector<Candidate> CarriedProblem::evaluate(const std::string& phase, const Level& L,

@@ -17,19 +17,24 @@ namespace triax::studies::calibration {
 
 class ReachCarry {
  public:
-  // The Jacobian (terms x parameters) the carries follow, and how far they may go.
-  void set(const Eigen::MatrixXd& jacobian, double reach);
+  // `rows`: the residual rows a carry moves (true per term; empty: all).
+  explicit ReachCarry(std::vector<bool> rows = {}) : rows_(std::move(rows)) {}
+  // The Jacobian (terms x parameters) the carries follow, and how far they may go. A carried
+  // `centre` (a candidate of a level with these elastic measures) is carried again along the
+  // new Jacobian and rescored, so that steps from it compare like with like.
+  void set(const Eigen::MatrixXd& jacobian, double reach, const Objective& objective,
+           Candidate* centre = nullptr, bool elastic = false);
   // Where a point that level L cannot grow is measured instead, and in `carry` what the
   // Jacobian adds to its residuals there; empty when no Jacobian was set or no sample of L
   // lies within reach.
   std::vector<double> from(SearchProblem& inner, const Level& L, const std::vector<double>& u,
                            Eigen::VectorXd& carry);
-  // What carrying point u along `jacobian` instead of the current one adds to its residuals
-  // (zero when u was not carried): the centre of a new round is carried again with it.
-  Eigen::VectorXd recarry(const std::vector<double>& u, const Eigen::MatrixXd& jacobian) const;
   int carried() const { return carried_; }  // points carried so far
 
  private:
+  Eigen::VectorXd masked(Eigen::VectorXd v) const;  // rows not carried, and non-finite, zeroed
+
+  std::vector<bool> rows_;
   Eigen::MatrixXd jacobian_;
   double reach_ = 0;
   int carried_ = 0;
@@ -46,8 +51,10 @@ class CarriedProblem final : public ForwardingProblem {
   CarriedProblem(SearchProblem& inner, const Level& level)
       : ForwardingProblem(inner), level_(level) {}
   // As BlendedProblem::extrapolate_with: the carries' Jacobian, and the centre carried again.
-  void extrapolate_with(const Eigen::MatrixXd& jacobian, double reach, Candidate* centre = nullptr);
-  int carried() const { return carry_.carried(); }
+  void extrapolate_with(const Eigen::MatrixXd& jacobian, double reach,
+                        Candidate* centre = nullptr) {
+    carry_.set(jacobian, reach, inner_.objective(), centre, level_.elastic);
+  }
   std::vector<Candidate> evaluate(const std::string& phase, const Level& L,
                                   const std::vector<std::vector<double>>& us) override;
 

@@ -13,8 +13,7 @@ Candidate space_mapping(SearchProblem& problem, const SpaceMapping& m, Candidate
   const Objective& obj = problem.objective();
   const Log& log = problem.log();
   Candidate full_best;
-  CarriedProblem carried(problem, *m.screen);
-  SearchProblem& on_screen = m.carry_reach > 0 ? static_cast<SearchProblem&>(carried) : problem;
+  CarriedProblem carried(problem, *m.screen);  // passes every point through until given a Jacobian
   int stalled = 0;        // rounds in a row that gained < 2 % on the full sample
   double last_round = 0;  // seconds the last round took (its full point and its steps)
   for (int round = 1; round <= m.max_rounds && !problem.out_of_time(); ++round) {
@@ -59,7 +58,7 @@ Candidate space_mapping(SearchProblem& problem, const SpaceMapping& m, Candidate
     step.max_iterations = m.steps_per_round;
     step.jacobian = m.jacobian;
     step.shift = &shift;
-    const Candidate next = gauss_newton(on_screen, step, scr);
+    const Candidate next = gauss_newton(carried, step, scr);
     if (!next.ok || next.u == scr.u) {
       log("mapping round %d: no better point on the corrected screen level; mapping ends", round);
       break;
