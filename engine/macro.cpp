@@ -167,23 +167,54 @@ double secant_at(const std::vector<CurvePoint>& c, double strain) {
   return kNaN;  // never reached
 }
 
-double steepest_dilatant_slope(const std::vector<CurvePoint>& c, std::size_t ic) {
+// The steepest dilatancy window from the characteristic state ic (its slope, NaN if none,
+// and the points it spans).
+struct DilatantWindow {
+  double slope = kNaN;
+  std::size_t begin = 0, end = 0;
+};
+
+// Relative slack so a window of exactly 1 % on a float grid still counts as full.
+constexpr double kDilatancyWidth = kDilatancyWindowStrain * (1 - 1e-9);
+
+DilatantWindow steepest_dilatant_window(const std::vector<CurvePoint>& c, std::size_t ic) {
   const auto epsv = [](const CurvePoint& p) { return p.epsv; };
   const std::size_t n = c.size();
-  // Relative slack so a window of exactly 1 % on a float grid still counts as full.
-  const double width = kDilatancyWindowStrain * (1 - 1e-9);
-  double best = kNaN;
+  DilatantWindow best;
   std::size_t j = ic;
   for (std::size_t i = ic; i < n; ++i) {
     j = std::max(j, i + kDilatancyWindowPoints - 1);
-    while (j < n && c[j].eps1 - c[i].eps1 < width) ++j;
+    while (j < n && c[j].eps1 - c[i].eps1 < kDilatancyWidth) ++j;
     if (j >= n) break;  // no full window from here on
     const double s = ls_slope_range(c, i, j, epsv);
-    if (std::isfinite(s) && !(s >= best)) best = s;
+    if (std::isfinite(s) && !(s >= best.slope)) best = {s, i, j};
   }
-  if (std::isnan(best) && n >= ic + kDilatancyWindowPoints)
-    best = ls_slope_range(c, ic, n - 1, epsv);
+  if (std::isnan(best.slope) && n >= ic + kDilatancyWindowPoints)
+    best = {ls_slope_range(c, ic, n - 1, epsv), ic, n - 1};
   return best;
+}
+
+// The points of largest q, of largest stress ratio (sin phi) and of largest epsv, as
+// extract_macro picks them.
+struct CurveExtremes {
+  std::size_t peak = 0, ratio = 0, characteristic = 0;
+  double best_ratio = kNaN;
+};
+
+CurveExtremes curve_extremes(const std::vector<CurvePoint>& curve) {
+  CurveExtremes x;
+  for (std::size_t i = 0; i < curve.size(); ++i) {
+    if (curve[i].q > curve[x.peak].q) x.peak = i;
+    if (curve[i].epsv > curve[x.characteristic].epsv) x.characteristic = i;
+    const double sum = curve[i].sigma1 + curve[i].sigma3;
+    if (!(sum > 0)) continue;
+    const double r = (curve[i].sigma1 - curve[i].sigma3) / sum;
+    if (!(r <= x.best_ratio)) {
+      x.best_ratio = r;
+      x.ratio = i;
+    }
+  }
+  return x;
 }
 
 }  // namespace
@@ -254,29 +285,35 @@ MacroParameters extract_macro(const std::vector<CurvePoint>& curve, const Modulu
   }
   m.secant_modulus_1pct = secant_at(curve, 0.01);
 
-  std::size_t ipk = 0, ich = 0;
-  for (std::size_t i = 1; i < curve.size(); ++i) {
-    if (curve[i].q > curve[ipk].q) ipk = i;
-    if (curve[i].epsv > curve[ich].epsv) ich = i;
-  }
-  m.peak_deviator = curve[ipk].q;
-  m.axial_strain_at_peak = curve[ipk].eps1;
-  m.characteristic_strain = curve[ich].eps1;
-  m.characteristic_epsv = curve[ich].epsv;
+  const CurveExtremes x = curve_extremes(curve);
+  m.peak_deviator = curve[x.peak].q;
+  m.axial_strain_at_peak = curve[x.peak].eps1;
+  m.characteristic_strain = curve[x.characteristic].eps1;
+  m.characteristic_epsv = curve[x.characteristic].epsv;
+  if (std::isfinite(x.best_ratio))
+    m.peak_friction_deg = std::asin(std::clamp(x.best_ratio, -1.0, 1.0)) * kDeg;
 
-  double best_ratio = kNaN;
-  for (const auto& p : curve) {
-    const double sum = p.sigma1 + p.sigma3;
-    if (!(sum > 0)) continue;
-    const double r = (p.sigma1 - p.sigma3) / sum;
-    if (!(r <= best_ratio)) best_ratio = r;
-  }
-  if (std::isfinite(best_ratio))
-    m.peak_friction_deg = std::asin(std::clamp(best_ratio, -1.0, 1.0)) * kDeg;
-
-  const double d = steepest_dilatant_slope(curve, ich);
+  const double d = steepest_dilatant_window(curve, x.characteristic).slope;
   if (d < 0) m.dilatancy_deg = std::asin(-d / (2 - d)) * kDeg;
   return m;
+}
+
+bool strength_window_closed(const std::vector<CurvePoint>& c, const StrengthWindowRule& rule) {
+  const std::size_t n = c.size();
+  if (n < 2 * kDilatancyWindowPoints) return false;
+  const CurveExtremes x = curve_extremes(c);
+  const CurvePoint& now = c.back();
+  const double behind = now.eps1 - rule.past_strain * (1 - 1e-9);  // eps1 a point must not pass
+  if (!(c[x.peak].q > 0) || c[x.peak].eps1 > behind || c[x.ratio].eps1 > behind) return false;
+  if (now.q > (1 - rule.q_drop) * c[x.peak].q) return false;
+  const DilatantWindow w = steepest_dilatant_window(c, x.characteristic);
+  if (!(w.slope < 0) || c[w.end].eps1 > behind) return false;
+  // The latest full window, ending at the last point, dilates markedly slower.
+  std::size_t i = n - kDilatancyWindowPoints;
+  while (i > x.characteristic && now.eps1 - c[i].eps1 < kDilatancyWidth) --i;
+  if (i <= x.characteristic || now.eps1 - c[i].eps1 < kDilatancyWidth) return false;
+  const double s = ls_slope_range(c, i, n - 1, [](const CurvePoint& p) { return p.epsv; });
+  return std::isfinite(s) && s >= rule.slowdown * w.slope;
 }
 
 // Line through the origin tau = sigma tan(phi) is tangent to a circle (centre c, radius R)

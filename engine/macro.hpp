@@ -25,6 +25,21 @@ struct MacroParameters {
 // E and nu over the window `w` picks (modulus_window.hpp); the rest does not depend on it.
 MacroParameters extract_macro(const std::vector<CurvePoint>& curve, const ModulusWindow& w = {});
 
+// Whether a shear curve, read so far, is past what extract_macro takes of its strength:
+// the largest q and the largest stress ratio (phi) lie at least past_strain behind its last
+// point, q has fallen q_drop below its peak, the steepest dilatancy window (psi) ended at
+// least past_strain behind, and the latest window dilates at most `slowdown` times as fast.
+// A test can end there (test.stop_past_peak): phi and psi are then those of the longer
+// shear unless the curve peaked or dilated faster again later, which dense samples past
+// their peak do not (Labenne at 100-300 kPa: ends near eps1 = 9-10 % of 15 %).
+struct StrengthWindowRule {
+  double past_strain = 0.03;
+  double q_drop = 0.05;
+  double slowdown = 0.8;
+};
+bool strength_window_closed(const std::vector<CurvePoint>& curve,
+                            const StrengthWindowRule& rule = {});
+
 struct MohrCircle {
   double sigma1 = 0, sigma3 = 0;  // Pa at peak
 };

@@ -25,8 +25,13 @@ struct SampleConfig {
 };
 
 struct TestConfig {
-  double sigma3 = 100e3;            // confining pressure (Pa)
-  double axial_strain_max = 0.15;   // stop of the shear stage
+  double sigma3 = 100e3;           // confining pressure (Pa)
+  double axial_strain_max = 0.15;  // stop of the shear stage
+  // End the shear earlier, once the peak and the steepest dilatancy are behind
+  // (strength_window_closed in macro.hpp): phi and psi as to axial_strain_max, in ~2/3 of
+  // the steps. Calibration searches use it; a user's test runs the whole shear by default.
+  // Not kept in a checkpoint: the config it is resumed with says it.
+  bool stop_past_peak = false;
   double inertial_number = 1e-3;    // sets the axial strain rate
   double strain_rate = 0;           // 1/s; if > 0 it overrides the inertial number
   double record_interval = 1e-3;    // axial strain between curve points

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <sstream>
 
 #include "engine/error.hpp"
+#include "engine/macro.hpp"
 #include "engine/packing_io.hpp"
 #include "engine/sample_generation.hpp"
 #include "engine/world.hpp"
@@ -312,11 +314,14 @@ void TriaxialTest::step_shear() {
   w.step();
   if (hertz(cfg_.material) && w.step_count() % kHertzDtInterval == 0) update_dt();
   const double eps1 = (h0_ - w.walls().length(1)) / h0_;
-  const bool last = eps1 >= cfg_.test.axial_strain_max;
+  bool last = eps1 >= cfg_.test.axial_strain_max;
+  bool past_peak = false;
   if (eps1 >= next_record_ || last) {
     curve_.push_back(measure());
     while (next_record_ <= eps1) next_record_ += cfg_.test.record_interval;
     if (events_.on_record) events_.on_record(curve_.back());
+    past_peak = !last && cfg_.test.stop_past_peak && strength_window_closed(curve_);
+    last = last || past_peak;
   }
   if (cfg_.test.snapshot_interval > 0 && (eps1 >= next_snapshot_ || last)) {
     while (next_snapshot_ <= eps1) next_snapshot_ += cfg_.test.snapshot_interval;
@@ -325,6 +330,14 @@ void TriaxialTest::step_shear() {
   if (last) {
     for (int k = 0; k < 6; ++k) w.walls()[k].velocity = 0;
     message_ = "completed";
+    if (past_peak) {
+      char why[160];
+      std::snprintf(why, sizeof why,
+                    "the shear ended at eps1 = %.3g %%, past the peak and the steepest "
+                    "dilatancy (test.stop_past_peak)",
+                    100 * eps1);
+      add_note(why);
+    }
     set_stage(Stage::Done);
   }
 }

@@ -200,6 +200,9 @@ const std::vector<KeySpec>& key_specs() {
      "confining pressure"},
     {"test.axial_strain_max", field<kTest, &TestConfig::axial_strain_max>(), open_closed(0, 0.5), "",
      "axial strain at which shearing stops"},
+    {"test.stop_past_peak", field<kTest, &TestConfig::stop_past_peak>(), any(), "",
+     "end the shear once the peak and the steepest dilatancy are behind (phi, psi as at "
+     "axial_strain_max, in fewer steps; E and nu unchanged)"},
     {"test.inertial_number", field<kTest, &TestConfig::inertial_number>(), open_closed(0, 0.1), "",
      "I = rate d50 sqrt(rho/sigma3), sets the strain rate"},
     {"test.strain_rate_per_s", field<kTest, &TestConfig::strain_rate>(), ge(0), "1/s",

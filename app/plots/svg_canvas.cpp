@@ -67,6 +67,14 @@ void SvgCanvas::indent() {
   body_.append(static_cast<size_t>(2 * depth_), ' ');
 }
 
+// "x,y x,y ...", the value of a points attribute.
+void SvgCanvas::append_points(std::span<const Pt> pts) {
+  for (size_t i = 0; i < pts.size(); ++i) {
+    if (i) body_ += ' ';
+    body_ += num(pts[i].x) + "," + num(pts[i].y);
+  }
+}
+
 void SvgCanvas::line(Pt a, Pt b, Color c, float thickness) {
   indent();
   body_ += "<line x1=\"" + num(a.x) + "\" y1=\"" + num(a.y) + "\" x2=\"" + num(b.x) + "\" y2=\"" +
@@ -78,8 +86,7 @@ void SvgCanvas::polyline(std::span<const Pt> pts, Color c, float thickness, bool
   indent();
   body_ += "<polyline fill=\"none\" " + stroke(c, thickness) + " stroke-linejoin=\"round\"" +
            (dashed ? " stroke-dasharray=\"6 4\"" : "") + " points=\"";
-  for (size_t i = 0; i < pts.size(); ++i)
-    body_ += (i ? " " : "") + num(pts[i].x) + "," + num(pts[i].y);
+  append_points(pts);
   body_ += "\"/>\n";
 }
 
@@ -107,8 +114,7 @@ void SvgCanvas::convex_polygon_filled(std::span<const Pt> pts, Color c) {
   if (pts.size() < 3) return;
   indent();
   body_ += "<polygon " + paint("fill", c) + " points=\"";
-  for (size_t i = 0; i < pts.size(); ++i)
-    body_ += (i ? " " : "") + num(pts[i].x) + "," + num(pts[i].y);
+  append_points(pts);
   body_ += "\"/>\n";
 }
 

@@ -38,6 +38,7 @@ class SvgCanvas final : public Canvas {
 
  private:
   void indent();
+  void append_points(std::span<const Pt> pts);
   int width_, height_;
   ImFont* font_;
   float size_;

@@ -243,6 +243,11 @@ void draw_parameters_panel(StudioApp& app, ImVec2 pos, ImVec2 size) {
     field("sigma3 [kPa]", &t.sigma3, 1e-3, 1, 1e5, "%.1f", "Confining pressure");
     field("final eps1 [%]", &t.axial_strain_max, 100, 0.1, 60, "%.2f",
           "Axial strain at which the shear stage stops");
+    ImGui::Checkbox("end past the peak", &t.stop_past_peak);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "End the shear once the peak and the steepest dilatancy are behind\n"
+          "(test.stop_past_peak): phi and psi as at the final eps1, in fewer steps");
     field("inertial number I", &t.inertial_number, 1, 1e-6, 0.1, "%.2e",
           "Sets the strain rate: I = rate d50 sqrt(rho / sigma3)");
     if (field("strain rate [1/s]", &t.strain_rate, 1, 0, 1e3, "%.4g",

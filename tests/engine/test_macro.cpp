@@ -480,6 +480,63 @@ TEST(Macro, PoissonNoteOnlyAtOrPastOneHalf) {
   EXPECT_NE(triax::poisson_note_text(0.5).find("no volume change"), std::string::npos);
 }
 
+// The first point at which strength_window_closed says the strength is behind (the
+// curve's size when it never does).
+size_t first_closed(const std::vector<CurvePoint>& c, const triax::StrengthWindowRule& r = {}) {
+  for (size_t n = 1; n <= c.size(); ++n)
+    if (triax::strength_window_closed({c.begin(), c.begin() + long(n)}, r)) return n - 1;
+  return c.size();
+}
+
+TEST(Macro, StrengthWindowClosesOncePeakAndDilatancyAreBehind) {
+  // Peak at 3 %; dilatant slope d on [2.8 %, 6 %], halving linearly to 0 by 10 %: the last
+  // window dilates at 0.8 d once its middle is 0.8 % past 6 %, i.e. at eps1 = 7.3 %.
+  const Synthetic syn;
+  const auto c = syn.curve();
+  const size_t k = first_closed(c);
+  ASSERT_LT(k, c.size());
+  const double e = c[k].eps1;
+  EXPECT_GE(e, 0.073 - 1e-9);  // not while the window dilates faster
+  EXPECT_LE(e, 0.09 + 1e-9);   // the steepest window ends by 6 %: 3 % later at the latest
+  // The curve up to there gives the whole curve's phi, psi, E, nu and peak, bit for bit.
+  const std::vector<CurvePoint> cut(c.begin(), c.begin() + long(k) + 1);
+  const auto whole = extract_macro(c), part = extract_macro(cut);
+  EXPECT_EQ(part.peak_friction_deg, whole.peak_friction_deg);
+  EXPECT_EQ(part.dilatancy_deg, whole.dilatancy_deg);
+  EXPECT_EQ(part.young_modulus, whole.young_modulus);
+  EXPECT_EQ(part.poisson_ratio, whole.poisson_ratio);
+  EXPECT_EQ(part.axial_strain_at_peak, whole.axial_strain_at_peak);
+  EXPECT_NEAR(part.dilatancy_deg, syn.psi_deg(), 1e-6);
+}
+
+TEST(Macro, StrengthWindowStaysOpenWhileTheSampleHardensOrDilatesAtItsSteepest) {
+  Synthetic still_dilating;  // the steepest slope lasts to the end of the shear
+  still_dilating.e_dil1 = 0.15;
+  still_dilating.e_crit = 0.2;
+  EXPECT_EQ(first_closed(still_dilating.curve()), still_dilating.curve().size());
+
+  Synthetic hardening;  // q rises to the end: the peak is never behind
+  auto c = hardening.curve();
+  for (size_t i = 0; i < c.size(); ++i) {
+    c[i].q = 1e5 * c[i].eps1 / (c[i].eps1 + 0.01) + 1e3;
+    c[i].sigma1 = c[i].sigma3 + c[i].q;
+  }
+  EXPECT_EQ(first_closed(c), c.size());
+
+  // The peak behind but q within 5 % of it (a flat plateau): still open.
+  auto flat = Synthetic().curve();
+  const double qp = Synthetic().q_peak();
+  for (auto& p : flat)
+    if (p.eps1 > 0.03) {
+      p.q = qp * (1 - 0.04 * (p.eps1 - 0.03) / 0.12);
+      p.sigma1 = p.sigma3 + p.q;
+    }
+  EXPECT_EQ(first_closed(flat), flat.size());
+  triax::StrengthWindowRule loose;
+  loose.q_drop = 0.01;  // the same curve closes once a 1 % drop is enough
+  EXPECT_LT(first_closed(flat, loose), flat.size());
+}
+
 TEST(Envelope, RecoversExactFrictionAngle) {
   const double phi = 35.7 / kDeg, s = std::sin(phi);
   std::vector<MohrCircle> circles;

@@ -209,3 +209,49 @@ TEST_F(TriaxialTrends, CompactionFrictionSetsTheDensityAtTheStartOfShear) {
   EXPECT_GT(with_test_mu, 0.39);
   EXPECT_LT(frictionless, with_test_mu - 0.005);
 }
+
+// test.stop_past_peak on a dense sample with a calibrated Labenne set (peak near 5 %):
+// the shear ends well before axial_strain_max, its curve is the whole shear's, point for
+// point, up to there, and phi, psi, E and nu are the whole shear's bit for bit.
+TEST(StopPastPeak, EndsTheShearWithTheWholeShearsPhiAndPsi) {
+  TriaxConfig c = small_sample();
+  c.sample.porosity = 0.396;
+  c.material.kn = 1.02e9;
+  c.material.alpha = 0.978;
+  c.material.mu_deg = 14.9;
+  c.material.beta = 0.259;
+  c.material.eta = 2.38;
+  c.test.axial_strain_max = 0.15;
+  TriaxialTest prep(c);
+  prep.run_generation();
+  auto shear = [&](bool stop) {
+    TriaxConfig k = c;
+    k.test.stop_past_peak = stop;
+    auto t = std::make_unique<TriaxialTest>(k, prep.world());
+    while (t->advance(20000)) {
+    }
+    EXPECT_EQ(t->stage(), Stage::Done) << t->progress().message;
+    return t;
+  };
+  const auto whole = shear(false), cut = shear(true);
+  const auto &cw = whole->curve(), &cc = cut->curve();
+  ASSERT_GT(cc.size(), 10u);
+  ASSERT_LT(cc.size(), cw.size());
+  std::printf("  the shear ended at eps1 = %.2f %% (whole: %.2f %%), peak at %.2f %%\n",
+              100 * cc.back().eps1, 100 * cw.back().eps1,
+              100 * whole->summary().macro.axial_strain_at_peak);
+  EXPECT_LT(cc.back().eps1, 0.8 * c.test.axial_strain_max);
+  for (size_t i = 0; i < cc.size(); ++i) {
+    ASSERT_EQ(cc[i].step, cw[i].step) << i;
+    ASSERT_EQ(cc[i].q, cw[i].q) << i;
+    ASSERT_EQ(cc[i].epsv, cw[i].epsv) << i;
+  }
+  const TestSummary a = whole->summary(), b = cut->summary();
+  EXPECT_EQ(b.macro.peak_friction_deg, a.macro.peak_friction_deg);
+  EXPECT_EQ(b.macro.dilatancy_deg, a.macro.dilatancy_deg);
+  EXPECT_EQ(b.macro.young_modulus, a.macro.young_modulus);
+  EXPECT_EQ(b.macro.poisson_ratio, a.macro.poisson_ratio);
+  EXPECT_EQ(b.status, "completed");
+  EXPECT_NE(b.notes.find("test.stop_past_peak"), std::string::npos) << b.notes;
+  EXPECT_EQ(a.notes.find("test.stop_past_peak"), std::string::npos) << a.notes;
+}

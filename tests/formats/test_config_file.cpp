@@ -44,6 +44,7 @@ void expect_same(const TriaxConfig& a, const TriaxConfig& b) {
   EXPECT_EQ(a.sample.packing_file, b.sample.packing_file);
   EXPECT_EQ(a.test.sigma3, b.test.sigma3);
   EXPECT_EQ(a.test.axial_strain_max, b.test.axial_strain_max);
+  EXPECT_EQ(a.test.stop_past_peak, b.test.stop_past_peak);
   EXPECT_EQ(a.test.inertial_number, b.test.inertial_number);
   EXPECT_EQ(a.test.strain_rate, b.test.strain_rate);
   EXPECT_EQ(a.test.record_interval, b.test.record_interval);
@@ -128,7 +129,7 @@ TEST(ConfigFile, ToTomlWritesEveryKey) {
     ASSERT_NE(sec_pos, std::string::npos) << section;
     EXPECT_NE(text.find(line, sec_pos), std::string::npos) << key;
   }
-  EXPECT_EQ(config_keys().size(), 40u);  // 11 material, 2 wall, 9 sample, 18 test
+  EXPECT_EQ(config_keys().size(), 41u);  // 11 material, 2 wall, 9 sample, 19 test
 }
 
 // Tripwire: every field of TriaxConfig must have a key (to_toml writes every key, and
@@ -139,7 +140,7 @@ TEST(ConfigFile, EveryConfigFieldHasAKey) {
   EXPECT_EQ(sizeof(Material), 80u) << "new Material field? add a material.* key";
   EXPECT_EQ(sizeof(WallMaterial), 16u) << "new WallMaterial field? add a wall.* key";
   EXPECT_EQ(sizeof(SampleConfig), 80u + sizeof(std::string)) << "new SampleConfig field?";
-  EXPECT_EQ(sizeof(TestConfig), 144u) << "new TestConfig field? add a test.* key";
+  EXPECT_EQ(sizeof(TestConfig), 152u) << "new TestConfig field? add a test.* key";
 }
 
 TEST(ConfigFile, RoundTripOfDefaultsIsExact) {
@@ -166,6 +167,7 @@ TEST(ConfigFile, RoundTripOfAwkwardValuesIsExact) {
   c.test.threads = 7;
   c.test.max_isotropic_steps = 1;
   c.test.compaction_mu_deg = 0.1 + 0.7;
+  c.test.stop_past_peak = true;
   c.test.dt = 1.2345678901234567e-5;
   const TriaxConfig back = parse_config(to_toml(c), "awkward.toml");
   expect_same(back, c);

@@ -312,7 +312,7 @@ TEST(Overlay, TextStaysInsideTheFrame) {
 // Wide labels (five significant characters and a sign) and a long title: the bar shrinks
 // or moves in, nothing is cut at the right edge, at a movie's size and a small view's.
 TEST(Overlay, ColorBarLabelsStayInsideTheFrame) {
-  for (const auto [w, h] : {std::pair{1280, 720}, std::pair{704, 720}, std::pair{160, 120}}) {
+  for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{704, 720}, std::pair{160, 120}}) {
     Scene sc;
     ColorScale wide;
     wide.title = "pile height above the floor (mm)";

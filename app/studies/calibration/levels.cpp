@@ -194,10 +194,20 @@ const Level& Levels::reachable(const Level& L, const TriaxConfig& applied) {
 TriaxConfig Levels::config(const Level& L, const TriaxConfig& applied) {
   TriaxConfig c = applied;
   c.sample.packing_file = sample_path(L, c);
-  if (L.elastic) c.test.axial_strain_max = std::max(set_.elastic_strain, c.test.small_strain);
+  if (L.elastic)
+    c.test.axial_strain_max = std::max(set_.elastic_strain, c.test.small_strain);
+  else if (set_.stop_past_peak)
+    c.test.stop_past_peak = true;
   c.test.snapshot_interval = 0;
   c.test.threads = threads();
   return c;
+}
+
+std::string journal_identity(const LevelSettings& s) {
+  std::ostringstream o;
+  o << "\nscreen_count=" << s.screen_count << "\nelastic_strain=" << s.elastic_strain;
+  if (s.stop_past_peak && s.need_strength) o << "\nstop_past_peak=1";
+  return o.str();
 }
 
 }  // namespace triax::studies::calibration

@@ -39,7 +39,14 @@ struct LevelSettings {
   int growth_threads = 0;                // a sample's growth (0: threads_per_test)
   bool need_strength = true;             // false: the full-strain levels are the elastic ones
   std::vector<std::string> sample_keys;  // free sample.* keys
+  // The full-strain levels end each shear once the peak and the steepest dilatancy are
+  // behind (test.stop_past_peak): ~2/3 of the steps for the same phi and psi. Off when a
+  // target curve is compared to the end of the shear.
+  bool stop_past_peak = true;
 };
+
+// What of the settings decides which tests run, for a journal's identity.
+std::string journal_identity(const LevelSettings& s);
 
 class Levels {
  public:

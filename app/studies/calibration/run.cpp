@@ -59,13 +59,13 @@ std::string fmtg(double v) {
 
 // The journal's identity: everything that decides which tests run.
 std::string journal_header(const TriaxConfig& base, const CalibrationTargets& t,
-                           const CalibrationOptions& opt) {
+                           const CalibrationOptions& opt, const LevelSettings& levels) {
   std::ostringstream args;
   args << to_toml(base) << "\ntarget=" << t.origin() << "\nfree=";
   for (const std::string& f : opt.free) args << f << ",";
   args << "\nbounds=";
   for (const std::string& b : opt.bounds) args << b << ",";
-  args << "\nscreen_count=" << opt.screen_count << "\nelastic_strain=" << opt.elastic_strain;
+  args << journal_identity(levels);
   if (t.has_curves()) args << "\ncurves=" << t.curves_path;
   return args.str();
 }
@@ -135,6 +135,7 @@ Procedure::Procedure(const TriaxConfig& base, const CalibrationTargets& targets,
   level_settings_.threads_per_test = opt.threads_per_test;
   level_settings_.growth_threads = opt.growth_threads;
   level_settings_.need_strength = objective_.need_strength();
+  level_settings_.stop_past_peak = !targets.has_curves();
   for (const FreeParameter& p : space_.params())
     if (p.key.rfind("sample.", 0) == 0) level_settings_.sample_keys.push_back(p.key);
   const std::vector<std::string>& sk = level_settings_.sample_keys;
@@ -159,7 +160,8 @@ void Procedure::open() {
     throw std::runtime_error("cannot create output directory '" + dir_.string() +
                              "': " + ec.message());
   const fs::path jpath = dir_ / "journal.jsonl";
-  journal_ = std::make_unique<Journal>(jpath.string(), journal_header(base_, targets_, opt_));
+  journal_ = std::make_unique<Journal>(jpath.string(),
+                                       journal_header(base_, targets_, opt_, level_settings_));
   if (journal_->resumed())
     log_("resuming from %s: %zu tests journaled (%.0f s of calibration time)%s", jpath.c_str(),
          journal_->size(), journal_->last_elapsed(),

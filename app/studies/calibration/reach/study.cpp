@@ -49,7 +49,7 @@ ReachOutcome run_reach(const TriaxConfig& base, const CalibrationTargets& target
   for (const std::string& f : opt.free) header << f << ",";
   header << "\nbounds=";
   for (const std::string& b : opt.bounds) header << b << ",";
-  header << "\nscreen_count=" << opt.screen_count << "\nelastic_strain=" << opt.elastic_strain;
+  header << journal_identity(ls);
   const fs::path jpath = dir / "journal.jsonl";
   Journal journal(jpath.string(), header.str());
   if (journal.resumed())

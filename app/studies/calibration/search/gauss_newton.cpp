@@ -92,7 +92,15 @@ Candidate gauss_newton(SearchProblem& problem, const GaussNewtonStep& step, Cand
     const double big = du.cwiseAbs().maxCoeff();
     if (big > trust) du *= trust / big;
     std::vector<double> u = cur.u;
-    for (size_t b = 0; b < P.size(); ++b) u[P[b]] = std::clamp(u[P[b]] + du[b], 0.0, 1.0);
+    for (size_t b = 0; b < P.size(); ++b) {
+      const int p = P[b];
+      double lo = 0, hi = 1;
+      if (step.centre) {
+        lo = std::max(lo, (*step.centre)[p] - step.radius);
+        hi = std::min(hi, (*step.centre)[p] + step.radius);
+      }
+      u[p] = std::clamp(u[p] + du[b], lo, hi);
+    }
     Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
     for (int p : P) d[p] = u[p] - cur.u[p];
     if (d.cwiseAbs().maxCoeff() < 2e-4) break;  // at a bound, or converged in u

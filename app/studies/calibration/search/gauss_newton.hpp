@@ -25,6 +25,10 @@ struct GaussNewtonStep {
   Eigen::MatrixXd* jacobian = nullptr;
   // Added to every residual (or null): the screen level corrected towards the full one.
   const Eigen::VectorXd* shift = nullptr;
+  // A trust region (or null): no point farther than `radius` from `centre` in any unit
+  // coordinate.
+  const std::vector<double>* centre = nullptr;
+  double radius = 1;
 };
 
 // From `start` (evaluated at this level when its id >= 0 and its level is this one; else

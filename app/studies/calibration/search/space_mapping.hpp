@@ -4,10 +4,15 @@
 // large for the screen optimum to be the full one. Each round runs the screen point on the
 // full sample, takes the offset of every residual there (full - screen), and moves by
 // Gauss-Newton on the screen level with that offset added: the search runs on cheap screen
-// tests, the full sample only measures where it went. Ends when the full point is within
-// every tolerance, when the corrected screen problem has no better point, after two rounds
-// without gain on the full sample, after max_rounds, or before a round that would end past
-// the budget (the last round's time). Screen points the screen sample cannot grow are
+// tests, the full sample only measures where it went. A trust region about the best full
+// point (the centre) keeps the moves where the offset holds: a full point worse than the
+// centre is not moved from; the next round starts at the centre again, half as far, and the
+// region grows again when the full level gains what the corrected screen promised (Bakr
+// et al.'s trust-region aggressive space mapping, zeroth order). Ends when the full point is
+// within every tolerance, when the corrected screen problem has no better point, after
+// max_stalled rounds without gain on the full sample, when the region is below min_radius,
+// after max_rounds, or before a round that would end past the budget (the last round's
+// time). Screen points the screen sample cannot grow are
 // carried from its nearest sample (search/reach_carry.hpp) rather than run on the full one.
 #pragma once
 #include <Eigen/Dense>
@@ -24,8 +29,10 @@ struct SpaceMapping {
   std::vector<int> params;
   std::vector<Measure> measures;
   Eigen::MatrixXd* jacobian = nullptr;  // the screen level's (in/out), as gauss_newton's
-  int max_rounds = 8;
-  int steps_per_round = 5;  // Gauss-Newton iterations on the corrected screen level
+  int max_rounds = 12;
+  int steps_per_round = 5;   // Gauss-Newton iterations on the corrected screen level
+  int max_stalled = 3;       // rounds in a row without a 2 % gain on the full sample
+  double min_radius = 0.01;  // the trust region (unit coordinates) the mapping ends below
   // Screen points the screen sample cannot grow (a free porosity below its reach) are
   // carried from its nearest sample along the Jacobian up to this far (unit coordinates,
   // search/reach_carry.hpp) instead of running on the full sample; 0: never.
