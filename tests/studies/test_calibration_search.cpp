@@ -728,6 +728,27 @@ TEST(CalibrationSearch, FastStartsNoRoundThatWouldEndPastTheBudget) {
   EXPECT_LT(p.full_evaluations, free_run.full_evaluations);
 }
 
+TEST(CalibrationSearch, SurrogateStartsNoBatchThatWouldEndPastTheBudget) {
+  SurrogateSearch s;
+  s.screen = &kScreenS;
+  s.full = &kFullS;
+  s.measures = kAll;
+  Candidate start;
+  start.u = {0.3, 0.35, 0.45, 0.12, 0.33};
+  StrengthProblem free_run(1.0);
+  surrogate_search(free_run, s, start);
+  StrengthProblem p(1.0);
+  p.budget = 0.6 * free_run.cost;
+  const Candidate c = surrogate_search(p, s, start);
+  std::printf("without a budget: cost %.3g, %d full; budget %.3g: cost %.3g, %d full, held %d\n",
+              free_run.cost, free_run.full_evaluations, p.budget, p.cost, p.full_evaluations,
+              int(p.held));
+  EXPECT_TRUE(c.ok);
+  EXPECT_LE(p.cost, p.budget);
+  EXPECT_TRUE(p.held);
+  EXPECT_LT(p.full_evaluations, free_run.full_evaluations);
+}
+
 // The staged strategy's space mapping with the full optimum below the screen's reach (as in
 // FastReachesAnOptimumBelowTheScreensReach): screen points it cannot grow are carried from
 // the nearest screen sample along the Jacobian instead of running on the full sample. The

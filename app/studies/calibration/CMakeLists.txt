@@ -12,6 +12,7 @@ target_sources(triax_studies PRIVATE
   levels.cpp
   evaluation.cpp
   journal.cpp
+  study_setup.cpp
   farm_evaluator.cpp
   log.cpp
   # search strategies

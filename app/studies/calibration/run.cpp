@@ -14,7 +14,6 @@
 //                when the screen sample cannot reach it), and what the targets identify
 #include <filesystem>
 #include <memory>
-#include <sstream>
 
 #include "app/formats/config_file.hpp"
 #include "app/studies/calibration/calibration.hpp"
@@ -34,6 +33,7 @@
 #include "app/studies/calibration/search/refine.hpp"
 #include "app/studies/calibration/search/space_mapping.hpp"
 #include "app/studies/calibration/search/surrogate.hpp"
+#include "app/studies/calibration/study_setup.hpp"
 #include "engine/error.hpp"
 
 namespace triax::studies {
@@ -55,19 +55,6 @@ std::string fmtg(double v) {
   char b[64];
   std::snprintf(b, sizeof b, "%.6g", v);
   return b;
-}
-
-// The journal's identity: everything that decides which tests run.
-std::string journal_header(const TriaxConfig& base, const CalibrationTargets& t,
-                           const CalibrationOptions& opt, const LevelSettings& levels) {
-  std::ostringstream args;
-  args << to_toml(base) << "\ntarget=" << t.origin() << "\nfree=";
-  for (const std::string& f : opt.free) args << f << ",";
-  args << "\nbounds=";
-  for (const std::string& b : opt.bounds) args << b << ",";
-  args << journal_identity(levels);
-  if (t.has_curves()) args << "\ncurves=" << t.curves_path;
-  return args.str();
 }
 
 // One calibration: its parts, and the procedure in run().
@@ -130,18 +117,7 @@ Procedure::Procedure(const TriaxConfig& base, const CalibrationTargets& targets,
       objective_(table_, curves_, std::max(opt.elastic_strain, base.test.small_strain),
                  base.test.axial_strain_max),
       dir_(opt.out_dir) {
-  level_settings_.screen_count = opt.screen_count;
-  level_settings_.elastic_strain = opt.elastic_strain;
-  level_settings_.threads_per_test = opt.threads_per_test;
-  level_settings_.growth_threads = opt.growth_threads;
-  level_settings_.need_strength = objective_.need_strength();
-  level_settings_.stop_past_peak = !targets.has_curves();
-  for (const FreeParameter& p : space_.params())
-    if (p.key.rfind("sample.", 0) == 0) level_settings_.sample_keys.push_back(p.key);
-  const std::vector<std::string>& sk = level_settings_.sample_keys;
-  if (!sk.empty() && !base.sample.packing_file.empty())
-    throw ConfigError("--free " + sk[0] + ": the sample is read from " + base.sample.packing_file +
-                      ", so its generation keys change nothing; drop sample.packing_file");
+  level_settings_ = level_settings(base, opt, space_, objective_, targets.has_curves());
   for (size_t p = 0; p < space_.size(); ++p) {
     all_p_.push_back(int(p));
     if (is_elastic_key(space_.params()[p].key)) elastic_p_.push_back(int(p));

@@ -1,7 +1,6 @@
 #include "app/studies/calibration/reach/study.hpp"
 
 #include <filesystem>
-#include <sstream>
 
 #include "app/formats/config_file.hpp"
 #include "app/studies/calibration/evaluation.hpp"
@@ -9,6 +8,7 @@
 #include "app/studies/calibration/levels.hpp"
 #include "app/studies/calibration/parameter_space.hpp"
 #include "app/studies/calibration/reach/reach_files.hpp"
+#include "app/studies/calibration/study_setup.hpp"
 #include "engine/error.hpp"
 
 namespace triax::studies {
@@ -23,18 +23,8 @@ ReachOutcome run_reach(const TriaxConfig& base, const CalibrationTargets& target
   const Objective objective(targets.table, nullptr,
                             std::max(opt.elastic_strain, base.test.small_strain),
                             base.test.axial_strain_max);
-  LevelSettings ls;
-  ls.screen_count = opt.screen_count;
-  ls.elastic_strain = opt.elastic_strain;
-  ls.threads_per_test = opt.threads_per_test;
-  ls.growth_threads = opt.growth_threads;
-  ls.need_strength = objective.need_strength();
-  for (const FreeParameter& p : space.params())
-    if (p.key.rfind("sample.", 0) == 0) ls.sample_keys.push_back(p.key);
-  if (!ls.sample_keys.empty() && !base.sample.packing_file.empty())
-    throw ConfigError("--free " + ls.sample_keys[0] + ": the sample is read from " +
-                      base.sample.packing_file +
-                      ", so its generation keys change nothing; drop sample.packing_file");
+  // The reach compares no curve: its shears end past the peak.
+  const LevelSettings ls = level_settings(base, opt, space, objective, false);
 
   const fs::path dir(opt.out_dir);
   std::error_code ec;
@@ -44,14 +34,8 @@ ReachOutcome run_reach(const TriaxConfig& base, const CalibrationTargets& target
                              "': " + ec.message());
   // The journal's identity, as a calibration's names it: a later `triax calibrate` in the
   // same folder replays these tests.
-  std::ostringstream header;
-  header << to_toml(base) << "\ntarget=" << targets.origin() << "\nfree=";
-  for (const std::string& f : opt.free) header << f << ",";
-  header << "\nbounds=";
-  for (const std::string& b : opt.bounds) header << b << ",";
-  header << journal_identity(ls);
   const fs::path jpath = dir / "journal.jsonl";
-  Journal journal(jpath.string(), header.str());
+  Journal journal(jpath.string(), journal_header(base, targets, opt, ls));
   if (journal.resumed())
     log("resuming from %s: %zu tests journaled", jpath.c_str(), journal.size());
   Levels levels(base, ls, dir, journal.resumed(), log);

@@ -45,11 +45,10 @@ Candidate space_mapping(SearchProblem& problem, const SpaceMapping& m, Candidate
       break;
     }
     const bool better = f.ok && (full_best.id < 0 || f.objective < full_best.objective);
-
     stalled = full_best.id >= 0 && !(f.objective <= 0.98 * full_best.objective) ? stalled + 1 : 0;
     if (better) {
-      // A trust region: doubled when the full level gained what the corrected screen
-      // promised over a step that filled it, halved when it gained less than a quarter.
+      // The trust region: doubled when the full level gained 3/4 of what the corrected
+      // screen promised over a step that filled it; half the step when it gained < 1/4.
       if (full_best.id >= 0 && std::isfinite(predicted) && predicted < full_best.objective) {
         const double rho = (full_best.objective - f.objective) / (full_best.objective - predicted);
         const double moved = max_step(scr.u, centre.u);
@@ -104,7 +103,6 @@ Candidate space_mapping(SearchProblem& problem, const SpaceMapping& m, Candidate
     step.shift = &shift;
     step.centre = &centre.u;
     step.radius = radius;
-
     const Candidate next = gauss_newton(carried, step, scr);
     if (!next.ok || next.u == scr.u) {
       log("mapping round %d: no better point on the corrected screen level; mapping ends", round);
