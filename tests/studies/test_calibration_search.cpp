@@ -37,9 +37,33 @@ double alpha_of(double u) {
   return 0.005 * std::pow(200.0, u);
 }
 
+// E and nu of a point on the full level or the screen one: its physical values (what
+// Candidate::x holds) and, from them, E (Pa) and nu at one target row.
+struct ElasticModel {
+  size_t dims = 2;
+  std::function<std::vector<double>(const std::vector<double>& u)> x;
+  std::function<std::array<double, 2>(const std::vector<double>& x, const TargetRow& row,
+                                      bool full)>
+      e_nu;
+};
+
+// analytic_evaluator.hpp's model of kn and alpha (the screen biased).
+ElasticModel kn_alpha_model() {
+  return {2,
+          [](const std::vector<double>& u) {
+            return std::vector{kn_of(u[0]), alpha_of(u[1])};
+          },
+          [](const std::vector<double>& x, const TargetRow& row, bool full) {
+            return std::array{model_e(x[0], x[1], row.sigma3, !full),
+                              model_nu(x[1], row.sigma3, !full)};
+          }};
+}
+
 class ClosedForm final : public SearchProblem {
  public:
-  ClosedForm() : obj_(analytic_target({100e3, 200e3, 300e3}), nullptr, 0.01, 0.01) {}
+  explicit ClosedForm(ElasticModel model = kn_alpha_model())
+      : model_(std::move(model)),
+        obj_(analytic_target({100e3, 200e3, 300e3}), nullptr, 0.01, 0.01) {}
 
   std::vector<Candidate> evaluate(const std::string& phase, const Level& L,
                                   const std::vector<std::vector<double>>& us) override {
@@ -53,33 +77,36 @@ class ClosedForm final : public SearchProblem {
       c.full = L.full;
       c.u = u0;
       for (double& v : c.u) v = std::clamp(v, 0.0, 1.0);
-      c.x = {kn_of(c.u[0]), alpha_of(c.u[1])};
+      c.x = model_.x(c.u);
       points.push_back(u0);
       std::vector<TestRecord> tests(obj_.target().rows.size());
       std::vector<const TestRecord*> per_row;
       for (size_t r = 0; r < tests.size(); ++r) {
-        const double s3 = obj_.target().rows[r].sigma3;
+        const auto [e, nu] = model_.e_nu(c.x, obj_.target().rows[r], L.full);
         tests[r].result.ok = true;
-        tests[r].result.summary.macro.young_modulus = model_e(c.x[0], c.x[1], s3, !L.full);
-        tests[r].result.summary.macro.poisson_ratio = model_nu(c.x[1], s3, !L.full);
+        tests[r].result.summary.macro.young_modulus = e;
+        tests[r].result.summary.macro.poisson_ratio = nu;
         per_row.push_back(&tests[r]);
       }
       obj_.score(c, per_row);
       (L.full ? full_evaluations : screen_evaluations) += 1;
+      if (L.full) full_objectives.push_back(c.objective);
       out.push_back(c);
     }
     return out;
   }
   bool out_of_time() const override { return false; }
-  size_t dimensions() const override { return 2; }
+  size_t dimensions() const override { return model_.dims; }
   const Objective& objective() const override { return obj_; }
   const Log& log() const override { return log_; }
   void enter_phase(const std::string&, const std::string&) override {}
 
   std::vector<std::vector<double>> points;  // every point asked, in order (before clamping)
   int full_evaluations = 0, screen_evaluations = 0;
+  std::vector<double> full_objectives;  // every full point's objective, in order
 
  private:
+  ElasticModel model_;
   Objective obj_;
   Log log_{true, nullptr};
   int64_t next_ = 0;
@@ -177,55 +204,19 @@ TEST(CalibrationSearch, SpaceMappingReachesTheFullOptimumFromTheScreen) {
 // One parameter whose full level responds 2.5 times as steeply as the screen level (and
 // the screen is biased by +30 % in E): a Gauss-Newton step on the shifted screen level
 // overshoots the full optimum 1.5 times over, so each full point is worse than the last
-// unless the mapping steps back and moves less far.
-class SteeperFull final : public SearchProblem {
- public:
-  SteeperFull() : obj_(analytic_target({100e3, 200e3, 300e3}), nullptr, 0.01, 0.01) {}
-  std::vector<Candidate> evaluate(const std::string& phase, const Level& L,
-                                  const std::vector<std::vector<double>>& us) override {
-    std::vector<Candidate> out;
-    for (const std::vector<double>& u0 : us) {
-      Candidate c;
-      c.id = next_++;
-      c.phase = phase;
-      c.level = L.name;
-      c.elastic = L.elastic;
-      c.full = L.full;
-      c.u = {std::clamp(u0[0], 0.0, 1.0)};
-      c.x = c.u;
-      // The E term, ln(E / E_lab) / 0.1: 50 (u - 0.5) on the full level.
-      const double slope = L.full ? 50 : 20, bias = L.full ? 1.0 : 1.3;
-      std::vector<TestRecord> tests(obj_.target().rows.size());
-      std::vector<const TestRecord*> per_row;
-      for (size_t r = 0; r < tests.size(); ++r) {
-        const TargetRow& row = obj_.target().rows[r];
-        tests[r].result.ok = true;
-        tests[r].result.summary.macro.young_modulus =
-            row.value[int(Measure::E)] * bias * std::exp(0.1 * slope * (c.u[0] - 0.5));
-        tests[r].result.summary.macro.poisson_ratio = row.value[int(Measure::Nu)];
-        per_row.push_back(&tests[r]);
-      }
-      obj_.score(c, per_row);
-      if (L.full) full.push_back(c.objective);
-      out.push_back(c);
-    }
-    return out;
-  }
-  bool out_of_time() const override { return false; }
-  size_t dimensions() const override { return 1; }
-  const Objective& objective() const override { return obj_; }
-  const Log& log() const override { return log_; }
-  void enter_phase(const std::string&, const std::string&) override {}
-  std::vector<double> full;  // every full point's objective, in order
-
- private:
-  Objective obj_;
-  Log log_{true, nullptr};
-  int64_t next_ = 0;
-};
+// unless the mapping steps back and moves less far. The E term, ln(E / E_lab) / 0.1, is
+// 50 (u - 0.5) on the full level; nu is the target's.
+ElasticModel steeper_full_model() {
+  return {1, [](const std::vector<double>& u) { return u; },
+          [](const std::vector<double>& x, const TargetRow& row, bool full) {
+            const double slope = full ? 50 : 20, bias = full ? 1.0 : 1.3;
+            return std::array{row.get(Measure::E) * bias * std::exp(0.1 * slope * (x[0] - 0.5)),
+                              row.get(Measure::Nu)};
+          }};
+}
 
 TEST(CalibrationSearch, TheMappingStepsBackWhenTheFullPointIsWorse) {
-  SteeperFull p;
+  ClosedForm p(steeper_full_model());
   SpaceMapping m;
   m.screen = &kScreen;
   m.full = &kFull;
@@ -234,14 +225,14 @@ TEST(CalibrationSearch, TheMappingStepsBackWhenTheFullPointIsWorse) {
   const Candidate start = p.evaluate("joint", kScreen, {{0.55}}).front();
   const Candidate c = space_mapping(p, m, start);
   ASSERT_TRUE(c.ok);
-  ASSERT_GE(p.full.size(), 3u);
+  ASSERT_GE(p.full_objectives.size(), 3u);
   // The first step overshoots to u = 0.425 (a full point 2.25 times worse; the damping
   // keeps it 0.1 % short). Moving on from there would overshoot again, 1.5 times over;
   // back at 0.55, half as far (0.0625): u = 0.4875, a term of -0.625, within tolerance.
   // (The objective is the mean over the E and the nu terms, the nu ones 0: half E's.)
-  EXPECT_NEAR(p.full[0], 2.5 * 2.5 / 2, 1e-6);
-  EXPECT_NEAR(p.full[1], 3.75 * 3.75 / 2, 0.05);
-  EXPECT_NEAR(p.full[2], 0.625 * 0.625 / 2, 0.01);
+  EXPECT_NEAR(p.full_objectives[0], 2.5 * 2.5 / 2, 1e-6);
+  EXPECT_NEAR(p.full_objectives[1], 3.75 * 3.75 / 2, 0.05);
+  EXPECT_NEAR(p.full_objectives[2], 0.625 * 0.625 / 2, 0.01);
   EXPECT_LE(c.max_term, 1.0) << "u " << c.u[0];
   EXPECT_NEAR(c.u[0], 0.4875, 1e-3);
 }
