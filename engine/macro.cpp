@@ -167,11 +167,11 @@ double secant_at(const std::vector<CurvePoint>& c, double strain) {
   return kNaN;  // never reached
 }
 
-// The steepest dilatancy window from the characteristic state ic (its slope, NaN if none,
-// and the points it spans).
+// The steepest dilatancy window from the characteristic state ic: its slope (NaN if none)
+// and its last point.
 struct DilatantWindow {
   double slope = kNaN;
-  std::size_t begin = 0, end = 0;
+  std::size_t end = 0;
 };
 
 // Relative slack so a window of exactly 1 % on a float grid still counts as full.
@@ -187,10 +187,10 @@ DilatantWindow steepest_dilatant_window(const std::vector<CurvePoint>& c, std::s
     while (j < n && c[j].eps1 - c[i].eps1 < kDilatancyWidth) ++j;
     if (j >= n) break;  // no full window from here on
     const double s = ls_slope_range(c, i, j, epsv);
-    if (std::isfinite(s) && !(s >= best.slope)) best = {s, i, j};
+    if (std::isfinite(s) && !(s >= best.slope)) best = {s, j};
   }
   if (std::isnan(best.slope) && n >= ic + kDilatancyWindowPoints)
-    best = {ls_slope_range(c, ic, n - 1, epsv), ic, n - 1};
+    best = {ls_slope_range(c, ic, n - 1, epsv), n - 1};
   return best;
 }
 

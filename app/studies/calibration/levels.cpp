@@ -203,11 +203,4 @@ TriaxConfig Levels::config(const Level& L, const TriaxConfig& applied) {
   return c;
 }
 
-std::string journal_identity(const LevelSettings& s) {
-  std::ostringstream o;
-  o << "\nscreen_count=" << s.screen_count << "\nelastic_strain=" << s.elastic_strain;
-  if (s.stop_past_peak && s.need_strength) o << "\nstop_past_peak=1";
-  return o.str();
-}
-
 }  // namespace triax::studies::calibration

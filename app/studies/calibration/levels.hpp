@@ -45,9 +45,6 @@ struct LevelSettings {
   bool stop_past_peak = true;
 };
 
-// What of the settings decides which tests run, for a journal's identity.
-std::string journal_identity(const LevelSettings& s);
-
 class Levels {
  public:
   // Samples go to dir/samples/; `reuse` keeps one already there (a resumed calibration).

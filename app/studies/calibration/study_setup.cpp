@@ -33,7 +33,8 @@ std::string journal_header(const TriaxConfig& base, const CalibrationTargets& t,
   for (const std::string& f : opt.free) args << f << ",";
   args << "\nbounds=";
   for (const std::string& b : opt.bounds) args << b << ",";
-  args << journal_identity(levels);
+  args << "\nscreen_count=" << levels.screen_count << "\nelastic_strain=" << levels.elastic_strain;
+  if (levels.stop_past_peak && levels.need_strength) args << "\nstop_past_peak=1";
   if (t.has_curves()) args << "\ncurves=" << t.curves_path;
   return args.str();
 }
