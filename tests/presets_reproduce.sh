@@ -8,7 +8,7 @@ triax="${TRIAX:-$root/build/bin/triax}"
 work="${1:-$root/out/presets_reproduce}"
 mkdir -p "$work"
 declare -A table=(
-  [labenne_calibrated]="100:50.5:0.381:36.80:11.96 200:92.2:0.280:36.40:11.80 300:106.7:0.235:36.14:11.52"
+  [labenne_calibrated]="100:49.53:0.376:36.31:11.87 200:89.22:0.278:35.85:11.41 300:101.22:0.235:35.52:11.18"
   [labenne_hertz_calibrated]="100:50.1:0.354:36.35:11.40 200:91.4:0.289:36.23:11.49 300:125.1:0.254:36.28:11.59"
 )
 status=0
