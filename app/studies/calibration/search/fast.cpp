@@ -65,14 +65,14 @@ Candidate fast_search(SearchProblem& problem, const FastSearch& s, Candidate cur
   Eigen::MatrixXd J;
   Candidate c = at;  // the round's centre on the blended level (id -1: not yet evaluated)
   c.id = -1;
-  int stalled = 0;        // rounds in a row that gained < 2 % on the full sample
-  double last_round = 0;  // seconds the last round took (its batch and its steps)
+  int stalled = 0;            // rounds in a row that gained < 2 % on the full sample
+  RoundClock clock(problem);  // a round: its batch and its steps
   for (int round = 1; round <= s.max_rounds && !problem.out_of_time(); ++round) {
     // A round is the search's unit of work: one that would end past the budget is not
     // started (on Labenne a round is ~3 minutes; one started at 11:58 of a 12-minute budget
     // took the search to 13:50).
-    if (!fits_another(problem, last_round, "round " + std::to_string(round))) break;
-    const double round_start = problem.seconds_left();
+    if (!clock.fits_another("round " + std::to_string(round))) break;
+    clock.start();
     // One batch: the full point, the centre on the blended level (unless measured) and the
     // blended level's forward differences around it. The full tests alone would leave a
     // worker idle (3 tests for 2 workers); the Jacobian is measured afresh every round,
@@ -143,7 +143,7 @@ Candidate fast_search(SearchProblem& problem, const FastSearch& s, Candidate cur
       break;
     }
     c = next;
-    if (std::isfinite(round_start)) last_round = round_start - problem.seconds_left();
+    clock.stop();
   }
   return best;
 }

@@ -4,6 +4,7 @@
 // test may implement it over a closed-form problem.
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -73,14 +74,31 @@ class ForwardingProblem : public SearchProblem {
   SearchProblem& inner_;
 };
 
-// Whether another round of a search fits the budget, the last having taken `last` seconds
-// (0: none yet, it fits); logs "<what>: ... ends at the budget" when it does not.
-inline bool fits_another(SearchProblem& problem, double last, const std::string& what) {
-  if (last <= 0 || problem.fits(last)) return true;
-  problem.log()("%s: the last took %.0f s and %.0f s of the budget are left; it ends at the budget",
-                what.c_str(), last, std::max(0.0, problem.seconds_left()));
-  return false;
-}
+// The budget as a wall for a search's rounds (a mapping round, a BOBYQA candidate, a
+// surrogate batch): how long the last round took on the calibration clock, and whether
+// another as long would end within the budget.
+class RoundClock {
+ public:
+  explicit RoundClock(SearchProblem& problem) : problem_(problem) {}
+  // Whether another round fits (the first always does); logs "<what>: ... ends at the
+  // budget" when it does not, and the budget counts as spent from then on.
+  bool fits_another(const std::string& what) {
+    if (last_ <= 0 || problem_.fits(last_)) return true;
+    const char* f =
+        "%s: the last took %.0f s and %.0f s of the budget are left; it ends at the budget";
+    problem_.log()(f, what.c_str(), last_, std::max(0.0, problem_.seconds_left()));
+    return false;
+  }
+  void start() { started_ = problem_.seconds_left(); }
+  void stop() {  // the round since start() is the last one (no budget: nothing to time)
+    if (std::isfinite(started_)) last_ = started_ - problem_.seconds_left();
+  }
+
+ private:
+  SearchProblem& problem_;
+  double started_ = kInf;
+  double last_ = 0;  // seconds; 0: no round timed yet
+};
 
 inline std::vector<Candidate> SearchProblem::evaluate_levels(
     const std::string& phase, const std::vector<const Level*>& levels,

@@ -1,7 +1,6 @@
 #include "app/studies/calibration/search/refine.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <nlopt.hpp>
 
 namespace triax::studies::calibration {
@@ -23,19 +22,19 @@ Candidate refine(SearchProblem& problem, const Level& L, Candidate start, int ma
     const Level* L;
     Candidate* best;
     nlopt::opt* o;
-    double last = 0;  // seconds the last evaluation took
-  } ctx{&problem, &L, &best, &o};
+    RoundClock clock;  // a round: one evaluation
+  } ctx{&problem, &L, &best, &o, RoundClock(problem)};
   o.set_min_objective(
       [](const std::vector<double>& u, std::vector<double>&, void* data) -> double {
         Ctx& c = *static_cast<Ctx*>(data);
         // No evaluation that would end past the budget (the last one's time).
-        if (c.problem->out_of_time() || !fits_another(*c.problem, c.last, "refine")) {
+        if (c.problem->out_of_time() || !c.clock.fits_another("refine")) {
           c.o->force_stop();
           return c.best->objective;
         }
-        const double t0 = c.problem->seconds_left();
+        c.clock.start();
         Candidate cand = c.problem->evaluate("refine", *c.L, {u}).front();
-        if (std::isfinite(t0)) c.last = t0 - c.problem->seconds_left();
+        c.clock.stop();
         if (cand.ok && cand.objective < c.best->objective) *c.best = cand;
         return cand.ok ? cand.objective : 1e6;
       },

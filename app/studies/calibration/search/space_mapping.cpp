@@ -32,12 +32,12 @@ Candidate space_mapping(SearchProblem& problem, const SpaceMapping& m, Candidate
       if (!std::isfinite(d[k])) d[k] = 0;
     return d;
   };
-  double predicted = kInf;  // the corrected screen level's objective where the full one goes
-  int stalled = 0;          // rounds in a row that gained < 2 % on the full sample
-  double last_round = 0;    // seconds the last round took (its full point and its steps)
+  double predicted = kInf;    // the corrected screen level's objective where the full one goes
+  int stalled = 0;            // rounds in a row that gained < 2 % on the full sample
+  RoundClock clock(problem);  // a round: its full point and its steps
   for (int round = 1; round <= m.max_rounds && !problem.out_of_time(); ++round) {
-    if (!fits_another(problem, last_round, "mapping round " + std::to_string(round))) break;
-    const double round_start = problem.seconds_left();
+    if (!clock.fits_another("mapping round " + std::to_string(round))) break;
+    clock.start();
     problem.enter_phase("full", m.full->name);
     const Candidate f = problem.evaluate("full", *m.full, {scr.u}).front();
     if (!f.ok && full_best.id < 0) {
@@ -115,7 +115,7 @@ Candidate space_mapping(SearchProblem& problem, const SpaceMapping& m, Candidate
       if (!ok) predicted = kInf;
     }
     scr = next;
-    if (std::isfinite(round_start)) last_round = round_start - problem.seconds_left();
+    clock.stop();
   }
   return full_best;
 }

@@ -70,8 +70,8 @@ class TrustRegion {
   void run(int budget, double delta, double delta_min, bool at_tolerance, const ModelOf& model_of) {
     const int n = int(p_.dimensions());
     int used = 0, stalled = 0;
-    double last = 0;  // seconds the last batch took: none that would end past the budget
-    while (used < budget && !p_.out_of_time() && fits_another(p_, last, phase_ + " batch")) {
+    RoundClock clock(p_);  // no batch that would end past the budget
+    while (used < budget && !p_.out_of_time() && clock.fits_another(phase_ + " batch")) {
       const Candidate* b = best();
       if (!b) return;
       const Candidate centre_c = *b;
@@ -100,9 +100,9 @@ class TrustRegion {
       const int want = std::max(1, std::min(s_.batch, budget - used));
       while (int(batch.size()) < want) batch.push_back(space_filling_point(lo, hi, batch));
       used += int(batch.size());
-      const double t0 = p_.seconds_left();
+      clock.start();
       const std::vector<Candidate> res = evaluate(batch);
-      if (std::isfinite(t0)) last = t0 - p_.seconds_left();
+      clock.stop();
       double f1 = std::numeric_limits<double>::infinity();
       for (const Candidate& r : res) f1 = std::min(f1, sos(r));
       const double rho = model_step && std::isfinite(f1) ? (f0 - sos(res.front())) / predicted : -1;
